@@ -1,0 +1,57 @@
+#include "core/bvh/build_params.h"
+
+#include <cmath>
+#include <sstream>
+
+namespace accelscope {
+
+namespace {
+struct BuilderEntry {
+    BvhBuilder builder;
+    const char* name;
+};
+constexpr BuilderEntry kBuilders[] = {
+    {BvhBuilder::MedianSpatial, "median-spatial"},
+    {BvhBuilder::MedianObject, "median-object"},
+    {BvhBuilder::SweepSah, "sweep-sah"},
+    {BvhBuilder::BinnedSah, "binned-sah"},
+};
+}  // namespace
+
+const char* builder_name(BvhBuilder b) {
+    for (const auto& e : kBuilders)
+        if (e.builder == b) return e.name;
+    return "unknown";
+}
+
+std::optional<BvhBuilder> parse_builder(std::string_view name) {
+    for (const auto& e : kBuilders)
+        if (name == e.name) return e.builder;
+    return std::nullopt;
+}
+
+std::string builder_names() {
+    std::string s;
+    for (const auto& e : kBuilders) {
+        if (!s.empty()) s += ", ";
+        s += e.name;
+    }
+    return s;
+}
+
+std::string validate(const BvhBuildParams& p) {
+    std::ostringstream err;
+    auto check_range = [&](const char* name, double v, double lo, double hi) {
+        if (err.tellp() == 0 && !(v >= lo && v <= hi))
+            err << name << " = " << v << " is outside the valid range [" << lo << ", " << hi << "]";
+    };
+    check_range("kt", p.cost.kt, 0.0, 1e6);
+    check_range("ki", p.cost.ki, 1e-6, 1e6);
+    check_range("max-leaf", p.max_leaf, 1, BvhBuildParams::kMaxLeafLimit);
+    check_range("min-leaf", p.min_leaf, 1, p.max_leaf);
+    check_range("bins", p.bins, 2, BvhBuildParams::kMaxBins);
+    check_range("max-depth", p.max_depth, 1, BvhBuildParams::kMaxDepth);
+    return err.str();
+}
+
+}  // namespace accelscope

@@ -1,0 +1,46 @@
+#pragma once
+// Parameters of every BVH builder (ALGORITHMS.md sections 1 and 4), with documented defaults.
+// The UI edits this struct, the CLI parses it, JSON reports echo it.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+
+namespace accelscope {
+
+// The SAH constants: K_T = cost of one traversal step, K_I = cost of one ray/primitive test.
+struct SahCost {
+    float kt = 1.0f;
+    float ki = 1.0f;
+};
+
+enum class BvhBuilder {
+    MedianSpatial,  // split the centroid box at the middle of its longest axis
+    MedianObject,   // split the centroid-sorted list in half on the longest axis
+    SweepSah,       // full sweep over all centroid-sorted positions on all three axes
+    BinnedSah,      // Wald 2007 binning, parallel top levels (the default)
+};
+
+struct BvhBuildParams {
+    BvhBuilder builder = BvhBuilder::BinnedSah;
+    SahCost cost;             // used by the SAH builders' split and termination decisions
+    uint32_t max_leaf = 4;    // a leaf never holds more (range 1..kMaxLeafLimit)
+    uint32_t min_leaf = 1;    // SAH builders do not split nodes with <= min_leaf primitives
+    uint32_t bins = 16;       // binned SAH: bins per axis (range 2..kMaxBins)
+    uint32_t max_depth = 64;  // inner-node depth limit; deeper nodes become leaves (range 1..kMaxDepth)
+    bool parallel = true;     // oneTBB tasks for the top levels (and parallel binning of big nodes)
+
+    static constexpr uint32_t kMaxLeafLimit = 1u << 20;
+    static constexpr uint32_t kMaxBins = 1024;
+    static constexpr uint32_t kMaxDepth = 128;
+};
+
+const char* builder_name(BvhBuilder b);
+std::optional<BvhBuilder> parse_builder(std::string_view name);
+// All builder names, comma-separated, for help texts and error messages.
+std::string builder_names();
+
+// Empty when valid; otherwise a message naming the parameter, its value and the valid range.
+std::string validate(const BvhBuildParams& p);
+
+}  // namespace accelscope

@@ -1,0 +1,27 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Tests that read ../shared/scenes find it through this definition and skip when it is absent.
+set(ACCELSCOPE_SHARED_SCENES "${PROJECT_SOURCE_DIR}/../shared/scenes")
+
+function(accelscope_test_suite name dir)
+  file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)
+  if(NOT srcs)
+    return()
+  endif()
+  add_executable(${name} ${srcs})
+  target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+  target_compile_options(${name} PRIVATE ${ACCELSCOPE_WARNINGS})
+  target_compile_definitions(${name} PRIVATE
+    ACCELSCOPE_SHARED_SCENES="${ACCELSCOPE_SHARED_SCENES}"
+    ACCELSCOPE_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endfunction()
+
+accelscope_test_suite(core_tests core accelscope_core accelscope_assets)
+accelscope_test_suite(assets_tests assets accelscope_assets)
+accelscope_test_suite(app_tests app accelscope_app)
+if(TARGET app_tests)
+  add_dependencies(app_tests accelscope)
+endif()
