@@ -1,7 +1,7 @@
 #include "assets/procedural.h"
 
-#include <glm/gtc/constants.hpp>
-
+#include <algorithm>
+#include <cmath>
 #include <random>
 
 namespace accelscope {
@@ -26,13 +26,16 @@ Scene make_random_soup(uint32_t n, uint32_t seed) {
     return s;
 }
 
-}  // namespace accelscope
-
-namespace accelscope {
-
 const std::vector<ProceduralInfo>& procedural_scenes() {
+    // max_n bounds memory: ~50 bytes per triangle, so 20 M triangles is about 1 GiB.
     static const std::vector<ProceduralInfo> list = {
-        {"soup", 10000, "uniform random triangle soup in the unit cube"},
+        {"default", 0, "the bundled default scene: spheres, a torus, a capsule and a teapot-like "
+                       "blob in a room (~60k triangles, y up)", 0},
+        {"soup", 10000, "uniform random triangle soup in the unit cube", 20'000'000},
+        {"teapot-stadium", 100000,
+         "a dense torus-knot tube (~N triangles, radius ~1) inside a stadium ~1000x larger",
+         20'000'000},
+        {"sphere", 20000, "a closed watertight sphere of ~N triangles (radius 1)", 20'000'000},
     };
     return list;
 }
@@ -40,8 +43,11 @@ const std::vector<ProceduralInfo>& procedural_scenes() {
 std::optional<Scene> make_procedural(const std::string& name, uint32_t n) {
     for (const auto& p : procedural_scenes()) {
         if (name != p.name) continue;
-        const uint32_t count = n ? n : p.default_n;
+        const uint32_t count = std::min(n ? n : p.default_n, std::max(p.max_n, p.default_n));
+        if (name == "default") return make_default_scene();
         if (name == "soup") return make_random_soup(count);
+        if (name == "teapot-stadium") return make_teapot_in_stadium(count);
+        if (name == "sphere") return make_sphere(count);
     }
     return std::nullopt;
 }

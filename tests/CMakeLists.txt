@@ -25,3 +25,11 @@ accelscope_test_suite(app_tests app accelscope_app)
 if(TARGET app_tests)
   add_dependencies(app_tests accelscope)
 endif()
+
+# Micro-benchmarks (a program, not a test): build/bin/accelscope_microbench
+find_package(benchmark QUIET)
+if(benchmark_FOUND)
+  add_executable(accelscope_microbench bench/bench_core.cpp)
+  target_link_libraries(accelscope_microbench PRIVATE accelscope_core accelscope_assets benchmark::benchmark)
+  target_compile_options(accelscope_microbench PRIVATE ${ACCELSCOPE_WARNINGS})
+endif()

@@ -16,6 +16,10 @@ struct Bins {
     std::vector<Aabb> boxes;        // [axis * nbins + bin]
     std::vector<uint32_t> counts;   // same indexing
     explicit Bins(uint32_t nbins = 0) : boxes(3 * size_t(nbins)), counts(3 * size_t(nbins), 0) {}
+    void reset(uint32_t nbins) {
+        boxes.assign(3 * size_t(nbins), Aabb{});
+        counts.assign(3 * size_t(nbins), 0);
+    }
     void merge(const Bins& o) {
         for (size_t i = 0; i < boxes.size(); ++i) {
             boxes[i].grow(o.boxes[i]);
@@ -57,7 +61,13 @@ Bvh build_binned_sah(const BuildPrims& prims, const BvhBuildParams& params, cons
             }
             return bins;
         };
-        Bins bins(nbins);
+        // Per-thread scratch: small nodes (most of them) must not pay for heap allocations.
+        thread_local Bins bins;
+        thread_local std::vector<float> right_area;
+        thread_local std::vector<uint32_t> right_count;
+        bins.reset(nbins);
+        right_area.resize(nbins);
+        right_count.resize(nbins);
         if (params.parallel && n >= (1u << 15)) {
             bins = tbb::parallel_reduce(
                 tbb::blocked_range<size_t>(0, n, 1 << 13), Bins(nbins),
@@ -77,8 +87,6 @@ Bvh build_binned_sah(const BuildPrims& prims, const BvhBuildParams& params, cons
         float best_cost = std::numeric_limits<float>::infinity();
         int best_axis = -1;
         uint32_t best_plane = 0;
-        std::vector<float> right_area(nbins);
-        std::vector<uint32_t> right_count(nbins);
         for (int a = 0; a < 3; ++a) {
             if (ext[a] <= 0.0f) continue;
             const Aabb* bb = &bins.boxes[a * nbins];
@@ -108,10 +116,29 @@ Bvh build_binned_sah(const BuildPrims& prims, const BvhBuildParams& params, cons
         }
         if (best_axis < 0) return {};
         if (best_cost >= sah_leaf_cost(params.cost, n) && n <= params.max_leaf) return {};
-        auto it = std::partition(req.ids.begin(), req.ids.end(), [&](uint32_t id) {
+        // Partition in place (Hoare-style, like std::partition) and gather both children's
+        // bounds in the same pass.
+        SplitResult res;
+        res.axis = static_cast<uint32_t>(best_axis);
+        res.has_child_bounds = true;
+        auto goes_left = [&](uint32_t id) {
             return map.bin(req.prims.centroids[id], best_axis) < best_plane;
-        });
-        return {static_cast<uint32_t>(it - req.ids.begin()), static_cast<uint32_t>(best_axis)};
+        };
+        size_t lo = 0, hi = n;
+        while (true) {
+            while (lo < hi && goes_left(req.ids[lo])) {
+                res.left.grow(req.prims.boxes[req.ids[lo]], req.prims.centroids[req.ids[lo]]);
+                ++lo;
+            }
+            while (lo < hi && !goes_left(req.ids[hi - 1])) {
+                --hi;
+                res.right.grow(req.prims.boxes[req.ids[hi]], req.prims.centroids[req.ids[hi]]);
+            }
+            if (lo >= hi) break;
+            std::swap(req.ids[lo], req.ids[hi - 1]);
+        }
+        res.mid = static_cast<uint32_t>(lo);
+        return res;
     };
     return build_top_down(prims, params, choose, job);
 }

@@ -15,7 +15,10 @@ Bvh build_median_spatial(const BuildPrims& prims, const BvhBuildParams& params,
         const auto mid = static_cast<uint32_t>(it - req.ids.begin());
         if (mid == 0 || mid == req.ids.size())
             return detail::median_split(req.ids, req.prims, req.centroid_bounds);
-        return {mid, axis};
+        SplitResult r;
+        r.mid = mid;
+        r.axis = axis;
+        return r;
     };
     return build_top_down(prims, params, choose, job);
 }

@@ -41,6 +41,7 @@ std::string builder_names() {
 
 std::string validate(const BvhBuildParams& p) {
     std::ostringstream err;
+    err.precision(10);  // integers up to 2^20 print as integers, not in exponent form
     auto check_range = [&](const char* name, double v, double lo, double hi) {
         if (err.tellp() == 0 && !(v >= lo && v <= hi))
             err << name << " = " << v << " is outside the valid range [" << lo << ", " << hi << "]";

@@ -43,7 +43,10 @@ Bvh build_sweep_sah(const BuildPrims& prims, const BvhBuildParams& params, const
         if (best_mid == 0) return {};
         if (best_cost >= sah_leaf_cost(params.cost, n) && n <= params.max_leaf) return {};
         std::copy(sorted[best_axis].begin(), sorted[best_axis].end(), req.ids.begin());
-        return {best_mid, best_axis};
+        SplitResult r;
+        r.mid = best_mid;
+        r.axis = best_axis;
+        return r;
     };
     return build_top_down(prims, params, choose, job);
 }

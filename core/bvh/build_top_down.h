@@ -32,28 +32,33 @@ struct SplitRequest {
     uint32_t depth;
 };
 
+struct RangeBounds {
+    Aabb bounds, centroids;
+    void grow(const Aabb& box, const glm::vec3& centroid) {
+        bounds.grow(box);
+        centroids.grow(centroid);
+    }
+};
+
 struct SplitResult {
     uint32_t mid = 0;   // 0 = leaf
     uint32_t axis = 0;  // split axis, stored in the inner node
+    // A chooser that partitions with its own loop can fill the children's bounds on the way and
+    // spare the framework a pass over the primitives.
+    bool has_child_bounds = false;
+    RangeBounds left, right;
 };
 
 namespace detail {
-
-struct RangeBounds {
-    Aabb bounds, centroids;
-};
 
 // Box and centroid box of ids (parallel for big ranges).
 inline RangeBounds range_bounds(std::span<const uint32_t> ids, const BuildPrims& prims,
                                 bool parallel) {
     auto accumulate = [&](size_t b, size_t e, RangeBounds acc) {
-        for (size_t i = b; i < e; ++i) {
-            acc.bounds.grow(prims.boxes[ids[i]]);
-            acc.centroids.grow(prims.centroids[ids[i]]);
-        }
+        for (size_t i = b; i < e; ++i) acc.grow(prims.boxes[ids[i]], prims.centroids[ids[i]]);
         return acc;
     };
-    if (!parallel || ids.size() < (1u << 15)) return accumulate(0, ids.size(), {});
+    if (!parallel || ids.size() < (1u << 15)) return accumulate(0, ids.size(), RangeBounds{});
     return tbb::parallel_reduce(
         tbb::blocked_range<size_t>(0, ids.size(), 1 << 13), RangeBounds{},
         [&](const tbb::blocked_range<size_t>& r, RangeBounds acc) {
@@ -75,7 +80,10 @@ inline SplitResult median_split(std::span<uint32_t> ids, const BuildPrims& prims
         const float ca = prims.centroids[a][axis], cb = prims.centroids[b][axis];
         return ca < cb || (ca == cb && a < b);  // total order: deterministic result
     });
-    return {mid, axis};
+    SplitResult r;
+    r.mid = mid;
+    r.axis = axis;
+    return r;
 }
 
 // Renumbers nodes into depth-first order (pairs stay adjacent, at odd indices), so that the
@@ -126,7 +134,7 @@ Bvh build_top_down(const BuildPrims& prims, const BvhBuildParams& params, const 
     };
 
     auto recurse = [&](auto& self, uint32_t node, uint32_t begin, uint32_t end,
-                       const detail::RangeBounds& rb, uint32_t depth) -> void {
+                       const RangeBounds& rb, uint32_t depth) -> void {
         const uint32_t count = end - begin;
         std::span<uint32_t> ids(bvh.prim_index.data() + begin, count);
         if (count == 1 || depth >= params.max_depth || job.stopped()) {
@@ -134,27 +142,28 @@ Bvh build_top_down(const BuildPrims& prims, const BvhBuildParams& params, const 
             return;
         }
         SplitResult s{};
-        if (count > params.min_leaf || count > params.max_leaf)
+        if (count > params.min_leaf)
             s = choose(SplitRequest{ids, prims, rb.bounds, rb.centroids, depth});
         if (s.mid == 0 || s.mid >= count) {
             if (count <= params.max_leaf) {
                 make_leaf(node, begin, end, rb.bounds);
                 return;
             }
-            s = detail::median_split(ids, prims, rb.centroids);
+            s = detail::median_split(ids, prims, rb.centroids);  // no child bounds: computed below
         }
         const uint32_t left = next_pair.fetch_add(2);
         nodes[node] = BvhNode::make_inner(rb.bounds, left, s.axis);
         const bool par = params.parallel && count >= kParallelGrain;
         const uint32_t mid = begin + s.mid;
-        detail::RangeBounds lb, rbnd;
         auto left_task = [&] {
-            lb = detail::range_bounds({bvh.prim_index.data() + begin, s.mid}, prims, par);
-            self(self, left, begin, mid, lb, depth + 1);
+            if (!s.has_child_bounds)
+                s.left = detail::range_bounds({bvh.prim_index.data() + begin, s.mid}, prims, par);
+            self(self, left, begin, mid, s.left, depth + 1);
         };
         auto right_task = [&] {
-            rbnd = detail::range_bounds({bvh.prim_index.data() + mid, end - mid}, prims, par);
-            self(self, left + 1, mid, end, rbnd, depth + 1);
+            if (!s.has_child_bounds)
+                s.right = detail::range_bounds({bvh.prim_index.data() + mid, end - mid}, prims, par);
+            self(self, left + 1, mid, end, s.right, depth + 1);
         };
         if (par) {
             tbb::parallel_invoke(left_task, right_task);
@@ -164,7 +173,7 @@ Bvh build_top_down(const BuildPrims& prims, const BvhBuildParams& params, const 
         }
     };
 
-    const detail::RangeBounds root = detail::range_bounds(bvh.prim_index, prims, params.parallel);
+    const RangeBounds root = detail::range_bounds(bvh.prim_index, prims, params.parallel);
     recurse(recurse, 0, 0, n, root, 0);
     if (job.stopped()) return Bvh{};
     nodes.resize(next_pair.load());

@@ -11,6 +11,11 @@ namespace accelscope {
 
 inline constexpr int kBvhStackSize = 128;  // > max_depth limit, so it cannot overflow
 
+// Boxes are culled against the closest hit widened by the slab test's rounding bound (Ize 2013):
+// a box whose float entry distance rounds just past a hit at exactly the same distance (coplanar
+// or edge-sharing triangles) is still entered, so the tie rule of closer() sees every candidate.
+inline float cull_distance(float hit_t) { return hit_t * kSlabFarScale; }
+
 namespace detail {
 template <class Observer>
 inline void test_leaf(const Bvh& bvh, const Triangle* tris, const WatertightRay& wr,
@@ -65,9 +70,10 @@ bool intersect_closest(const Bvh& bvh, const Triangle* tris, const Ray& ray, Hit
         } else {
             const uint32_t l = node.left(), r = node.right();
             float tl0, tl1, tr0, tr1;
-            const bool hl = intersect_box(rb, nodes[l].bmin, nodes[l].bmax, ray.tmin, hit.t, tl0, tl1);
+            const float cull = cull_distance(hit.t);
+            const bool hl = intersect_box(rb, nodes[l].bmin, nodes[l].bmax, ray.tmin, cull, tl0, tl1);
             obs.box_test(l, tl0, tl1, hl);
-            const bool hr = intersect_box(rb, nodes[r].bmin, nodes[r].bmax, ray.tmin, hit.t, tr0, tr1);
+            const bool hr = intersect_box(rb, nodes[r].bmin, nodes[r].bmax, ray.tmin, cull, tr0, tr1);
             obs.box_test(r, tr0, tr1, hr);
             if (hl && hr) {
                 const bool left_first = tl0 <= tr0;
@@ -90,7 +96,7 @@ bool intersect_closest(const Bvh& bvh, const Triangle* tris, const Ray& ray, Hit
         while (sp > 0) {
             const Entry e = stack[--sp];
             obs.stack_pop(e.node, e.t, uint32_t(sp));
-            if (e.t <= hit.t) {
+            if (e.t <= cull_distance(hit.t)) {
                 current = e.node;
                 state = VisitState::FromStack;
                 found = true;

@@ -73,10 +73,18 @@ inline bool intersect_triangle(const WatertightRay& r, const Triangle& tri, floa
         det = -det;
         t_scaled = -t_scaled;
     }
-    if (!(t_scaled >= tmin * det) || !(t_scaled <= tmax * det)) return false;
+    // Cheap rejection on the scaled distance first (slightly widened so that it never rejects
+    // what the exact comparison below would accept), then the decision on the rounded t itself:
+    // every caller then compares the same float t values, so ties at equal t are resolved the
+    // same way whatever order a structure tests the triangles in.
+    if (!(t_scaled >= tmin * det * (1.0f - 1e-6f) - 1e-30f) ||
+        !(t_scaled <= tmax * det * (1.0f + 1e-6f)))
+        return false;
     const float inv_det = 1.0f / det;
+    const float t = t_scaled * inv_det;
+    if (!(t >= tmin) || !(t <= tmax)) return false;
     const float sign = (u + v + w) < 0.0f ? -1.0f : 1.0f;
-    out.t = t_scaled * inv_det;
+    out.t = t;
     out.u = sign * v * inv_det;
     out.v = sign * w * inv_det;
     return true;

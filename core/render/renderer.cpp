@@ -1,0 +1,54 @@
+#include "core/render/renderer.h"
+
+#include "core/bvh/traverse_stack.h"
+#include "core/render/pixel_shading.h"
+#include "core/render/tile_loop.h"
+
+#include <chrono>
+#include <vector>
+
+namespace accelscope {
+
+namespace {
+
+// The null observer for the picture modes keeps their hot loop free of counting; the heatmap
+// modes count per pixel with a fresh CountingObserver each.
+template <class Observer>
+TileLoopResult trace_primary(const Scene& scene, const Bvh& bvh, const RenderSettings& s,
+                             const JobControl& job, std::vector<PixelSample>& samples) {
+    const Triangle* tris = scene.triangles.data();
+    return for_each_pixel_tiled(s.width, s.height, s.tile, job, [&](uint32_t x, uint32_t y) {
+        const Ray ray = s.camera.primary_ray(x, y, s.width, s.height);
+        Hit hit;
+        Observer obs;
+        intersect_closest(bvh, tris, ray, hit, obs);
+        PixelSample& out = samples[size_t(y) * s.width + x];
+        out.t = hit.t;
+        out.prim = hit.prim;
+        if constexpr (Observer::kEnabled) {
+            out.box_tests = uint32_t(obs.box_tests);
+            out.prim_tests = uint32_t(obs.prim_tests);
+        }
+    });
+}
+
+}  // namespace
+
+RenderResult render(const Scene& scene, const Bvh& bvh, const RenderSettings& settings,
+                    const JobControl& job) {
+    const auto start = std::chrono::steady_clock::now();
+    std::vector<PixelSample> samples(size_t(settings.width) * settings.height);
+    const TileLoopResult traced =
+        is_heatmap(settings.mode)
+            ? trace_primary<CountingObserver>(scene, bvh, settings, job, samples)
+            : trace_primary<NullObserver>(scene, bvh, settings, job, samples);
+    RenderResult result;
+    resolve_image(scene, settings, samples, result);
+    result.rays = traced.pixels_done;
+    result.complete = traced.complete();
+    result.seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return result;
+}
+
+}  // namespace accelscope

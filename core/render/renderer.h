@@ -1,0 +1,19 @@
+#pragma once
+// The CPU renderer over a BVH: primary rays of the settings' camera, traced tile by tile with
+// oneTBB (tile_loop.h), shaded in the selected mode (pixel_shading.h). The GUI's CPU view,
+// `accelscope render` and the tests all call render().
+#include "core/bvh/bvh.h"
+#include "core/job.h"
+#include "core/render/render_settings.h"
+#include "core/scene/scene.h"
+
+namespace accelscope {
+
+// Renders settings.mode at settings.width x settings.height. Threads: the caller's task arena
+// (tbb::task_arena or tbb::global_control). Progress is reported per finished tile; on a stop
+// request the remaining tiles are skipped and the result has complete == false (its image shows
+// the traced tiles, the rest as background). settings must be valid (see validate()).
+RenderResult render(const Scene& scene, const Bvh& bvh, const RenderSettings& settings,
+                    const JobControl& job = {});
+
+}  // namespace accelscope
