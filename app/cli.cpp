@@ -25,6 +25,7 @@ int parse_and_run(int argc, char** argv, bool& ran_subcommand) {
     add_build_command(app, result);
     add_render_command(app, result);
     add_bench_command(app, result);
+    add_trace_command(app, result);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

@@ -1,5 +1,5 @@
-// `accelscope bench [SCENE] [build options] [--rays primary|diffuse] [--width W --height H]
-//  [--threads N] [--repeat R] [--reference embree] [--packets] [--json OUT]`
+// `accelscope bench [SCENE] [build options] [--traversal stack|stack-axis|stackless]
+//  [--rays primary|diffuse] [--width W --height H] [--threads N] [--repeat R] [--reference embree] [--packets] [--json OUT]`
 //
 // Traces one batch of rays (the benchmark camera's primary rays, or one diffuse bounce from their
 // hits) through our BVH and optionally through Embree, under the same scheduling: a warm-up pass,
@@ -19,7 +19,7 @@
 #include "app/commands.h"
 #include "app/embree_reference.h"
 #include "app/ray_chunks.h"
-#include "core/bvh/traverse_stack.h"
+#include "core/bvh/traversal_kind.h"
 #include "core/render/camera.h"
 #include "core/render/ray_gen.h"
 
@@ -30,6 +30,7 @@ namespace {
 struct BenchOptions {
     std::string scene;
     BuildOptions build;
+    std::string traversal = traversal_name(BvhTraversal::Stack);
     std::string rays_kind = "primary";
     uint32_t width = 1280, height = 800;
     unsigned threads = 0;
@@ -69,24 +70,27 @@ TraceSummary time_trace(const std::function<void(std::vector<Hit>&)>& trace, siz
     return s;
 }
 
-void trace_ours(const Bvh& bvh, const Scene& scene, const std::vector<Ray>& rays,
-                std::vector<Hit>& hits) {
+void trace_ours(BvhTraversal traversal, const Bvh& bvh, const Scene& scene,
+                const std::vector<Ray>& rays, std::vector<Hit>& hits) {
     hits.assign(rays.size(), Hit{});
     const Triangle* tris = scene.triangles.data();
     for_each_ray_chunk(rays.size(), [&](size_t begin, size_t end) {
-        for (size_t i = begin; i < end; ++i) intersect_closest(bvh, tris, rays[i], hits[i]);
+        for (size_t i = begin; i < end; ++i)
+            intersect_closest(traversal, bvh, tris, rays[i], hits[i]);
     });
 }
 
-// The extra, untimed pass with CountingObserver: per-ray work the timing alone cannot show.
-CountingObserver count_work(const Bvh& bvh, const Scene& scene, const std::vector<Ray>& rays) {
+// The extra, untimed pass with CountingObserver, through the same traversal as the timed passes:
+// per-ray work the timing alone cannot show.
+CountingObserver count_work(BvhTraversal traversal, const Bvh& bvh, const Scene& scene,
+                            const std::vector<Ray>& rays) {
     tbb::combinable<CountingObserver> per_thread;
     const Triangle* tris = scene.triangles.data();
     for_each_ray_chunk(rays.size(), [&](size_t begin, size_t end) {
         CountingObserver& obs = per_thread.local();
         for (size_t i = begin; i < end; ++i) {
             Hit h;
-            intersect_closest(bvh, tris, rays[i], h, obs);
+            intersect_closest(traversal, bvh, tris, rays[i], h, obs);
         }
     });
     CountingObserver total;
@@ -131,6 +135,8 @@ int run_bench(const BenchOptions& o) {
         std::cerr << "Embree reference is not available in this build\n";
         return kExitUsage;
     }
+    // CLI11 has checked the name against traversal_names() while parsing.
+    const BvhTraversal traversal = parse_traversal(opts.traversal).value_or(BvhTraversal::Stack);
     const ThreadLimit limit(opts.threads);
     const auto scene = load_scene_or_report(opts.scene);
     if (!scene) return kExitFailure;
@@ -153,9 +159,9 @@ int run_bench(const BenchOptions& o) {
 
     std::vector<Hit> ours_hits;
     const TraceSummary ours =
-        time_trace([&](std::vector<Hit>& h) { trace_ours(built.bvh, *scene, rays, h); }, n,
+        time_trace([&](std::vector<Hit>& h) { trace_ours(traversal, built.bvh, *scene, rays, h); }, n,
                    opts.repeat, ours_hits);
-    const CountingObserver work = count_work(built.bvh, *scene, rays);
+    const CountingObserver work = count_work(traversal, built.bvh, *scene, rays);
     const double per_ray = n ? 1.0 / double(n) : 0.0;
 
     std::printf("scene              %s\n", scene_display_name(opts.scene).c_str());
@@ -164,6 +170,7 @@ int run_bench(const BenchOptions& o) {
         "builder            %s  (kt %g, ki %g, max-leaf %u, min-leaf %u, bins %u, "
         "max-depth %u)\n",
         builder_name(p.builder), p.cost.kt, p.cost.ki, p.max_leaf, p.min_leaf, p.bins, p.max_depth);
+    std::printf("traversal          %s\n", traversal_name(traversal));
     std::printf("rays               %zu %s (%ux%u)\n", n, opts.rays_kind.c_str(), opts.width,
                 opts.height);
     std::printf("threads            %u, best of %u after one warm-up\n", effective_threads(),
@@ -180,6 +187,7 @@ int run_bench(const BenchOptions& o) {
         {"triangles", scene->size()},
         {"builder", builder_name(p.builder)},
         {"params", params_to_json(p)},
+        {"traversal", traversal_name(traversal)},
         {"rays_kind", opts.rays_kind},
         {"rays", n},
         {"width", opts.width},
@@ -245,6 +253,12 @@ void add_bench_command(CLI::App& app, CommandResult& result) {
         "bench", "time closest-hit tracing of a ray batch (optionally against Embree)");
     add_scene_argument(*cmd, opts->scene);
     add_build_options(*cmd, opts->build);
+    std::vector<std::string> traversals;
+    for (BvhTraversal t : bvh_traversals()) traversals.emplace_back(traversal_name(t));
+    cmd->add_option("--traversal", opts->traversal,
+                    "BVH traversal to time and count: " + traversal_names())
+        ->check(CLI::IsMember(traversals))
+        ->capture_default_str();
     cmd->add_option("--rays", opts->rays_kind,
                     "primary: the benchmark camera's rays; diffuse: one cosine bounce from their "
                     "hits")

@@ -1,9 +1,10 @@
-// `accelscope render [SCENE] [--mode M] [--width W --height H] [build options] [--threads N]
-//  --out PNG`: builds a BVH, renders the scene from the benchmark camera on the CPU (core
+// `accelscope render [SCENE] [--mode M] [--width W --height H] [build options]
+//  [--traversal stack|stack-axis|stackless] [--threads N] --out PNG`: builds a BVH, renders the scene from the benchmark camera on the CPU (core
 // render(), the same renderer the GUI's CPU view uses) and writes a PNG.
 #include "app/cli_common.h"
 #include "app/commands.h"
 #include "app/write_png.h"
+#include "core/bvh/traversal_kind.h"
 #include "core/render/renderer.h"
 
 #include <cstdio>
@@ -19,6 +20,7 @@ struct RenderCommandOptions {
     BuildOptions build;
     unsigned threads = 0;
     std::string mode = render_mode_name(RenderMode::Shaded);
+    std::string traversal = traversal_name(BvhTraversal::Stack);
     RenderSettings settings;
     bool no_legend = false;
     std::string out;
@@ -31,8 +33,8 @@ void print_render_report(const RenderCommandOptions& o, const Scene& scene, cons
                 scene.size());
     std::printf("bvh        %s, built in %.4f s\n", builder_name(o.build.params.builder),
                 build_seconds);
-    std::printf("render     %s %u x %u, %u threads\n", render_mode_name(s.mode), s.width, s.height,
-                effective_threads());
+    std::printf("render     %s %u x %u, %s traversal, %u threads\n", render_mode_name(s.mode),
+                s.width, s.height, traversal_name(s.traversal), effective_threads());
     std::printf("time       %.4f s, %llu rays (%.1f%% hit), %.2f Mrays/s\n", r.seconds,
                 static_cast<unsigned long long>(r.rays),
                 r.rays ? 100.0 * double(r.hits) / double(r.rays) : 0.0, r.mrays_per_second());
@@ -75,6 +77,13 @@ void add_render_command(CLI::App& app, CommandResult& result) {
                   "heatmap modes: leave the colour bar and its scale out of the image");
     cmd->add_option("--out", opts->out, "PNG file to write")->required();
     add_build_options(*cmd, opts->build);
+    std::vector<std::string> traversals;
+    for (BvhTraversal t : bvh_traversals()) traversals.emplace_back(traversal_name(t));
+    cmd->add_option("--traversal", opts->traversal,
+                    "BVH traversal that traces the rays (same image; the heatmaps show its "
+                    "costs): " + traversal_names())
+        ->check(CLI::IsMember(traversals))
+        ->capture_default_str();
     add_threads_option(*cmd, opts->threads);
 
     cmd->callback([opts, &result] {
@@ -91,6 +100,8 @@ void add_render_command(CLI::App& app, CommandResult& result) {
             return;
         }
         settings.mode = *mode;
+        // CLI11 has checked the name against traversal_names() while parsing.
+        settings.traversal = parse_traversal(opts->traversal).value_or(BvhTraversal::Stack);
         settings.legend = !opts->no_legend;
         // The camera is set from the scene below; validate the rest before loading anything.
         settings.camera = Camera::benchmark(Aabb{glm::vec3(0.0f), glm::vec3(1.0f)});

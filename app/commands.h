@@ -14,5 +14,6 @@ void add_info_command(CLI::App& app, CommandResult& result);
 void add_build_command(CLI::App& app, CommandResult& result);
 void add_render_command(CLI::App& app, CommandResult& result);
 void add_bench_command(CLI::App& app, CommandResult& result);
+void add_trace_command(CLI::App& app, CommandResult& result);
 
 }  // namespace accelscope

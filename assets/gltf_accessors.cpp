@@ -36,7 +36,8 @@ std::string locate(const tinygltf::Model& m, int view_index, size_t byte_offset,
         stride = view.byteStride;
     }
     if (count > 0) {
-        // Last byte read: byte_offset + stride * (count - 1) + elem_size, computed without overflow.
+        // Last byte read: byte_offset + stride * (count - 1) + elem_size, computed without
+        // overflow.
         const size_t len = view.byteLength;
         if (byte_offset > len || elem_size > len - byte_offset ||
             (count - 1) > (len - byte_offset - elem_size) / stride)
@@ -52,10 +53,14 @@ std::string locate(const tinygltf::Model& m, int view_index, size_t byte_offset,
 
 size_t index_size(int component_type) {
     switch (component_type) {
-        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return 1;
-        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: return 2;
-        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: return 4;
-        default: return 0;
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
+            return 1;
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT:
+            return 2;
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT:
+            return 4;
+        default:
+            return 0;
     }
 }
 
@@ -91,11 +96,11 @@ std::string apply_sparse(const tinygltf::Model& m, const tinygltf::Accessor& a, 
     if (a.sparse.indices.byteOffset < 0 || a.sparse.values.byteOffset < 0)
         return "sparse byteOffset is negative";
     ElementRun idx, val;
-    std::string e = locate(m, a.sparse.indices.bufferView, size_t(a.sparse.indices.byteOffset),
-                           isz, n, false, idx);
+    std::string e = locate(m, a.sparse.indices.bufferView, size_t(a.sparse.indices.byteOffset), isz,
+                           n, false, idx);
     if (e.empty())
-        e = locate(m, a.sparse.values.bufferView, size_t(a.sparse.values.byteOffset), value_size,
-                   n, false, val);
+        e = locate(m, a.sparse.values.bufferView, size_t(a.sparse.values.byteOffset), value_size, n,
+                   false, val);
     if (!e.empty()) return "sparse: " + e;
     for (size_t k = 0; k < n; ++k) {
         const uint32_t target = load_index(idx.first + k * isz, isz);
@@ -128,9 +133,8 @@ std::string read_gltf_positions(const tinygltf::Model& m, int index, std::vector
     if (a->bufferView >= 0) {
         for (size_t i = 0; i < a->count; ++i) std::memcpy(&out[i], run.first + i * run.stride, 12);
     }
-    err = apply_sparse(m, *a, 12, [&](const unsigned char* p, uint32_t i) {
-        std::memcpy(&out[i], p, 12);
-    });
+    err = apply_sparse(m, *a, 12,
+                       [&](const unsigned char* p, uint32_t i) { std::memcpy(&out[i], p, 12); });
     if (!err.empty()) return "POSITION accessor " + std::to_string(index) + ": " + err;
     return "";
 }
@@ -154,9 +158,8 @@ std::string read_gltf_indices(const tinygltf::Model& m, int index, std::vector<u
     if (a->bufferView >= 0) {
         for (size_t i = 0; i < a->count; ++i) out[i] = load_index(run.first + i * run.stride, size);
     }
-    err = apply_sparse(m, *a, size, [&](const unsigned char* p, uint32_t i) {
-        out[i] = load_index(p, size);
-    });
+    err = apply_sparse(m, *a, size,
+                       [&](const unsigned char* p, uint32_t i) { out[i] = load_index(p, size); });
     if (!err.empty()) return "index accessor " + std::to_string(index) + ": " + err;
     return "";
 }

@@ -1,9 +1,9 @@
 #pragma once
 // Small helpers shared by the loaders: every failure becomes "<file>: <problem>".
-#include "assets/load_scene.h"
-
 #include <filesystem>
 #include <string>
+
+#include "assets/load_scene.h"
 
 namespace accelscope {
 

@@ -1,14 +1,13 @@
 #include "assets/load_gltf.h"
 
-#include "assets/gltf_accessors.h"
-#include "assets/load_error.h"
-
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/quaternion.hpp>
 #include <glm/gtc/type_ptr.hpp>
 #include <glm/mat4x4.hpp>
-
 #include <utility>
+
+#include "assets/gltf_accessors.h"
+#include "assets/load_error.h"
 
 namespace accelscope {
 namespace {
@@ -27,8 +26,10 @@ bool uri_escapes(const std::string& uri) {
     if (uri[0] == '/' || uri[0] == '\\' || uri.find(':') != std::string::npos) return true;
     int depth = 0;
     for (const auto& part : std::filesystem::path(uri).lexically_normal()) {
-        if (part == "..") --depth;
-        else if (part != ".") ++depth;
+        if (part == "..")
+            --depth;
+        else if (part != ".")
+            ++depth;
         if (depth < 0) return true;
     }
     return false;
@@ -82,13 +83,12 @@ glm::mat4 local_transform(const tinygltf::Node& n) {
     }
     glm::mat4 t(1.0f), r(1.0f), s(1.0f);
     if (n.translation.size() == 3)
-        t = glm::translate(glm::mat4(1.0f), glm::vec3(float(n.translation[0]),
-                                                      float(n.translation[1]),
-                                                      float(n.translation[2])));
+        t = glm::translate(
+            glm::mat4(1.0f),
+            glm::vec3(float(n.translation[0]), float(n.translation[1]), float(n.translation[2])));
     if (n.rotation.size() == 4)  // glTF stores (x, y, z, w); glm::quat takes (w, x, y, z)
         r = glm::mat4_cast(glm::normalize(glm::quat(float(n.rotation[3]), float(n.rotation[0]),
-                                                    float(n.rotation[1]),
-                                                    float(n.rotation[2]))));
+                                                    float(n.rotation[1]), float(n.rotation[2]))));
     if (n.scale.size() == 3)
         s = glm::scale(glm::mat4(1.0f),
                        glm::vec3(float(n.scale[0]), float(n.scale[1]), float(n.scale[2])));
@@ -180,9 +180,10 @@ std::string decode_mesh(const tinygltf::Model& model, size_t mi, DecodedMesh& ou
 // scenes, every node that is nobody's child.
 std::string root_nodes(const tinygltf::Model& model, std::vector<int>& roots) {
     if (!model.scenes.empty()) {
-        const size_t s = (model.defaultScene >= 0 && size_t(model.defaultScene) < model.scenes.size())
-                             ? size_t(model.defaultScene)
-                             : 0;
+        const size_t s =
+            (model.defaultScene >= 0 && size_t(model.defaultScene) < model.scenes.size())
+                ? size_t(model.defaultScene)
+                : 0;
         roots = model.scenes[s].nodes;
         return "";
     }
@@ -207,7 +208,8 @@ LoadResult load_gltf(const std::filesystem::path& path, const JobControl& job) {
     UriGuard guard;
     guard.base = path.parent_path().string();
     tinygltf::TinyGLTF loader;
-    loader.SetFsCallbacks({&guarded_exists, &guarded_expand, &read_file_callback, &no_write, &guard});
+    loader.SetFsCallbacks(
+        {&guarded_exists, &guarded_expand, &read_file_callback, &no_write, &guard});
     loader.SetImageLoader(&ignore_image, nullptr);
     tinygltf::Model model;
     std::string err, warn;
@@ -247,7 +249,8 @@ LoadResult load_gltf(const std::filesystem::path& path, const JobControl& job) {
     // a shared child, refused rather than looping forever.
     std::vector<char> seen(model.nodes.size(), 0);
     std::vector<std::pair<int, glm::mat4>> stack;
-    for (auto it = roots.rbegin(); it != roots.rend(); ++it) stack.emplace_back(*it, glm::mat4(1.0f));
+    for (auto it = roots.rbegin(); it != roots.rend(); ++it)
+        stack.emplace_back(*it, glm::mat4(1.0f));
     while (!stack.empty()) {
         auto [ni, parent] = stack.back();
         stack.pop_back();
@@ -261,7 +264,8 @@ LoadResult load_gltf(const std::filesystem::path& path, const JobControl& job) {
         const glm::mat4 world = parent * local_transform(node);
         if (node.mesh >= 0) {
             if (size_t(node.mesh) >= model.meshes.size())
-                return load_failure(file, "node " + std::to_string(ni) + " refers to missing mesh " +
+                return load_failure(file, "node " + std::to_string(ni) +
+                                              " refers to missing mesh " +
                                               std::to_string(node.mesh));
             const uint32_t mesh = uint32_t(node.mesh);
             const uint32_t inst = scene.begin_instance(

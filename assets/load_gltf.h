@@ -6,9 +6,9 @@
 // k nodes contributes k instances. Mesh ids are glTF mesh indices. face_id is the index of the
 // triangle within its glTF mesh, counted over the mesh's triangle-producing primitives in order
 // (strips and fans count their n-2 triangles), so the same face has the same id in every instance.
-#include "assets/load_scene.h"
-
 #include <filesystem>
+
+#include "assets/load_scene.h"
 
 namespace accelscope {
 

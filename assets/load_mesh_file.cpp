@@ -82,8 +82,8 @@ LoadResult load_mesh_file(const std::filesystem::path& path, const std::string& 
     }
     job.report(0.7);
     if (mesh.n_faces() == 0)
-        return load_failure(file, std::string("no triangles (no faces could be read as ") +
-                                      format_name(ext) + ")");
+        return load_failure(
+            file, std::string("no triangles (no faces could be read as ") + format_name(ext) + ")");
 
     Scene scene;
     const std::string name = path.filename().string();
@@ -105,10 +105,10 @@ LoadResult load_mesh_file(const std::filesystem::path& path, const std::string& 
                                uint32_t(f.idx()));
     }
     if (scene.triangles.empty())
-        return load_failure(file, "no triangles (" + std::to_string(scene.stats.dropped_degenerate) +
-                                      " degenerate and " +
-                                      std::to_string(scene.stats.dropped_nonfinite) +
-                                      " non-finite dropped)");
+        return load_failure(file,
+                            "no triangles (" + std::to_string(scene.stats.dropped_degenerate) +
+                                " degenerate and " + std::to_string(scene.stats.dropped_nonfinite) +
+                                " non-finite dropped)");
     if (check.declared_faces > int64_t(mesh.n_faces()))
         scene.stats.warnings.push_back(
             std::to_string(check.declared_faces - int64_t(mesh.n_faces())) + " of " +

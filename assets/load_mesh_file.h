@@ -3,10 +3,10 @@
 // instance. Polygons are triangulated as fans over the face's vertices in file order;
 // face_id is the index of the face as OpenMesh stores it (the file's face order; faces OpenMesh
 // refuses are missing and reported as a warning).
-#include "assets/load_scene.h"
-
 #include <filesystem>
 #include <string>
+
+#include "assets/load_scene.h"
 
 namespace accelscope {
 

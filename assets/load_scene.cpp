@@ -1,14 +1,14 @@
 #include "assets/load_scene.h"
 
-#include "assets/load_error.h"
-#include "assets/load_gltf.h"
-#include "assets/load_mesh_file.h"
-#include "assets/procedural.h"
-
 #include <charconv>
 #include <chrono>
 #include <exception>
 #include <new>
+
+#include "assets/load_error.h"
+#include "assets/load_gltf.h"
+#include "assets/load_mesh_file.h"
+#include "assets/procedural.h"
 
 namespace accelscope {
 namespace {

@@ -1,11 +1,11 @@
 #pragma once
 // Scene loading at the boundary: errors are values naming the file and the problem; nothing a
 // user can put in a file makes a loader crash.
-#include "core/job.h"
-#include "core/scene/scene.h"
-
 #include <optional>
 #include <string>
+
+#include "core/job.h"
+#include "core/scene/scene.h"
 
 namespace accelscope {
 

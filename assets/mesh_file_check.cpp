@@ -133,7 +133,8 @@ MeshFileCheck check_off(std::string_view text) {
         for (std::string_view t = token(line, i); !t.empty(); t = token(line, i)) {
             int64_t v = 0;
             if (!parse_int(t, v) || v < 0) {
-                r.problem = at_line(lines.line_no) + "bad vertex/face count '" + std::string(t) + "'";
+                r.problem =
+                    at_line(lines.line_no) + "bad vertex/face count '" + std::string(t) + "'";
                 return r;
             }
             counts.push_back(v);
@@ -224,9 +225,9 @@ MeshFileCheck check_ply(std::string_view text) {
     // The header is validated strictly: OpenMesh 9's PLY reader loops forever on some malformed
     // headers (an unknown property type, for one), so it must only ever see well-formed ones.
     auto known_type = [](std::string_view t) {
-        for (const char* k : {"char", "uchar", "short", "ushort", "int", "uint", "float", "double",
-                              "int8", "uint8", "int16", "uint16", "int32", "uint32", "float32",
-                              "float64"})
+        for (const char* k :
+             {"char", "uchar", "short", "ushort", "int", "uint", "float", "double", "int8", "uint8",
+              "int16", "uint16", "int32", "uint32", "float32", "float64"})
             if (t == k) return true;
         return false;
     };
@@ -269,14 +270,16 @@ MeshFileCheck check_ply(std::string_view text) {
             types_ok = types_ok && known_type(t);
             p.name = std::string(token(line, i));
             if (!types_ok || p.name.empty() || !token(line, i).empty()) {
-                r.problem = at_line(lines.line_no) + "malformed property line '" + std::string(line) + "'";
+                r.problem =
+                    at_line(lines.line_no) + "malformed property line '" + std::string(line) + "'";
                 return r;
             }
             elements.back().props.push_back(std::move(p));
         } else if (key == "end_header") {
             ended = true;
         } else {
-            r.problem = at_line(lines.line_no) + "unknown PLY header line '" + std::string(line) + "'";
+            r.problem =
+                at_line(lines.line_no) + "unknown PLY header line '" + std::string(line) + "'";
             return r;
         }
     }

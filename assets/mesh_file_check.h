@@ -9,8 +9,8 @@
 namespace accelscope {
 
 struct MeshFileCheck {
-    std::string problem;        // "" when the file looks fine
-    int64_t declared_faces = -1; // faces the file declares or contains (-1: not known)
+    std::string problem;          // "" when the file looks fine
+    int64_t declared_faces = -1;  // faces the file declares or contains (-1: not known)
     // When set, read this instead of the file: the same mesh in a form OpenMesh parses correctly
     // (OFF with comments or without the edge count).
     std::string canonical_text;

@@ -29,8 +29,10 @@ Scene make_random_soup(uint32_t n, uint32_t seed) {
 const std::vector<ProceduralInfo>& procedural_scenes() {
     // max_n bounds memory: ~50 bytes per triangle, so 20 M triangles is about 1 GiB.
     static const std::vector<ProceduralInfo> list = {
-        {"default", 0, "the bundled default scene: spheres, a torus, a capsule and a teapot-like "
-                       "blob in a room (~60k triangles, y up)", 0},
+        {"default", 0,
+         "the bundled default scene: spheres, a torus, a capsule and a teapot-like "
+         "blob in a room (~60k triangles, y up)",
+         0},
         {"soup", 10000, "uniform random triangle soup in the unit cube", 20'000'000},
         {"teapot-stadium", 100000,
          "a dense torus-knot tube (~N triangles, radius ~1) inside a stadium ~1000x larger",

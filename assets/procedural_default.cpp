@@ -1,9 +1,8 @@
-#include "assets/procedural.h"
-#include "assets/procedural_shapes.h"
-
+#include <cmath>
 #include <glm/gtc/matrix_transform.hpp>
 
-#include <cmath>
+#include "assets/procedural.h"
+#include "assets/procedural_shapes.h"
 
 namespace accelscope {
 namespace {
@@ -56,10 +55,10 @@ Scene make_default_scene() {
     add_indexed_mesh(s, "ceiling", box({-w - 2 * t, h, -w - 2 * t}, {w + 2 * t, h + t, w + t}), id);
     add_indexed_mesh(s, "back wall",
                      box({-w - 1.5f * t, -0.5f * t, -w - t}, {w + 1.5f * t, h + 0.5f * t, -w}), id);
-    add_indexed_mesh(s, "left wall",
-                     box({-w - t, -0.5f * t, -w - 0.5f * t}, {-w, h + 0.5f * t, w}), id);
-    add_indexed_mesh(s, "right wall",
-                     box({w, -0.5f * t, -w - 0.5f * t}, {w + t, h + 0.5f * t, w}), id);
+    add_indexed_mesh(s, "left wall", box({-w - t, -0.5f * t, -w - 0.5f * t}, {-w, h + 0.5f * t, w}),
+                     id);
+    add_indexed_mesh(s, "right wall", box({w, -0.5f * t, -w - 0.5f * t}, {w + t, h + 0.5f * t, w}),
+                     id);
 
     // Spheres of several sizes and densities: big and smooth, small and coarse.
     add_indexed_mesh(s, "large sphere", cube_sphere(36), at({-2.2f, 1.52f, -1.8f}, 1.5f));
@@ -77,11 +76,10 @@ Scene make_default_scene() {
     add_indexed_mesh(s, "pot body", pot_body(64, 96), pot);
     add_indexed_mesh(s, "pot handle", torus(0.4f, 0.08f, 64, 24),
                      glm::rotate(pot * at({-0.95f, 0.6f, 0.0f}), 1.5708f, glm::vec3(1, 0, 0)));
-    add_indexed_mesh(s, "pot spout",
-                     revolve({{0.0f, 0.0f}, {0.16f, 0.0f}, {0.11f, 0.4f}, {0.07f, 0.8f},
-                              {0.0f, 0.8f}},
-                             32),
-                     glm::rotate(pot * at({0.8f, 0.35f, 0.0f}), -0.9f, glm::vec3(0, 0, 1)));
+    add_indexed_mesh(
+        s, "pot spout",
+        revolve({{0.0f, 0.0f}, {0.16f, 0.0f}, {0.11f, 0.4f}, {0.07f, 0.8f}, {0.0f, 0.8f}}, 32),
+        glm::rotate(pot * at({0.8f, 0.35f, 0.0f}), -0.9f, glm::vec3(0, 0, 1)));
     return s;
 }
 

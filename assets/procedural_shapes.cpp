@@ -1,10 +1,9 @@
 #include "assets/procedural_shapes.h"
 
-#include <glm/geometric.hpp>
-#include <glm/gtc/constants.hpp>
-
 #include <algorithm>
 #include <cmath>
+#include <glm/geometric.hpp>
+#include <glm/gtc/constants.hpp>
 #include <unordered_map>
 
 namespace accelscope {
@@ -71,7 +70,8 @@ IndexedMesh torus(float R, float r, uint32_t nu, uint32_t nv) {
     }
     auto id = [&](uint32_t i, uint32_t j) { return (i % nu) * nv + (j % nv); };
     for (uint32_t i = 0; i < nu; ++i)
-        for (uint32_t j = 0; j < nv; ++j) quad(m, id(i, j), id(i + 1, j), id(i + 1, j + 1), id(i, j + 1));
+        for (uint32_t j = 0; j < nv; ++j)
+            quad(m, id(i, j), id(i + 1, j), id(i + 1, j + 1), id(i, j + 1));
     return m;
 }
 
@@ -97,9 +97,12 @@ IndexedMesh revolve(const std::vector<glm::vec2>& profile, uint32_t segments) {
             const uint32_t a = id(k, s), b = id(k, s + 1), c = id(k + 1, s + 1), d = id(k + 1, s);
             // Counter-clockwise seen from outside: angle grows counter-clockwise around +y.
             if (pole[k] && pole[k + 1]) continue;
-            if (pole[k]) m.triangles.emplace_back(a, c, d);
-            else if (pole[k + 1]) m.triangles.emplace_back(a, b, c);
-            else quad(m, a, b, c, d);
+            if (pole[k])
+                m.triangles.emplace_back(a, c, d);
+            else if (pole[k + 1])
+                m.triangles.emplace_back(a, b, c);
+            else
+                quad(m, a, b, c, d);
         }
     }
     return m;
@@ -131,7 +134,8 @@ IndexedMesh torus_knot_tube(int p, int q, uint32_t segments, uint32_t sides, flo
     }
     auto id = [&](uint32_t i, uint32_t j) { return (i % segments) * sides + (j % sides); };
     for (uint32_t i = 0; i < segments; ++i)
-        for (uint32_t j = 0; j < sides; ++j) quad(m, id(i, j), id(i + 1, j), id(i + 1, j + 1), id(i, j + 1));
+        for (uint32_t j = 0; j < sides; ++j)
+            quad(m, id(i, j), id(i + 1, j), id(i + 1, j + 1), id(i, j + 1));
     return m;
 }
 

@@ -2,14 +2,13 @@
 // Closed tessellated shapes for the procedural scenes, as indexed meshes: each vertex position is
 // computed once and shared by all triangles around it, so the surfaces are watertight exactly
 // (not just up to rounding) and a ray through a shared edge cannot slip through.
-#include "core/scene/scene.h"
-
+#include <cstdint>
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
-
-#include <cstdint>
 #include <string>
 #include <vector>
+
+#include "core/scene/scene.h"
 
 namespace accelscope {
 

@@ -1,9 +1,8 @@
-#include "assets/procedural.h"
-#include "assets/procedural_shapes.h"
-
+#include <cmath>
 #include <glm/gtc/constants.hpp>
 
-#include <cmath>
+#include "assets/procedural.h"
+#include "assets/procedural_shapes.h"
 
 namespace accelscope {
 namespace {
@@ -14,7 +13,7 @@ namespace {
 // (Havran; Haines' "teapot in a stadium").
 IndexedMesh stadium_bowl(uint32_t segments) {
     const std::vector<glm::vec2> rings = {// (radius, height); the ground sits below the object
-                                          {0.0f, -1.5f},   {400.0f, -1.5f}, {550.0f, 60.0f},
+                                          {0.0f, -1.5f},    {400.0f, -1.5f},  {550.0f, 60.0f},
                                           {700.0f, 140.0f}, {850.0f, 230.0f}, {1000.0f, 330.0f}};
     IndexedMesh m;
     for (const glm::vec2& r : rings) {
@@ -27,7 +26,8 @@ IndexedMesh stadium_bowl(uint32_t segments) {
     auto id = [&](size_t ring, uint32_t s) {
         return ring == 0 ? 0u : uint32_t(1 + (ring - 1) * segments + s % segments);
     };
-    for (uint32_t s = 0; s < segments; ++s) m.triangles.emplace_back(id(0, 0), id(1, s), id(1, s + 1));
+    for (uint32_t s = 0; s < segments; ++s)
+        m.triangles.emplace_back(id(0, 0), id(1, s), id(1, s + 1));
     for (size_t ring = 1; ring + 1 < rings.size(); ++ring) {
         for (uint32_t s = 0; s < segments; ++s) {
             m.triangles.emplace_back(id(ring, s), id(ring, s + 1), id(ring + 1, s + 1));

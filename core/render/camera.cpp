@@ -17,16 +17,25 @@ Camera Camera::benchmark(const Aabb& b) {
 }
 
 Ray Camera::primary_ray(uint32_t x, uint32_t y, uint32_t width, uint32_t height) const {
-    const glm::vec3 forward = glm::normalize(target - eye);
-    const glm::vec3 right = glm::normalize(glm::cross(forward, up));
-    const glm::vec3 cam_up = glm::cross(right, forward);
-    const float tan_half = std::tan(glm::radians(vfov_degrees) * 0.5f);
-    const float aspect = float(width) / float(height);
-    const float px = (2.0f * (float(x) + 0.5f) / float(width) - 1.0f) * aspect * tan_half;
-    const float py = (1.0f - 2.0f * (float(y) + 0.5f) / float(height)) * tan_half;
+    return CameraRays(*this, width, height)(x, y);
+}
+
+CameraRays::CameraRays(const Camera& c, uint32_t width, uint32_t height)
+    : eye_(c.eye),
+      forward_(glm::normalize(c.target - c.eye)),
+      right_(glm::normalize(glm::cross(forward_, c.up))),
+      up_(glm::cross(right_, forward_)),
+      sx_(float(width) / float(height) * std::tan(glm::radians(c.vfov_degrees) * 0.5f)),
+      sy_(std::tan(glm::radians(c.vfov_degrees) * 0.5f)),
+      inv_w_(1.0f / float(width)),
+      inv_h_(1.0f / float(height)) {}
+
+Ray CameraRays::operator()(uint32_t x, uint32_t y) const {
+    const float px = (2.0f * (float(x) + 0.5f) * inv_w_ - 1.0f) * sx_;
+    const float py = (1.0f - 2.0f * (float(y) + 0.5f) * inv_h_) * sy_;
     Ray r;
-    r.origin = eye;
-    r.dir = glm::normalize(forward + px * right + py * cam_up);
+    r.origin = eye_;
+    r.dir = glm::normalize(forward_ + px * right_ + py * up_);
     r.tmin = 0.0f;
     return r;
 }

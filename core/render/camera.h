@@ -19,7 +19,21 @@ struct Camera {
     static Camera benchmark(const Aabb& scene_bounds);
 
     // Ray through the centre of pixel (x, y) of a width x height image; direction normalised.
+    // For many pixels build a CameraRays once instead (this recomputes the frame every call).
     Ray primary_ray(uint32_t x, uint32_t y, uint32_t width, uint32_t height) const;
+};
+
+// The camera frame and pixel scale precomputed for one image size: what every per-pixel ray
+// generator uses. Gives bit-identical rays to Camera::primary_ray.
+class CameraRays {
+public:
+    CameraRays(const Camera& camera, uint32_t width, uint32_t height);
+    Ray operator()(uint32_t x, uint32_t y) const;
+
+private:
+    glm::vec3 eye_, forward_, right_, up_;
+    float sx_, sy_;  // aspect * tan(fov/2), tan(fov/2)
+    float inv_w_, inv_h_;
 };
 
 }  // namespace accelscope

@@ -102,13 +102,14 @@ void resolve_image(const Scene& scene, const RenderSettings& settings,
     result.heatmap_scale = heat ? ranges.heatmap_scale : 0;
 
     result.image = Image(w, h, kBackground);
+    const CameraRays pixel_ray(settings.camera, w, h);
     tbb::parallel_for(uint32_t(0), h, [&](uint32_t y) {
         for (uint32_t x = 0; x < w; ++x) {
             const PixelSample& s = samples[size_t(y) * w + x];
             // Only the modes that look at the direction need the ray rebuilt.
             const bool needs_ray = s.prim != kInvalidId && (settings.mode == RenderMode::Shaded ||
                                                             settings.mode == RenderMode::Normal);
-            const Ray ray = needs_ray ? settings.camera.primary_ray(x, y, w, h) : Ray{};
+            const Ray ray = needs_ray ? pixel_ray(x, y) : Ray{};
             result.image.at(x, y) = shade_pixel(settings.mode, scene, ray, s, ranges);
         }
     });

@@ -9,9 +9,9 @@ namespace accelscope {
 
 std::vector<Ray> make_primary_rays(const Camera& camera, uint32_t width, uint32_t height) {
     std::vector<Ray> rays(size_t(width) * height);
+    const CameraRays pixel_ray(camera, width, height);
     tbb::parallel_for(uint32_t(0), height, [&](uint32_t y) {
-        for (uint32_t x = 0; x < width; ++x)
-            rays[size_t(y) * width + x] = camera.primary_ray(x, y, width, height);
+        for (uint32_t x = 0; x < width; ++x) rays[size_t(y) * width + x] = pixel_ray(x, y);
     });
     return rays;
 }

@@ -1,6 +1,6 @@
 #include "core/render/renderer.h"
 
-#include "core/bvh/traverse_stack.h"
+#include "core/bvh/traversal_kind.h"
 #include "core/render/pixel_shading.h"
 #include "core/render/tile_loop.h"
 
@@ -17,11 +17,12 @@ template <class Observer>
 TileLoopResult trace_primary(const Scene& scene, const Bvh& bvh, const RenderSettings& s,
                              const JobControl& job, std::vector<PixelSample>& samples) {
     const Triangle* tris = scene.triangles.data();
+    const CameraRays pixel_ray(s.camera, s.width, s.height);
     return for_each_pixel_tiled(s.width, s.height, s.tile, job, [&](uint32_t x, uint32_t y) {
-        const Ray ray = s.camera.primary_ray(x, y, s.width, s.height);
+        const Ray ray = pixel_ray(x, y);
         Hit hit;
         Observer obs;
-        intersect_closest(bvh, tris, ray, hit, obs);
+        intersect_closest(s.traversal, bvh, tris, ray, hit, obs);
         PixelSample& out = samples[size_t(y) * s.width + x];
         out.t = hit.t;
         out.prim = hit.prim;

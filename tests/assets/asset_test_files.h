@@ -15,7 +15,7 @@ namespace accelscope::test {
 
 // A fresh directory under the system temp dir, removed at the end of the test.
 class ScratchDir {
-public:
+  public:
     ScratchDir() {
         const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
         std::random_device rd;
@@ -36,7 +36,7 @@ public:
     }
     std::filesystem::path root() const { return dir_; }
 
-private:
+  private:
     std::filesystem::path dir_;
 };
 
@@ -103,19 +103,23 @@ struct GltfBuilder {
     std::string json(const std::string& meshes, const std::string& nodes,
                      const std::string& scenes = "[{\"nodes\":[0]}]",
                      const std::string& buffer_uri = "") const {
-        const std::string uri =
-            buffer_uri.empty() ? "data:application/octet-stream;base64," + base64(buffer) : buffer_uri;
+        const std::string uri = buffer_uri.empty()
+                                    ? "data:application/octet-stream;base64," + base64(buffer)
+                                    : buffer_uri;
         return "{\"asset\":{\"version\":\"2.0\"},\"scene\":0,\"scenes\":" + scenes +
                ",\"nodes\":" + nodes + ",\"meshes\":" + meshes + ",\"accessors\":[" + accessors +
-               "],\"bufferViews\":[" + views + "],\"buffers\":[{\"byteLength\":" +
-               std::to_string(buffer.size()) + ",\"uri\":\"" + uri + "\"}]}";
+               "],\"bufferViews\":[" + views +
+               "],\"buffers\":[{\"byteLength\":" + std::to_string(buffer.size()) + ",\"uri\":\"" +
+               uri + "\"}]}";
     }
     // Binary glTF: header, JSON chunk (space padded), BIN chunk (zero padded).
     std::string glb(const std::string& meshes, const std::string& nodes) const {
-        std::string j = "{\"asset\":{\"version\":\"2.0\"},\"scene\":0,\"scenes\":[{\"nodes\":[0]}]"
-                        ",\"nodes\":" + nodes + ",\"meshes\":" + meshes + ",\"accessors\":[" +
-                        accessors + "],\"bufferViews\":[" + views + "],\"buffers\":[{\"byteLength\":" +
-                        std::to_string(buffer.size()) + "}]}";
+        std::string j =
+            "{\"asset\":{\"version\":\"2.0\"},\"scene\":0,\"scenes\":[{\"nodes\":[0]}]"
+            ",\"nodes\":" +
+            nodes + ",\"meshes\":" + meshes + ",\"accessors\":[" + accessors +
+            "],\"bufferViews\":[" + views +
+            "],\"buffers\":[{\"byteLength\":" + std::to_string(buffer.size()) + "}]}";
         while (j.size() % 4) j += ' ';
         std::string bin = buffer;
         while (bin.size() % 4) bin += '\0';

@@ -1,8 +1,8 @@
 // Broken input becomes an error value naming the file, never a crash or an escaping exception.
+#include <gtest/gtest.h>
+
 #include "asset_test_files.h"
 #include "assets/load_scene.h"
-
-#include <gtest/gtest.h>
 
 namespace accelscope {
 namespace {
@@ -73,9 +73,13 @@ TEST(LoadMalformed, BufferUriOutsideTheModelFolder) {
     const std::string abs = (d.root() / "outside.bin").string();
     expect_error(d.write("abs.gltf", b.json(mesh, kNodes, "[{\"nodes\":[0]}]", abs)),
                  "'" + abs + "' points outside");
-    expect_error(d.write("sneaky.gltf",
-                         b.json(mesh, kNodes, "[{\"nodes\":[0]}]", "sub/../../outside.bin")),
-                 "points outside");
+    expect_error(
+        d.write("sneaky.gltf", b.json(mesh, kNodes, "[{\"nodes\":[0]}]", "sub/../../outside.bin")),
+        "points outside");
+    // tinygltf percent-decodes uris before opening them: the check sees the decoded one.
+    expect_error(
+        d.write("encoded.gltf", b.json(mesh, kNodes, "[{\"nodes\":[0]}]", "%2E%2E/outside.bin")),
+        "'../outside.bin' points outside");
 }
 
 TEST(LoadMalformed, ExternalBufferMissing) {
@@ -158,6 +162,22 @@ TEST(LoadMalformed, TruncatedAsciiFiles) {
                          "property list uchar int vertex_indices\nend_header\n0 0 0\n"),
                  "truncated");
     expect_error(d.write("h.ply", "ply\nformat ascii 1.0\nelement vertex 3\n"), "end_header");
+}
+
+TEST(LoadMalformed, PlyHeadersOpenMeshWouldLoopOn) {
+    // OpenMesh 9 spins forever on an unknown property type; the header check must stop it first.
+    ScratchDir d;
+    const std::string body = "end_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n";
+    const std::string head =
+        "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"
+        "property float y\nproperty float z\nelement face 1\n";
+    expect_error(d.write("type.ply", head + "property list uchar integer vertex_indices\n" + body),
+                 "malformed property line");
+    expect_error(d.write("fmt.ply", "ply\nformat utf8 1.0\n" + body), "unknown PLY format");
+    expect_error(d.write("key.ply", head + "propertee list uchar int vertex_indices\n" + body),
+                 "unknown PLY header line");
+    ASSERT_TRUE(
+        load_scene(d.write("ok.ply", head + "property list uchar int vertex_indices\n" + body)));
 }
 
 TEST(LoadMalformed, BinaryStlWithWrongSize) {

@@ -1,12 +1,12 @@
 // Every file of ../shared/scenes/MANIFEST.md loads with the listed triangle count and bounds.
 // glTF counts are instanced (a mesh used by k nodes counts k times).
-#include "assets/load_scene.h"
-#include "shared_scenes.h"
-
 #include <gtest/gtest.h>
 
 #include <chrono>
 #include <cstdio>
+
+#include "assets/load_scene.h"
+#include "shared_scenes.h"
 
 namespace accelscope {
 namespace {
@@ -23,20 +23,41 @@ const ManifestEntry kManifest[] = {
     {"small/primitives.gltf", 3636, {-2.945f, 3.36f, -2.533f}, {2.506f, 5.769f, 1.048f}, true},
     {"small/CornellBox-Original.obj", 36, {-1.02f, 0.0f, -1.04f}, {1.0f, 1.99f, 0.99f}, false},
     {"small/teapot.obj", 6320, {-3.0f, 0.0f, -2.0f}, {3.434f, 3.15f, 2.0f}, false},
-    {"scanned/stanford-bunny.obj", 69451, {-0.09469f, 0.03299f, -0.06187f},
-     {0.06101f, 0.1873f, 0.0588f}, false},
-    {"scanned/dragon_vrip.ply", 871414, {-0.1083f, 0.05273f, -0.05041f},
-     {0.09657f, 0.1972f, 0.04121f}, false},
-    {"scanned/dragon_vrip_res2.ply", 202520, {-0.1082f, 0.05274f, -0.05035f},
-     {0.09641f, 0.1971f, 0.04114f}, false},
-    {"scanned/dragon_vrip_res3.ply", 47794, {-0.1077f, 0.05277f, -0.05005f},
-     {0.09598f, 0.1966f, 0.04083f}, false},
-    {"scanned/dragon_vrip_res4.ply", 11102, {-0.1076f, 0.05284f, -0.04984f},
-     {0.09524f, 0.1963f, 0.04083f}, false},
+    {"scanned/stanford-bunny.obj",
+     69451,
+     {-0.09469f, 0.03299f, -0.06187f},
+     {0.06101f, 0.1873f, 0.0588f},
+     false},
+    {"scanned/dragon_vrip.ply",
+     871414,
+     {-0.1083f, 0.05273f, -0.05041f},
+     {0.09657f, 0.1972f, 0.04121f},
+     false},
+    {"scanned/dragon_vrip_res2.ply",
+     202520,
+     {-0.1082f, 0.05274f, -0.05035f},
+     {0.09641f, 0.1971f, 0.04114f},
+     false},
+    {"scanned/dragon_vrip_res3.ply",
+     47794,
+     {-0.1077f, 0.05277f, -0.05005f},
+     {0.09598f, 0.1966f, 0.04083f},
+     false},
+    {"scanned/dragon_vrip_res4.ply",
+     11102,
+     {-0.1076f, 0.05284f, -0.04984f},
+     {0.09524f, 0.1963f, 0.04083f},
+     false},
     {"scanned/armadillo.off", 52000, {-63.5f, -54.2f, -57.7f}, {63.52f, 97.11f, 57.72f}, false},
-    {"architectural/dabrovic-sponza/sponza.obj", 66454, {-17.4f, -0.9067f, -7.799f},
-     {17.42f, 15.65f, 7.801f}, false},
-    {"gltf/2CylinderEngine.glb", 121496, {-373.3f, -188.3f, -140.0f}, {371.7f, 115.3f, 135.3f},
+    {"architectural/dabrovic-sponza/sponza.obj",
+     66454,
+     {-17.4f, -0.9067f, -7.799f},
+     {17.42f, 15.65f, 7.801f},
+     false},
+    {"gltf/2CylinderEngine.glb",
+     121496,
+     {-373.3f, -188.3f, -140.0f},
+     {371.7f, 115.3f, 135.3f},
      true},
     {"misc/pig.stl", 16848, {-0.0004f, -0.0004f, 5.0f}, {49.71f, 91.34f, 52.96f}, false},
 };
@@ -49,7 +70,8 @@ TEST_P(SharedScene, LoadsWithManifestCountAndBounds) {
     ACCELSCOPE_REQUIRE_SHARED_SCENE(path);
     const auto t0 = std::chrono::steady_clock::now();
     const LoadResult r = load_scene(path.string());
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     ASSERT_TRUE(r) << r.error;
     const Scene& s = *r.scene;
     std::printf("  %s: %zu triangles (+%llu zero-area dropped) in %.3f s\n", e.path, s.size(),

@@ -1,11 +1,11 @@
 // Small valid files written by the tests: each loader feature on a case whose answer is known.
-#include "asset_test_files.h"
-#include "assets/load_scene.h"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <limits>
+
+#include "asset_test_files.h"
+#include "assets/load_scene.h"
 
 namespace accelscope {
 namespace {
@@ -76,8 +76,8 @@ TEST(LoadSmallFiles, BinaryStlAndOff) {
     EXPECT_EQ(s.size(), 1u);
     expect_vec(s.bounds.max, {2, 3, 0});
     // OFF with a comment and no edge count (OpenMesh alone misreads both), and plain.
-    const Scene off = load_ok(d.write(
-        "sq.off", "OFF\n# a square\n4 1\n0 0 0\n1 0 0 # x\n\n1 1 0\n0 1 0\n4 0 1 2 3\n"));
+    const Scene off = load_ok(
+        d.write("sq.off", "OFF\n# a square\n4 1\n0 0 0\n1 0 0 # x\n\n1 1 0\n0 1 0\n4 0 1 2 3\n"));
     EXPECT_EQ(off.size(), 2u);
     expect_vec(off.bounds.max, {1, 1, 0});
     const Scene plain = load_ok(d.write("p.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"));
@@ -126,8 +126,8 @@ TEST(LoadSmallFiles, GltfExternalBuffer) {
     GltfBuilder b;
     b.add_positions({0, 0, 0, 1, 0, 0, 0, 1, 0});
     d.write("tri.bin", b.buffer);
-    const Scene s = load_ok(d.write(
-        "ext.gltf", b.json(test::one_primitive_mesh(0, -1), kNodes, "[{\"nodes\":[0]}]", "tri.bin")));
+    const Scene s = load_ok(d.write("ext.gltf", b.json(test::one_primitive_mesh(0, -1), kNodes,
+                                                       "[{\"nodes\":[0]}]", "tri.bin")));
     EXPECT_EQ(s.size(), 1u);
 }
 
@@ -137,12 +137,14 @@ TEST(LoadSmallFiles, GltfTriangleStripAndFan) {
     // A strip over 5 vertices zig-zagging along x: 3 triangles, alternating winding restored.
     b.add_positions({0, 0, 0, 0, 1, 0, 1, 0, 0, 1, 1, 0, 2, 0, 0});
     b.add_indices(std::vector<uint8_t>{0, 1, 2, 3, 4});
-    const Scene strip = load_ok(d.write("strip.gltf", b.json(test::one_primitive_mesh(0, 1, 5), kNodes)));
+    const Scene strip =
+        load_ok(d.write("strip.gltf", b.json(test::one_primitive_mesh(0, 1, 5), kNodes)));
     ASSERT_EQ(strip.size(), 3u);
     for (const Triangle& t : strip.triangles)  // all the same orientation: normal -z
         EXPECT_LT(t.geometric_normal().z, 0.0f);
     EXPECT_EQ(strip.face_id, (std::vector<uint32_t>{0, 1, 2}));
-    const Scene fan = load_ok(d.write("fan.gltf", b.json(test::one_primitive_mesh(0, 1, 6), kNodes)));
+    const Scene fan =
+        load_ok(d.write("fan.gltf", b.json(test::one_primitive_mesh(0, 1, 6), kNodes)));
     EXPECT_EQ(fan.size(), 3u);
 }
 
@@ -151,7 +153,8 @@ TEST(LoadSmallFiles, GltfNonIndexedU8AndStride) {
     {
         GltfBuilder b;
         b.add_positions({0, 0, 0, 1, 0, 0, 0, 1, 0, 5, 5, 5, 6, 5, 5, 5, 6, 5});
-        const Scene s = load_ok(d.write("flat.gltf", b.json(test::one_primitive_mesh(0, -1), kNodes)));
+        const Scene s =
+            load_ok(d.write("flat.gltf", b.json(test::one_primitive_mesh(0, -1), kNodes)));
         ASSERT_EQ(s.size(), 2u);
         expect_vec(s.triangles[1].v2, {5, 6, 5});
     }
@@ -162,7 +165,8 @@ TEST(LoadSmallFiles, GltfNonIndexedU8AndStride) {
         const int view = b.add_view(test::bytes_of(inter), 16);
         b.add_accessor(view, 5126, "VEC3", 3, 0);
         b.add_indices(std::vector<uint8_t>{1, 2, 0});
-        const Scene s = load_ok(d.write("stride.gltf", b.json(test::one_primitive_mesh(0, 1), kNodes)));
+        const Scene s =
+            load_ok(d.write("stride.gltf", b.json(test::one_primitive_mesh(0, 1), kNodes)));
         ASSERT_EQ(s.size(), 1u);
         expect_vec(s.triangles[0].v0, {0, 0, 1});
         expect_vec(s.triangles[0].v1, {0, 1, 0});
@@ -189,11 +193,13 @@ TEST(LoadSmallFiles, GltfSparsePositions) {
     b.add_positions({0, 0, 0, 1, 0, 0, 0, 1, 0});
     const int idx_view = b.add_view(test::bytes_of(std::vector<uint8_t>{2}));
     const int val_view = b.add_view(test::bytes_of(std::vector<float>{0, 4, 0}));
-    b.accessors += ",{\"bufferView\":0,\"componentType\":5126,\"count\":3,\"type\":\"VEC3\","
-                   "\"sparse\":{\"count\":1,\"indices\":{\"bufferView\":" +
-                   std::to_string(idx_view) + ",\"componentType\":5121},\"values\":{\"bufferView\":" +
-                   std::to_string(val_view) + "}}}";
-    const Scene s = load_ok(d.write("sparse.gltf", b.json(test::one_primitive_mesh(1, -1), kNodes)));
+    b.accessors +=
+        ",{\"bufferView\":0,\"componentType\":5126,\"count\":3,\"type\":\"VEC3\","
+        "\"sparse\":{\"count\":1,\"indices\":{\"bufferView\":" +
+        std::to_string(idx_view) +
+        ",\"componentType\":5121},\"values\":{\"bufferView\":" + std::to_string(val_view) + "}}}";
+    const Scene s =
+        load_ok(d.write("sparse.gltf", b.json(test::one_primitive_mesh(1, -1), kNodes)));
     ASSERT_EQ(s.size(), 1u);
     expect_vec(s.triangles[0].v2, {0, 4, 0});
 }
@@ -203,16 +209,16 @@ TEST(LoadSmallFiles, DroppedTrianglesAreCounted) {
     GltfBuilder b;
     const float nan = std::numeric_limits<float>::quiet_NaN();
     // One good triangle, one of zero area (collinear), one with a NaN vertex.
-    b.add_positions({0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 0, 1, 1, 1, 2, 2, 2, 0, 0, 0, nan, 0, 0, 0, 0, 1});
+    b.add_positions(
+        {0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 0, 1, 1, 1, 2, 2, 2, 0, 0, 0, nan, 0, 0, 0, 0, 1});
     const Scene s = load_ok(d.write("drops.gltf", b.json(test::one_primitive_mesh(0, -1), kNodes)));
     EXPECT_EQ(s.size(), 1u);
     EXPECT_EQ(s.stats.dropped_degenerate, 1u);
     EXPECT_EQ(s.stats.dropped_nonfinite, 1u);
     EXPECT_EQ(s.meshes.at(0).source_faces, 3u);
     // And the same in an OBJ: a collinear face is dropped, the others kept with their face ids.
-    const Scene obj = load_ok(
-        d.write("drops.obj",
-                "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 2 0 0\nv 0 0 1\nf 1 2 3\nf 2 1 4\nf 1 3 5\n"));
+    const Scene obj = load_ok(d.write(
+        "drops.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 2 0 0\nv 0 0 1\nf 1 2 3\nf 2 1 4\nf 1 3 5\n"));
     EXPECT_EQ(obj.size(), 2u);
     EXPECT_EQ(obj.stats.dropped_degenerate, 1u);
     EXPECT_EQ(obj.face_id, (std::vector<uint32_t>{0, 2}));

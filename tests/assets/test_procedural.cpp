@@ -1,12 +1,12 @@
 // Procedural scenes: deterministic, the promised sizes, and closed where they claim to be.
-#include "assets/load_scene.h"
-#include "assets/procedural.h"
-
 #include <gtest/gtest.h>
 
 #include <cstring>
 #include <map>
 #include <utility>
+
+#include "assets/load_scene.h"
+#include "assets/procedural.h"
 
 namespace accelscope {
 namespace {
@@ -32,8 +32,10 @@ void expect_closed(const Scene& s, uint32_t instance) {
     size_t open = 0, bad = 0;
     for (const auto& [edge, count] : directed) {
         const auto twin = directed.find({edge.second, edge.first});
-        if (twin == directed.end()) ++open;
-        else if (count != 1 || twin->second != 1) ++bad;
+        if (twin == directed.end())
+            ++open;
+        else if (count != 1 || twin->second != 1)
+            ++bad;
     }
     EXPECT_EQ(open, 0u) << inst.name << ": edges used by one triangle only";
     EXPECT_EQ(bad, 0u) << inst.name << ": edges used more than twice or wound inconsistently";
@@ -67,14 +69,18 @@ TEST(Procedural, DefaultSceneIsARoomOfClosedObjects) {
     // Deterministic.
     const Scene again = make_default_scene();
     ASSERT_EQ(again.size(), s.size());
-    EXPECT_EQ(std::memcmp(again.triangles.data(), s.triangles.data(), s.size() * sizeof(Triangle)), 0);
+    EXPECT_EQ(std::memcmp(again.triangles.data(), s.triangles.data(), s.size() * sizeof(Triangle)),
+              0);
 }
 
 TEST(Procedural, SoupIsDeterministicForASeed) {
-    const Scene a = make_random_soup(500, 7), b = make_random_soup(500, 7), c = make_random_soup(500, 8);
+    const Scene a = make_random_soup(500, 7), b = make_random_soup(500, 7),
+                c = make_random_soup(500, 8);
     ASSERT_EQ(a.size(), b.size());
     EXPECT_EQ(std::memcmp(a.triangles.data(), b.triangles.data(), a.size() * sizeof(Triangle)), 0);
-    EXPECT_NE(std::memcmp(a.triangles.data(), c.triangles.data(), std::min(a.size(), c.size()) * sizeof(Triangle)), 0);
+    EXPECT_NE(std::memcmp(a.triangles.data(), c.triangles.data(),
+                          std::min(a.size(), c.size()) * sizeof(Triangle)),
+              0);
     EXPECT_EQ(a.size() + a.stats.dropped_degenerate + a.stats.dropped_nonfinite, 500u);
 }
 
