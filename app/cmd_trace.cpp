@@ -179,8 +179,9 @@ void print_event(const Event& e, size_t index, uint64_t step) {
             break;
         default: break;
     }
-    std::printf("%6zu %5llu  %-15s %9s  %s\n", index, static_cast<unsigned long long>(step),
-                event_type_name(e.type), node.c_str(), details.c_str());
+    std::printf("%6zu %5llu  %-15s %9s%s%s\n", index, static_cast<unsigned long long>(step),
+                event_type_name(e.type), node.c_str(), details.empty() ? "" : "  ",
+                details.c_str());
 }
 
 int run_trace(const TraceOptions& o) {

@@ -29,8 +29,6 @@
 //    the scalar pass also skips ids past the end.
 #include "core/brute_force_batch.h"
 
-#include "core/brute_force.h"
-
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
@@ -84,8 +82,8 @@ typedef int32_t I8 __attribute__((vector_size(32)));
     return __builtin_ia32_movmskps256(__builtin_bit_cast(F8, m));
 }
 
-// p - o for the vector at p. The difference is returned, never a loaded vector: a 32-byte vector
-// returned from a function not built for AVX trips -Wpsabi, even when the call is inlined.
+// out = (the vector at p) - o. Written through a reference rather than returned: returning a
+// 32-byte vector from a function not built for AVX trips -Wpsabi (an error here), inlined or not.
 template <class V>
 [[gnu::always_inline]] inline void load_minus(V& out, const float* p, const V& o) {
     std::memcpy(&out, p, sizeof(V));  // memcpy: no aliasing questions; the blocks are aligned

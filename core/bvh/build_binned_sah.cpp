@@ -4,7 +4,10 @@
 #include "core/bvh/sah_split.h"
 
 #include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
 #include <tbb/parallel_reduce.h>
+
+#include <immintrin.h>
 
 #include <limits>
 
@@ -12,75 +15,137 @@ namespace accelscope {
 
 namespace {
 
+// Boxes and centroids in SSE registers (SSE2 is the x86-64 baseline): binning is the inner loop
+// of the build, and glm's vec3 min/max compile to three scalar operations each.
+struct alignas(16) Box4 {
+    __m128 min, max;
+};
+
+Box4 to_box4(const Aabb& b) {
+    return {_mm_setr_ps(b.min.x, b.min.y, b.min.z, 0.0f), _mm_setr_ps(b.max.x, b.max.y, b.max.z, 0.0f)};
+}
+
+Aabb to_aabb(__m128 mn, __m128 mx) {
+    alignas(16) float a[4], b[4];
+    _mm_store_ps(a, mn);
+    _mm_store_ps(b, mx);
+    return Aabb{glm::vec3(a[0], a[1], a[2]), glm::vec3(b[0], b[1], b[2])};
+}
+
+const __m128 kPosInf = _mm_set1_ps(std::numeric_limits<float>::infinity());
+const __m128 kNegInf = _mm_set1_ps(-std::numeric_limits<float>::infinity());
+
+// Per-axis bins: boxes as min/max registers, counts. [axis * nbins + bin]
 struct Bins {
-    std::vector<Aabb> boxes;        // [axis * nbins + bin]
-    std::vector<uint32_t> counts;   // same indexing
-    explicit Bins(uint32_t nbins = 0) : boxes(3 * size_t(nbins)), counts(3 * size_t(nbins), 0) {}
+    std::vector<Box4> boxes;
+    std::vector<uint32_t> counts;
     void reset(uint32_t nbins) {
-        boxes.assign(3 * size_t(nbins), Aabb{});
+        boxes.assign(3 * size_t(nbins), Box4{kPosInf, kNegInf});
         counts.assign(3 * size_t(nbins), 0);
     }
     void merge(const Bins& o) {
-        for (size_t i = 0; i < boxes.size(); ++i) {
-            boxes[i].grow(o.boxes[i]);
+        for (size_t i = 0; i < counts.size(); ++i) {
+            boxes[i].min = _mm_min_ps(boxes[i].min, o.boxes[i].min);
+            boxes[i].max = _mm_max_ps(boxes[i].max, o.boxes[i].max);
             counts[i] += o.counts[i];
         }
     }
 };
 
-// Maps a centroid coordinate to its bin (Wald 2007, eq. 1), clamped for the max boundary.
+struct alignas(16) Point4 {
+    __m128 v;
+};
+
+// Maps a centroid to its bin on all three axes at once (Wald 2007, eq. 1); clamping in float
+// before the conversion keeps the max boundary and degenerate axes (scale 0) in range.
 struct BinMapping {
-    glm::vec3 origin, scale;
-    uint32_t nbins;
-    uint32_t bin(const glm::vec3& c, int axis) const {
-        const int b = static_cast<int>((c[axis] - origin[axis]) * scale[axis]);
-        return static_cast<uint32_t>(std::clamp(b, 0, int(nbins) - 1));
+    __m128 origin, scale, last;
+    void bins(__m128 c, int out[4]) const {
+        __m128 f = _mm_mul_ps(_mm_sub_ps(c, origin), scale);
+        f = _mm_min_ps(_mm_max_ps(f, _mm_setzero_ps()), last);
+        _mm_storeu_si128(reinterpret_cast<__m128i*>(out), _mm_cvttps_epi32(f));
     }
+    int bin(__m128 c, int axis) const {
+        int b[4];
+        bins(c, b);
+        return b[axis];
+    }
+};
+
+struct Bounds4 {
+    __m128 bmin = kPosInf, bmax = kNegInf, cmin = kPosInf, cmax = kNegInf;
+    void grow(const Box4& b, __m128 c) {
+        bmin = _mm_min_ps(bmin, b.min);
+        bmax = _mm_max_ps(bmax, b.max);
+        cmin = _mm_min_ps(cmin, c);
+        cmax = _mm_max_ps(cmax, c);
+    }
+    RangeBounds to_range_bounds() const { return {to_aabb(bmin, bmax), to_aabb(cmin, cmax)}; }
 };
 
 }  // namespace
 
 Bvh build_binned_sah(const BuildPrims& prims, const BvhBuildParams& params, const JobControl& job) {
     const uint32_t nbins = params.bins;
+    std::vector<Box4> boxes(prims.size());
+    std::vector<Point4> centroids(prims.size());
+    tbb::parallel_for(tbb::blocked_range<size_t>(0, prims.size(), 1 << 14), [&](const auto& r) {
+        for (size_t i = r.begin(); i != r.end(); ++i) {
+            boxes[i] = to_box4(prims.boxes[i]);
+            const glm::vec3& c = prims.centroids[i];
+            centroids[i].v = _mm_setr_ps(c.x, c.y, c.z, 0.0f);
+        }
+    });
+
     auto choose = [&](const SplitRequest& req) -> SplitResult {
         const auto n = static_cast<uint32_t>(req.ids.size());
         const glm::vec3 ext = req.centroid_bounds.extent();
-        BinMapping map{req.centroid_bounds.min, glm::vec3(0.0f), nbins};
+        glm::vec3 scale(0.0f);
         for (int a = 0; a < 3; ++a)
-            map.scale[a] = ext[a] > 0.0f ? float(nbins) * (1.0f - 1e-6f) / ext[a] : 0.0f;
+            scale[a] = ext[a] > 0.0f ? float(nbins) * (1.0f - 1e-6f) / ext[a] : 0.0f;
+        const glm::vec3& o = req.centroid_bounds.min;
+        const BinMapping map{_mm_setr_ps(o.x, o.y, o.z, 0.0f), _mm_setr_ps(scale.x, scale.y, scale.z, 0.0f),
+                             _mm_set1_ps(float(nbins - 1))};
 
-        auto bin_range = [&](size_t b, size_t e, Bins bins) {
+        auto bin_range = [&](size_t b, size_t e, Bins& bins) {
+            int k[4];
             for (size_t i = b; i < e; ++i) {
                 const uint32_t id = req.ids[i];
-                const glm::vec3& c = req.prims.centroids[id];
+                map.bins(centroids[id].v, k);
+                const Box4& box = boxes[id];
                 for (int a = 0; a < 3; ++a) {
-                    const uint32_t k = a * nbins + map.bin(c, a);
-                    bins.boxes[k].grow(req.prims.boxes[id]);
-                    ++bins.counts[k];
+                    const size_t slot = size_t(a) * nbins + size_t(k[a]);
+                    bins.boxes[slot].min = _mm_min_ps(bins.boxes[slot].min, box.min);
+                    bins.boxes[slot].max = _mm_max_ps(bins.boxes[slot].max, box.max);
+                    ++bins.counts[slot];
                 }
             }
-            return bins;
         };
         // Per-thread scratch: small nodes (most of them) must not pay for heap allocations.
+        // (A thread waiting in the parallel_reduce below may run another node's chooser; that
+        // nested call finishes before this one continues, and `bins` is assigned afterwards.)
         thread_local Bins bins;
         thread_local std::vector<float> right_area;
         thread_local std::vector<uint32_t> right_count;
-        bins.reset(nbins);
-        right_area.resize(nbins);
-        right_count.resize(nbins);
         if (params.parallel && n >= (1u << 15)) {
+            Bins init;
+            init.reset(nbins);
             bins = tbb::parallel_reduce(
-                tbb::blocked_range<size_t>(0, n, 1 << 13), Bins(nbins),
+                tbb::blocked_range<size_t>(0, n, 1 << 13), init,
                 [&](const tbb::blocked_range<size_t>& r, Bins acc) {
-                    return bin_range(r.begin(), r.end(), std::move(acc));
+                    bin_range(r.begin(), r.end(), acc);
+                    return acc;
                 },
                 [](Bins a, const Bins& b) {
                     a.merge(b);
                     return a;
                 });
         } else {
-            bins = bin_range(0, n, std::move(bins));
+            bins.reset(nbins);
+            bin_range(0, n, bins);
         }
+        right_area.resize(nbins);
+        right_count.resize(nbins);
 
         // Sweep the bins-1 planes of each axis: suffix areas/counts right to left, then evaluate.
         const float inv_area = 1.0f / req.bounds.area();
@@ -89,23 +154,25 @@ Bvh build_binned_sah(const BuildPrims& prims, const BvhBuildParams& params, cons
         uint32_t best_plane = 0;
         for (int a = 0; a < 3; ++a) {
             if (ext[a] <= 0.0f) continue;
-            const Aabb* bb = &bins.boxes[a * nbins];
-            const uint32_t* bc = &bins.counts[a * nbins];
-            Aabb acc;
+            const size_t base = size_t(a) * nbins;
+            __m128 mn = kPosInf, mx = kNegInf;
             uint32_t cnt = 0;
             for (uint32_t b = nbins - 1; b > 0; --b) {
-                acc.grow(bb[b]);
-                cnt += bc[b];
-                right_area[b] = acc.area();
+                mn = _mm_min_ps(mn, bins.boxes[base + b].min);
+                mx = _mm_max_ps(mx, bins.boxes[base + b].max);
+                cnt += bins.counts[base + b];
+                right_area[b] = to_aabb(mn, mx).area();
                 right_count[b] = cnt;
             }
-            acc = Aabb{};
+            mn = kPosInf;
+            mx = kNegInf;
             cnt = 0;
             for (uint32_t p = 1; p < nbins; ++p) {  // plane p: bins [0, p) left, [p, nbins) right
-                acc.grow(bb[p - 1]);
-                cnt += bc[p - 1];
+                mn = _mm_min_ps(mn, bins.boxes[base + p - 1].min);
+                mx = _mm_max_ps(mx, bins.boxes[base + p - 1].max);
+                cnt += bins.counts[base + p - 1];
                 if (cnt == 0 || right_count[p] == 0) continue;
-                const float cost = sah_split_cost(params.cost, inv_area, acc.area(), cnt,
+                const float cost = sah_split_cost(params.cost, inv_area, to_aabb(mn, mx).area(), cnt,
                                                   right_area[p], right_count[p]);
                 if (cost < best_cost) {
                     best_cost = cost;
@@ -116,28 +183,30 @@ Bvh build_binned_sah(const BuildPrims& prims, const BvhBuildParams& params, cons
         }
         if (best_axis < 0) return {};
         if (best_cost >= sah_leaf_cost(params.cost, n) && n <= params.max_leaf) return {};
+
         // Partition in place (Hoare-style, like std::partition) and gather both children's
-        // bounds in the same pass.
-        SplitResult res;
-        res.axis = static_cast<uint32_t>(best_axis);
-        res.has_child_bounds = true;
-        auto goes_left = [&](uint32_t id) {
-            return map.bin(req.prims.centroids[id], best_axis) < best_plane;
-        };
+        // bounds in the same pass, sparing the framework a pass over the primitives.
+        auto goes_left = [&](uint32_t id) { return map.bin(centroids[id].v, best_axis) < int(best_plane); };
+        Bounds4 left, right;
         size_t lo = 0, hi = n;
         while (true) {
             while (lo < hi && goes_left(req.ids[lo])) {
-                res.left.grow(req.prims.boxes[req.ids[lo]], req.prims.centroids[req.ids[lo]]);
+                left.grow(boxes[req.ids[lo]], centroids[req.ids[lo]].v);
                 ++lo;
             }
             while (lo < hi && !goes_left(req.ids[hi - 1])) {
                 --hi;
-                res.right.grow(req.prims.boxes[req.ids[hi]], req.prims.centroids[req.ids[hi]]);
+                right.grow(boxes[req.ids[hi]], centroids[req.ids[hi]].v);
             }
             if (lo >= hi) break;
             std::swap(req.ids[lo], req.ids[hi - 1]);
         }
+        SplitResult res;
         res.mid = static_cast<uint32_t>(lo);
+        res.axis = static_cast<uint32_t>(best_axis);
+        res.has_child_bounds = true;
+        res.left = left.to_range_bounds();
+        res.right = right.to_range_bounds();
         return res;
     };
     return build_top_down(prims, params, choose, job);

@@ -19,6 +19,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <memory>
 #include <numeric>
 #include <span>
 
@@ -88,8 +89,7 @@ inline SplitResult median_split(std::span<uint32_t> ids, const BuildPrims& prims
 
 // Renumbers nodes into depth-first order (pairs stay adjacent, at odd indices), so that the
 // result does not depend on how the parallel recursion interleaved its node allocations.
-inline std::vector<BvhNode> relayout_depth_first(const std::vector<BvhNode>& in) {
-    std::vector<BvhNode> out(in.size());
+inline void relayout_depth_first(const BvhNode* in, std::vector<BvhNode>& out) {
     out[0] = in[0];
     uint32_t next = 1;
     std::vector<uint32_t> stack{0};  // indices into `out` whose children still need copying
@@ -105,7 +105,6 @@ inline std::vector<BvhNode> relayout_depth_first(const std::vector<BvhNode>& in)
         stack.push_back(out[o].first + 1);  // right after left: left subtree laid out first
         stack.push_back(out[o].first);
     }
-    return out;
 }
 
 }  // namespace detail
@@ -118,7 +117,9 @@ Bvh build_top_down(const BuildPrims& prims, const BvhBuildParams& params, const 
     if (n == 0) return bvh;
     bvh.prim_index.resize(n);
     std::iota(bvh.prim_index.begin(), bvh.prim_index.end(), 0u);
-    std::vector<BvhNode> nodes(2 * size_t(n) - 1);
+    // Uninitialised scratch for the at most 2n-1 nodes (BvhNode is trivial): only the nodes the
+    // build writes are ever touched, and no time goes into zeroing memory that is overwritten.
+    std::unique_ptr<BvhNode[]> nodes(new BvhNode[2 * size_t(n) - 1]);
     std::atomic<uint32_t> next_pair{1};
     std::atomic<uint64_t> done{0};
     std::atomic<uint64_t> reported{0};
@@ -176,8 +177,13 @@ Bvh build_top_down(const BuildPrims& prims, const BvhBuildParams& params, const 
     const RangeBounds root = detail::range_bounds(bvh.prim_index, prims, params.parallel);
     recurse(recurse, 0, 0, n, root, 0);
     if (job.stopped()) return Bvh{};
-    nodes.resize(next_pair.load());
-    bvh.nodes = params.parallel ? detail::relayout_depth_first(nodes) : std::move(nodes);
+    const uint32_t node_count = next_pair.load();
+    if (params.parallel) {
+        bvh.nodes.resize(node_count);
+        detail::relayout_depth_first(nodes.get(), bvh.nodes);
+    } else {
+        bvh.nodes.assign(nodes.get(), nodes.get() + node_count);
+    }
     bvh.compute_parents();
     job.report(1.0);
     return bvh;
