@@ -7,14 +7,6 @@
 // the statistics are seen to agree. --pixel takes the ray of the benchmark camera through that
 // pixel (the ray `render` and `bench` trace there); --ray takes origin and direction as given
 // (not normalised: t is measured in units of the direction's length), t in [0, inf).
-#include "app/cli_common.h"
-#include "app/commands.h"
-#include "core/bvh/traversal_kind.h"
-#include "core/observer/event_names.h"
-#include "core/observer/event_recorder.h"
-#include "core/render/camera.h"
-#include "core/render/render_settings.h"
-
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -24,6 +16,14 @@
 #include <string>
 #include <string_view>
 #include <vector>
+
+#include "app/cli_common.h"
+#include "app/commands.h"
+#include "core/bvh/traversal_kind.h"
+#include "core/observer/event_names.h"
+#include "core/observer/event_recorder.h"
+#include "core/render/camera.h"
+#include "core/render/render_settings.h"
 
 namespace accelscope {
 
@@ -48,8 +48,8 @@ std::optional<std::vector<T>> parse_list(std::string_view text, size_t count) {
     size_t pos = 0;
     for (;;) {
         const size_t comma = text.find(',', pos);
-        const std::string_view part =
-            text.substr(pos, comma == std::string_view::npos ? std::string_view::npos : comma - pos);
+        const std::string_view part = text.substr(
+            pos, comma == std::string_view::npos ? std::string_view::npos : comma - pos);
         T v{};
         const auto [end, ec] = std::from_chars(part.data(), part.data() + part.size(), v);
         if (part.empty() || ec != std::errc() || end != part.data() + part.size())
@@ -147,12 +147,16 @@ nlohmann::json event_to_json(const Event& e, size_t index, uint64_t step) {
             j["t_enter"] = t_json(e.a);
             j["stack_size"] = e.state;
             break;
-        case EventType::LeafVisit: j["node"] = e.node; break;
+        case EventType::LeafVisit:
+            j["node"] = e.node;
+            break;
         case EventType::IntervalChange:
             j["t_min"] = t_json(e.a);
             j["t_max"] = t_json(e.b);
             break;
-        default: j["node"] = e.node; break;  // not emitted by BVH traversals
+        default:
+            j["node"] = e.node;
+            break;  // not emitted by BVH traversals
     }
     return j;
 }
@@ -177,7 +181,8 @@ void print_event(const Event& e, size_t index, uint64_t step) {
             node = "-";
             details = "t [" + t_text(e.a) + ", " + t_text(e.b) + "]";
             break;
-        default: break;
+        default:
+            break;
     }
     std::printf("%6zu %5llu  %-15s %9s%s%s\n", index, static_cast<unsigned long long>(step),
                 event_type_name(e.type), node.c_str(), details.empty() ? "" : "  ",
@@ -197,7 +202,8 @@ int run_trace(const TraceOptions& o) {
     if (chosen.from_pixel) {
         if (scene->size() == 0) {
             // The benchmark camera is defined by the scene bounds, which an empty scene lacks.
-            std::cerr << scene_display_name(opts.scene) << ": no triangles, so no camera for --pixel\n";
+            std::cerr << scene_display_name(opts.scene)
+                      << ": no triangles, so no camera for --pixel\n";
             return kExitFailure;
         }
         chosen.ray = CameraRays(Camera::benchmark(scene->bounds), opts.width, opts.height)(
@@ -253,14 +259,14 @@ int run_trace(const TraceOptions& o) {
         print_event(e, i, step);
         if (!opts.json_out.empty()) events.push_back(event_to_json(e, i, step));
     }
-    std::printf("\nsummary    %llu steps, %llu box tests, %llu prim tests, %llu leaves, "
-                "%llu pushes, %llu pops, %zu events\n",
-                static_cast<unsigned long long>(count.steps),
-                static_cast<unsigned long long>(count.box_tests),
-                static_cast<unsigned long long>(count.prim_tests),
-                static_cast<unsigned long long>(count.leaves),
-                static_cast<unsigned long long>(pushes), static_cast<unsigned long long>(pops),
-                rec.events.size());
+    std::printf(
+        "\nsummary    %llu steps, %llu box tests, %llu prim tests, %llu leaves, "
+        "%llu pushes, %llu pops, %zu events\n",
+        static_cast<unsigned long long>(count.steps),
+        static_cast<unsigned long long>(count.box_tests),
+        static_cast<unsigned long long>(count.prim_tests),
+        static_cast<unsigned long long>(count.leaves), static_cast<unsigned long long>(pushes),
+        static_cast<unsigned long long>(pops), rec.events.size());
     if (any)
         std::printf("hit        prim %u, t %s\n", hit.prim, t_text(hit.t).c_str());
     else
@@ -268,10 +274,14 @@ int run_trace(const TraceOptions& o) {
 
     if (opts.json_out.empty()) return kExitOk;
     nlohmann::json summary = {
-        {"events", rec.events.size()},     {"steps", count.steps},
-        {"box_tests", count.box_tests},    {"prim_tests", count.prim_tests},
-        {"leaves", count.leaves},          {"stack_pushes", pushes},
-        {"stack_pops", pops},              {"hit", any},
+        {"events", rec.events.size()},
+        {"steps", count.steps},
+        {"box_tests", count.box_tests},
+        {"prim_tests", count.prim_tests},
+        {"leaves", count.leaves},
+        {"stack_pushes", pushes},
+        {"stack_pops", pops},
+        {"hit", any},
         {"prim", any ? nlohmann::json(hit.prim) : nlohmann::json()},
         {"t", any ? t_json(hit.t) : nlohmann::json()},
     };
@@ -292,7 +302,8 @@ int run_trace(const TraceOptions& o) {
         {"summary", std::move(summary)},
     };
     if (chosen.from_pixel)
-        j["pixel"] = {{"x", chosen.x}, {"y", chosen.y}, {"width", opts.width}, {"height", opts.height}};
+        j["pixel"] = {
+            {"x", chosen.x}, {"y", chosen.y}, {"width", opts.width}, {"height", opts.height}};
     if (!write_json_file(opts.json_out, j)) return kExitFailure;
     return kExitOk;
 }
@@ -304,8 +315,9 @@ void add_trace_command(CLI::App& app, CommandResult& result) {
     CLI::App* cmd = app.add_subcommand(
         "trace", "trace one ray and print every traversal step event (text, or --json)");
     add_scene_argument(*cmd, opts->scene);
-    CLI::Option* pixel = cmd->add_option(
-        "--pixel", opts->pixel, "X,Y: the benchmark camera's ray through this pixel (y = 0 at the top)");
+    CLI::Option* pixel =
+        cmd->add_option("--pixel", opts->pixel,
+                        "X,Y: the benchmark camera's ray through this pixel (y = 0 at the top)");
     cmd->add_option("--width", opts->width, "with --pixel: image width in pixels")
         ->check(CLI::Range(1u, RenderSettings::kMaxSize))
         ->needs(pixel)

@@ -21,9 +21,16 @@ struct alignas(16) Box4 {
     __m128 min, max;
 };
 
-Box4 to_box4(const Aabb& b) {
-    return {_mm_setr_ps(b.min.x, b.min.y, b.min.z, 0.0f), _mm_setr_ps(b.max.x, b.max.y, b.max.z, 0.0f)};
+// An Aabb is {min.xyz, max.xyz}, 24 bytes: min from bytes 0..15 (w = max.x, never read), max
+// from bytes 8..23 shuffled down, so neither load reads past the box.
+Box4 load_box(const Aabb& b) {
+    const __m128 lo = _mm_loadu_ps(&b.min.x);
+    const __m128 hi = _mm_loadu_ps(&b.min.z);  // min.z, max.x, max.y, max.z
+    return {lo, _mm_shuffle_ps(hi, hi, _MM_SHUFFLE(3, 3, 2, 1))};
 }
+
+// Aabb::center() in registers: the same operations, so the same bits as BuildPrims::centroid().
+__m128 centroid(const Box4& b) { return _mm_mul_ps(_mm_add_ps(b.min, b.max), _mm_set1_ps(0.5f)); }
 
 Aabb to_aabb(__m128 mn, __m128 mx) {
     alignas(16) float a[4], b[4];
@@ -52,9 +59,7 @@ struct Bins {
     }
 };
 
-struct alignas(16) Point4 {
-    __m128 v;
-};
+
 
 // Maps a centroid to its bin on all three axes at once (Wald 2007, eq. 1); clamping in float
 // before the conversion keeps the max boundary and degenerate axes (scale 0) in range.
@@ -87,15 +92,9 @@ struct Bounds4 {
 
 Bvh build_binned_sah(const BuildPrims& prims, const BvhBuildParams& params, const JobControl& job) {
     const uint32_t nbins = params.bins;
-    std::vector<Box4> boxes(prims.size());
-    std::vector<Point4> centroids(prims.size());
-    tbb::parallel_for(tbb::blocked_range<size_t>(0, prims.size(), 1 << 14), [&](const auto& r) {
-        for (size_t i = r.begin(); i != r.end(); ++i) {
-            boxes[i] = to_box4(prims.boxes[i]);
-            const glm::vec3& c = prims.centroids[i];
-            centroids[i].v = _mm_setr_ps(c.x, c.y, c.z, 0.0f);
-        }
-    });
+    // Boxes are read straight from prims.boxes (no copy: a copy of a big scene costs more in
+    // first-touch page faults than the loads it saves).
+    const Aabb* boxes = prims.boxes.data();
 
     auto choose = [&](const SplitRequest& req) -> SplitResult {
         const auto n = static_cast<uint32_t>(req.ids.size());
@@ -111,8 +110,8 @@ Bvh build_binned_sah(const BuildPrims& prims, const BvhBuildParams& params, cons
             int k[4];
             for (size_t i = b; i < e; ++i) {
                 const uint32_t id = req.ids[i];
-                map.bins(centroids[id].v, k);
-                const Box4& box = boxes[id];
+                const Box4 box = load_box(boxes[id]);
+                map.bins(centroid(box), k);
                 for (int a = 0; a < 3; ++a) {
                     const size_t slot = size_t(a) * nbins + size_t(k[a]);
                     bins.boxes[slot].min = _mm_min_ps(bins.boxes[slot].min, box.min);
@@ -186,17 +185,19 @@ Bvh build_binned_sah(const BuildPrims& prims, const BvhBuildParams& params, cons
 
         // Partition in place (Hoare-style, like std::partition) and gather both children's
         // bounds in the same pass, sparing the framework a pass over the primitives.
-        auto goes_left = [&](uint32_t id) { return map.bin(centroids[id].v, best_axis) < int(best_plane); };
+        auto goes_left = [&](uint32_t id) { return map.bin(centroid(load_box(boxes[id])), best_axis) < int(best_plane); };
         Bounds4 left, right;
         size_t lo = 0, hi = n;
         while (true) {
             while (lo < hi && goes_left(req.ids[lo])) {
-                left.grow(boxes[req.ids[lo]], centroids[req.ids[lo]].v);
+                const Box4 b = load_box(boxes[req.ids[lo]]);
+                left.grow(b, centroid(b));
                 ++lo;
             }
             while (lo < hi && !goes_left(req.ids[hi - 1])) {
                 --hi;
-                right.grow(boxes[req.ids[hi]], centroids[req.ids[hi]].v);
+                const Box4 b = load_box(boxes[req.ids[hi]]);
+                right.grow(b, centroid(b));
             }
             if (lo >= hi) break;
             std::swap(req.ids[lo], req.ids[hi - 1]);

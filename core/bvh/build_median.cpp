@@ -11,7 +11,7 @@ Bvh build_median_spatial(const BuildPrims& prims, const BvhBuildParams& params,
         const uint32_t axis = static_cast<uint32_t>(req.centroid_bounds.longest_axis());
         const float plane = req.centroid_bounds.center()[axis];
         auto it = std::partition(req.ids.begin(), req.ids.end(),
-                                 [&](uint32_t i) { return req.prims.centroids[i][axis] < plane; });
+                                 [&](uint32_t i) { return req.prims.centroid(i)[axis] < plane; });
         const auto mid = static_cast<uint32_t>(it - req.ids.begin());
         if (mid == 0 || mid == req.ids.size())
             return detail::median_split(req.ids, req.prims, req.centroid_bounds);

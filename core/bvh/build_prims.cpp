@@ -7,11 +7,9 @@ namespace accelscope {
 BuildPrims make_build_prims(const Scene& scene) {
     BuildPrims p;
     p.boxes.resize(scene.size());
-    p.centroids.resize(scene.size());
     tbb::parallel_for(tbb::blocked_range<size_t>(0, scene.size(), 1 << 14), [&](const auto& r) {
         for (size_t i = r.begin(); i != r.end(); ++i) {
             p.boxes[i] = scene.triangles[i].bounds();
-            p.centroids[i] = p.boxes[i].center();
         }
     });
     return p;
@@ -20,8 +18,6 @@ BuildPrims make_build_prims(const Scene& scene) {
 BuildPrims make_build_prims(const std::vector<Aabb>& boxes) {
     BuildPrims p;
     p.boxes = boxes;
-    p.centroids.resize(boxes.size());
-    for (size_t i = 0; i < boxes.size(); ++i) p.centroids[i] = boxes[i].center();
     return p;
 }
 

@@ -10,7 +10,9 @@ namespace accelscope {
 
 struct BuildPrims {
     std::vector<Aabb> boxes;
-    std::vector<glm::vec3> centroids;  // box centres (what every builder splits on)
+    // Box centres, what every builder splits on; computed when needed rather than stored, which
+    // keeps a big build's memory (and its first-touch page faults) smaller.
+    glm::vec3 centroid(size_t i) const { return boxes[i].center(); }
     size_t size() const { return boxes.size(); }
 };
 

@@ -20,7 +20,7 @@ Bvh build_sweep_sah(const BuildPrims& prims, const BvhBuildParams& params, const
             auto& s = sorted[axis];
             s.assign(req.ids.begin(), req.ids.end());
             std::sort(s.begin(), s.end(), [&](uint32_t a, uint32_t b) {
-                const float ca = req.prims.centroids[a][axis], cb = req.prims.centroids[b][axis];
+                const float ca = req.prims.centroid(a)[axis], cb = req.prims.centroid(b)[axis];
                 return ca < cb || (ca == cb && a < b);
             });
             Aabb acc;

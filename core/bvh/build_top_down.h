@@ -56,7 +56,7 @@ namespace detail {
 inline RangeBounds range_bounds(std::span<const uint32_t> ids, const BuildPrims& prims,
                                 bool parallel) {
     auto accumulate = [&](size_t b, size_t e, RangeBounds acc) {
-        for (size_t i = b; i < e; ++i) acc.grow(prims.boxes[ids[i]], prims.centroids[ids[i]]);
+        for (size_t i = b; i < e; ++i) acc.grow(prims.boxes[ids[i]], prims.centroid(ids[i]));
         return acc;
     };
     if (!parallel || ids.size() < (1u << 15)) return accumulate(0, ids.size(), RangeBounds{});
@@ -78,7 +78,7 @@ inline SplitResult median_split(std::span<uint32_t> ids, const BuildPrims& prims
     const uint32_t axis = static_cast<uint32_t>(centroid_bounds.longest_axis());
     const uint32_t mid = static_cast<uint32_t>(ids.size() / 2);
     std::nth_element(ids.begin(), ids.begin() + mid, ids.end(), [&](uint32_t a, uint32_t b) {
-        const float ca = prims.centroids[a][axis], cb = prims.centroids[b][axis];
+        const float ca = prims.centroid(a)[axis], cb = prims.centroid(b)[axis];
         return ca < cb || (ca == cb && a < b);  // total order: deterministic result
     });
     SplitResult r;
@@ -88,7 +88,9 @@ inline SplitResult median_split(std::span<uint32_t> ids, const BuildPrims& prims
 }
 
 // Renumbers nodes into depth-first order (pairs stay adjacent, at odd indices), so that the
-// result does not depend on how the parallel recursion interleaved its node allocations.
+// result does not depend on how the parallel recursion interleaved its node allocations, and
+// drops the unused slots of the per-task node blocks.
+// `out` must hold exactly the nodes reachable from the root.
 inline void relayout_depth_first(const BvhNode* in, std::vector<BvhNode>& out) {
     out[0] = in[0];
     uint32_t next = 1;
@@ -120,26 +122,47 @@ Bvh build_top_down(const BuildPrims& prims, const BvhBuildParams& params, const 
     // Uninitialised scratch for the at most 2n-1 nodes (BvhNode is trivial): only the nodes the
     // build writes are ever touched, and no time goes into zeroing memory that is overwritten.
     std::unique_ptr<BvhNode[]> nodes(new BvhNode[2 * size_t(n) - 1]);
-    std::atomic<uint32_t> next_pair{1};
-    std::atomic<uint64_t> done{0};
-    std::atomic<uint64_t> reported{0};
+    std::atomic<uint32_t> next_pair{1};  // node allocation for the parallel top levels
+    std::atomic<uint64_t> done{0};       // primitives placed in leaves, for progress
+    std::atomic<uint32_t> leaves{0};     // a binary tree has 2 * leaves - 1 nodes
     const uint64_t report_step = std::max<uint64_t>(1, n / 100);
     constexpr uint32_t kParallelGrain = 4096;
 
-    auto make_leaf = [&](uint32_t node, uint32_t begin, uint32_t end, const Aabb& b) {
+    // A subtree built by one task allocates its nodes from a private block and counts its
+    // progress privately: shared atomics touched per node would bounce one cache line between
+    // the cores on every node (the block is reserved once: a subtree of c primitives has at most
+    // 2c - 2 nodes below its root; unused slots vanish in the depth-first relayout).
+    struct LocalState {
+        uint32_t next;
+        uint64_t pending = 0;
+        uint32_t leaves = 0;
+    };
+    auto flush_progress = [&](LocalState& local) {
+        const uint64_t d = done.fetch_add(local.pending) + local.pending;
+        leaves.fetch_add(local.leaves);
+        local.pending = 0;
+        local.leaves = 0;
+        job.report(double(d) / n);
+    };
+    auto make_leaf = [&](uint32_t node, uint32_t begin, uint32_t end, const Aabb& b,
+                         LocalState* local) {
         nodes[node] = BvhNode::make_leaf(b, begin, end - begin);
-        const uint64_t d = done.fetch_add(end - begin) + (end - begin);
-        uint64_t r = reported.load();
-        if (d >= r + report_step && reported.compare_exchange_strong(r, d))
-            job.report(double(d) / n);
+        if (!local) {
+            leaves.fetch_add(1);
+            job.report(double(done.fetch_add(end - begin) + (end - begin)) / n);
+            return;
+        }
+        ++local->leaves;
+        local->pending += end - begin;
+        if (local->pending >= report_step) flush_progress(*local);
     };
 
     auto recurse = [&](auto& self, uint32_t node, uint32_t begin, uint32_t end,
-                       const RangeBounds& rb, uint32_t depth) -> void {
+                       const RangeBounds& rb, uint32_t depth, LocalState* local) -> void {
         const uint32_t count = end - begin;
         std::span<uint32_t> ids(bvh.prim_index.data() + begin, count);
         if (count == 1 || depth >= params.max_depth || job.stopped()) {
-            make_leaf(node, begin, end, rb.bounds);
+            make_leaf(node, begin, end, rb.bounds, local);
             return;
         }
         SplitResult s{};
@@ -147,24 +170,41 @@ Bvh build_top_down(const BuildPrims& prims, const BvhBuildParams& params, const 
             s = choose(SplitRequest{ids, prims, rb.bounds, rb.centroids, depth});
         if (s.mid == 0 || s.mid >= count) {
             if (count <= params.max_leaf) {
-                make_leaf(node, begin, end, rb.bounds);
+                make_leaf(node, begin, end, rb.bounds, local);
                 return;
             }
             s = detail::median_split(ids, prims, rb.centroids);  // no child bounds: computed below
         }
-        const uint32_t left = next_pair.fetch_add(2);
+        uint32_t left;
+        if (local) {
+            left = local->next;
+            local->next += 2;
+        } else {
+            left = next_pair.fetch_add(2);
+        }
         nodes[node] = BvhNode::make_inner(rb.bounds, left, s.axis);
         const bool par = params.parallel && count >= kParallelGrain;
         const uint32_t mid = begin + s.mid;
+        // Children below the parallel grain become one task's subtree with a private block.
+        auto child = [&](uint32_t child_node, uint32_t b, uint32_t e, const RangeBounds& cb) {
+            if (local || e - b >= kParallelGrain) {
+                self(self, child_node, b, e, cb, depth + 1, local);
+                return;
+            }
+            const uint32_t block = 2 * (e - b) - 2;
+            LocalState own{next_pair.fetch_add(block)};
+            self(self, child_node, b, e, cb, depth + 1, &own);
+            flush_progress(own);
+        };
         auto left_task = [&] {
             if (!s.has_child_bounds)
                 s.left = detail::range_bounds({bvh.prim_index.data() + begin, s.mid}, prims, par);
-            self(self, left, begin, mid, s.left, depth + 1);
+            child(left, begin, mid, s.left);
         };
         auto right_task = [&] {
             if (!s.has_child_bounds)
                 s.right = detail::range_bounds({bvh.prim_index.data() + mid, end - mid}, prims, par);
-            self(self, left + 1, mid, end, s.right, depth + 1);
+            child(left + 1, mid, end, s.right);
         };
         if (par) {
             tbb::parallel_invoke(left_task, right_task);
@@ -175,9 +215,16 @@ Bvh build_top_down(const BuildPrims& prims, const BvhBuildParams& params, const 
     };
 
     const RangeBounds root = detail::range_bounds(bvh.prim_index, prims, params.parallel);
-    recurse(recurse, 0, 0, n, root, 0);
+    if (params.parallel) {
+        recurse(recurse, 0, 0, n, root, 0, nullptr);
+    } else {
+        // One task builds everything: nodes come out in depth-first order already.
+        LocalState all{1};
+        recurse(recurse, 0, 0, n, root, 0, &all);
+        flush_progress(all);
+    }
     if (job.stopped()) return Bvh{};
-    const uint32_t node_count = next_pair.load();
+    const uint32_t node_count = 2 * leaves.load() - 1;
     if (params.parallel) {
         bvh.nodes.resize(node_count);
         detail::relayout_depth_first(nodes.get(), bvh.nodes);

@@ -8,14 +8,14 @@
 //               ray direction's sign on the split axis, a box tested when its node is visited
 //   stackless   HDW11 stack-less traversal with parent pointers (traverse_stackless.h): the same
 //               box and primitive tests as stack-axis, no stack, about twice the steps
-#include "core/bvh/traverse_stack.h"
-#include "core/bvh/traverse_stack_axis.h"
-#include "core/bvh/traverse_stackless.h"
-
 #include <optional>
 #include <span>
 #include <string>
 #include <string_view>
+
+#include "core/bvh/traverse_stack.h"
+#include "core/bvh/traverse_stack_axis.h"
+#include "core/bvh/traverse_stackless.h"
 
 namespace accelscope {
 

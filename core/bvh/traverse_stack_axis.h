@@ -103,8 +103,7 @@ inline bool intersect_closest_stack_axis(const Bvh& bvh, const Triangle* tris, c
 
 // Any hit in [ray.tmin, ray.tmax] (shadow / occlusion rays): stops at the first primitive hit.
 template <class Observer = NullObserver>
-bool intersect_any_stack_axis(const Bvh& bvh, const Triangle* tris, const Ray& ray,
-                              Observer& obs) {
+bool intersect_any_stack_axis(const Bvh& bvh, const Triangle* tris, const Ray& ray, Observer& obs) {
     if (bvh.empty()) return false;
     const RayBoxPrecomp rb(ray);
     const WatertightRay wr(ray);

@@ -23,7 +23,8 @@ bool contains(const std::string& s, const std::string& part) {
     return s.find(part) != std::string::npos;
 }
 
-nlohmann::json run_trace_json(const std::string& extra, const TempDir& dir, std::string* text = nullptr) {
+nlohmann::json run_trace_json(const std::string& extra, const TempDir& dir,
+                              std::string* text = nullptr) {
     const auto out = dir / "out.json";
     std::filesystem::remove(out);
     const auto r = run_accelscope(args("trace", kScene, extra, "--json", quoted(out)));
@@ -104,7 +105,8 @@ TEST(CliTrace, PixelEventsMatchSummaryForEveryTraversal) {
             EXPECT_EQ(by_traversal[t]["summary"]["prim"], st["prim"]) << t;
             EXPECT_EQ(by_traversal[t]["summary"]["t"], st["t"]) << t;
         }
-        EXPECT_EQ(test_sequence(by_traversal["stack-axis"]), test_sequence(by_traversal["stackless"]));
+        EXPECT_EQ(test_sequence(by_traversal["stack-axis"]),
+                  test_sequence(by_traversal["stackless"]));
         EXPECT_GE(by_traversal["stackless"]["summary"]["steps"].get<uint64_t>(),
                   by_traversal["stack-axis"]["summary"]["steps"].get<uint64_t>());
         EXPECT_EQ(by_traversal["stackless"]["summary"]["stack_pushes"], 0);
@@ -113,7 +115,8 @@ TEST(CliTrace, PixelEventsMatchSummaryForEveryTraversal) {
 
 TEST(CliTrace, PixelRayIsTheBenchmarkCameraRayAndHitsLikeBruteForce) {
     TempDir dir;
-    const auto j = run_trace_json("--pixel 32,24 --width 64 --height 48 --traversal stackless", dir);
+    const auto j =
+        run_trace_json("--pixel 32,24 --width 64 --height 48 --traversal stackless", dir);
     const auto loaded = load_scene(kScene);
     ASSERT_TRUE(loaded) << loaded.error;
     const Ray ray = Camera::benchmark(loaded.scene->bounds).primary_ray(32, 24, 64, 48);
@@ -193,9 +196,9 @@ TEST(CliTraversalOption, BenchCountsWithTheChosenTraversal) {
     std::map<std::string, nlohmann::json> by;
     for (const char* t : kTraversals) {
         const auto out = dir / (std::string(t) + ".json");
-        const auto r = run_accelscope(
-            args("bench", kScene, "--width 64 --height 48 --repeat 1 --traversal", t, "--json",
-                 quoted(out)));
+        const auto r =
+            run_accelscope(args("bench", kScene, "--width 64 --height 48 --repeat 1 --traversal", t,
+                                "--json", quoted(out)));
         ASSERT_EQ(r.exit_code, 0) << r.output;
         by[t] = read_json(out);
         EXPECT_EQ(by[t]["traversal"], t);
@@ -222,8 +225,8 @@ TEST(CliTraversalOption, RenderAcceptsTraversal) {
                                        "stackless --out", quoted(dir / "img.png")));
     EXPECT_EQ(r.exit_code, 0) << r.output;
     EXPECT_TRUE(contains(r.output, "stackless traversal")) << r.output;
-    const auto bad = run_accelscope(
-        args("render", kScene, "--traversal nope --out", quoted(dir / "bad.png")));
+    const auto bad =
+        run_accelscope(args("render", kScene, "--traversal nope --out", quoted(dir / "bad.png")));
     EXPECT_EQ(bad.exit_code, 2) << bad.output;
     EXPECT_TRUE(contains(bad.output, "--traversal")) << bad.output;
 }

@@ -6,6 +6,17 @@
 //    traversal, and on a subset the brute-force hit; any hit agrees with "has a closest hit";
 //  - stack-less takes at least as many steps as stack-axis;
 //  - a recorded event stream (section 9) replays to the counters of CountingObserver.
+#include <gtest/gtest.h>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cctype>
+#include <mutex>
+#include <string>
+#include <vector>
+
 #include "assets/load_scene.h"
 #include "assets/procedural.h"
 #include "core/brute_force.h"
@@ -16,16 +27,6 @@
 #include "core/render/renderer.h"
 #include "ray_sampling.h"
 #include "shared_scenes.h"
-
-#include <gtest/gtest.h>
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
-
-#include <atomic>
-#include <cctype>
-#include <mutex>
-#include <string>
-#include <vector>
 
 using namespace accelscope;
 
@@ -93,53 +94,54 @@ void check_variants(const Scene& scene, const Bvh& bvh, const std::vector<Ray>& 
     const Triangle* tris = scene.triangles.data();
     Failures closest_seq, any_seq, wrong_hit, wrong_any, fewer_steps;
     Totals tot;
-    tbb::parallel_for(tbb::blocked_range<size_t>(0, rays.size(), 512),
-                      [&](const tbb::blocked_range<size_t>& range) {
-        TestSequence axis, sl;
-        CountingObserver stack_count;
-        uint64_t s_axis = 0, s_sl = 0, s_stack = 0, hits = 0;
-        for (size_t i = range.begin(); i != range.end(); ++i) {
-            const Ray& ray = rays[i];
-            // Closest hit.
-            Hit h_stack, h_axis, h_sl;
-            stack_count.reset();
-            intersect_closest(bvh, tris, ray, h_stack, stack_count);
-            axis.clear();
-            sl.clear();
-            intersect_closest_stack_axis(bvh, tris, ray, h_axis, axis);
-            intersect_closest_stackless(bvh, tris, ray, h_sl, sl);
-            if (axis.tests != sl.tests)
-                closest_seq.add(i, "closest-hit test sequences differ (" +
-                                       std::to_string(axis.tests.size()) + " vs " +
-                                       std::to_string(sl.tests.size()) + " tests)");
-            if (h_axis.prim != h_stack.prim || h_axis.t != h_stack.t || h_sl.prim != h_stack.prim ||
-                h_sl.t != h_stack.t)
-                wrong_hit.add(i, "nearest hits differ: stack " + std::to_string(h_stack.prim) +
-                                     ", stack-axis " + std::to_string(h_axis.prim) +
-                                     ", stackless " + std::to_string(h_sl.prim));
-            if (sl.steps < axis.steps)
-                fewer_steps.add(i, std::to_string(sl.steps) + " stackless steps < " +
-                                       std::to_string(axis.steps) + " stack-axis steps");
-            s_axis += axis.steps;
-            s_sl += sl.steps;
-            s_stack += stack_count.steps;
-            hits += h_stack.valid();
-            // Any hit.
-            axis.clear();
-            sl.clear();
-            NullObserver null;
-            const bool a_stack = intersect_any(bvh, tris, ray, null);
-            const bool a_axis = intersect_any_stack_axis(bvh, tris, ray, axis);
-            const bool a_sl = intersect_any_stackless(bvh, tris, ray, sl);
-            if (axis.tests != sl.tests) any_seq.add(i, "any-hit test sequences differ");
-            if (a_stack != h_stack.valid() || a_axis != a_stack || a_sl != a_stack)
-                wrong_any.add(i, "any hit disagrees with the closest hit's existence");
-        }
-        tot.steps_axis += s_axis;
-        tot.steps_stackless += s_sl;
-        tot.steps_stack += s_stack;
-        tot.hits += hits;
-    });
+    tbb::parallel_for(
+        tbb::blocked_range<size_t>(0, rays.size(), 512),
+        [&](const tbb::blocked_range<size_t>& range) {
+            TestSequence axis, sl;
+            CountingObserver stack_count;
+            uint64_t s_axis = 0, s_sl = 0, s_stack = 0, hits = 0;
+            for (size_t i = range.begin(); i != range.end(); ++i) {
+                const Ray& ray = rays[i];
+                // Closest hit.
+                Hit h_stack, h_axis, h_sl;
+                stack_count.reset();
+                intersect_closest(bvh, tris, ray, h_stack, stack_count);
+                axis.clear();
+                sl.clear();
+                intersect_closest_stack_axis(bvh, tris, ray, h_axis, axis);
+                intersect_closest_stackless(bvh, tris, ray, h_sl, sl);
+                if (axis.tests != sl.tests)
+                    closest_seq.add(i, "closest-hit test sequences differ (" +
+                                           std::to_string(axis.tests.size()) + " vs " +
+                                           std::to_string(sl.tests.size()) + " tests)");
+                if (h_axis.prim != h_stack.prim || h_axis.t != h_stack.t ||
+                    h_sl.prim != h_stack.prim || h_sl.t != h_stack.t)
+                    wrong_hit.add(i, "nearest hits differ: stack " + std::to_string(h_stack.prim) +
+                                         ", stack-axis " + std::to_string(h_axis.prim) +
+                                         ", stackless " + std::to_string(h_sl.prim));
+                if (sl.steps < axis.steps)
+                    fewer_steps.add(i, std::to_string(sl.steps) + " stackless steps < " +
+                                           std::to_string(axis.steps) + " stack-axis steps");
+                s_axis += axis.steps;
+                s_sl += sl.steps;
+                s_stack += stack_count.steps;
+                hits += h_stack.valid();
+                // Any hit.
+                axis.clear();
+                sl.clear();
+                NullObserver null;
+                const bool a_stack = intersect_any(bvh, tris, ray, null);
+                const bool a_axis = intersect_any_stack_axis(bvh, tris, ray, axis);
+                const bool a_sl = intersect_any_stackless(bvh, tris, ray, sl);
+                if (axis.tests != sl.tests) any_seq.add(i, "any-hit test sequences differ");
+                if (a_stack != h_stack.valid() || a_axis != a_stack || a_sl != a_stack)
+                    wrong_any.add(i, "any hit disagrees with the closest hit's existence");
+            }
+            tot.steps_axis += s_axis;
+            tot.steps_stackless += s_sl;
+            tot.steps_stack += s_stack;
+            tot.hits += hits;
+        });
     EXPECT_EQ(closest_seq.count.load(), 0u) << closest_seq.message();
     EXPECT_EQ(any_seq.count.load(), 0u) << any_seq.message();
     EXPECT_EQ(wrong_hit.count.load(), 0u) << wrong_hit.message();
@@ -159,6 +161,10 @@ void check_brute_force(const Scene& scene, const Bvh& bvh, const std::vector<Ray
     const std::vector<Ray> rays(all.begin(), all.begin() + std::min(count, all.size()));
     std::vector<Hit> ref;
     brute_force_closest_batch(scene, rays, ref);
+    ASSERT_EQ(ref.size(), rays.size());
+    const size_t ref_hits =
+        size_t(std::count_if(ref.begin(), ref.end(), [](const Hit& h) { return h.valid(); }));
+    EXPECT_GT(ref_hits, rays.size() / 50) << "too few brute-force hits for a meaningful comparison";
     for (BvhTraversal t : bvh_traversals()) {
         SCOPED_TRACE(traversal_name(t));
         std::atomic<size_t> wrong{0};
