@@ -11,6 +11,7 @@
 #include "assets/load_scene.h"
 #include "assets/procedural.h"
 #include "core/bvh/build.h"
+#include "core/bvh/traversal_kind.h"
 
 namespace accelscope {
 
@@ -123,6 +124,14 @@ TimedBvh build_bvh_with_progress(const Scene& scene, const BvhBuildParams& param
 }
 
 // --- threads ------------------------------------------------------------------------------------
+
+void add_traversal_option(CLI::App& cmd, std::string& value, const std::string& what) {
+    std::vector<std::string> names;
+    for (BvhTraversal t : bvh_traversals()) names.emplace_back(traversal_name(t));
+    cmd.add_option("--traversal", value, what + ": " + traversal_names())
+        ->check(CLI::IsMember(names))
+        ->capture_default_str();
+}
 
 void add_threads_option(CLI::App& cmd, unsigned& threads) {
     cmd.add_option("--threads", threads,

@@ -94,6 +94,8 @@ TimedBvh build_bvh_with_progress(const Scene& scene, const BvhBuildParams& param
 // Adds --threads N, checked by CLI11 against 1..max_threads() while parsing (a parse error: the
 // message names --threads and the range). threads stays 0 when the option is not given, meaning
 // oneTBB's default (all hardware threads).
+// --traversal NAME, checked against the BVH traversal names; `what` starts the help text.
+void add_traversal_option(CLI::App& cmd, std::string& value, const std::string& what);
 void add_threads_option(CLI::App& cmd, unsigned& threads);
 
 // Upper end of --threads: 4 * hardware threads (oversubscription beyond that only measures noise).

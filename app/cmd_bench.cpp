@@ -253,12 +253,7 @@ void add_bench_command(CLI::App& app, CommandResult& result) {
         "bench", "time closest-hit tracing of a ray batch (optionally against Embree)");
     add_scene_argument(*cmd, opts->scene);
     add_build_options(*cmd, opts->build);
-    std::vector<std::string> traversals;
-    for (BvhTraversal t : bvh_traversals()) traversals.emplace_back(traversal_name(t));
-    cmd->add_option("--traversal", opts->traversal,
-                    "BVH traversal to time and count: " + traversal_names())
-        ->check(CLI::IsMember(traversals))
-        ->capture_default_str();
+    add_traversal_option(*cmd, opts->traversal, "BVH traversal to time and count");
     cmd->add_option("--rays", opts->rays_kind,
                     "primary: the benchmark camera's rays; diffuse: one cosine bounce from their "
                     "hits")

@@ -77,13 +77,7 @@ void add_render_command(CLI::App& app, CommandResult& result) {
                   "heatmap modes: leave the colour bar and its scale out of the image");
     cmd->add_option("--out", opts->out, "PNG file to write")->required();
     add_build_options(*cmd, opts->build);
-    std::vector<std::string> traversals;
-    for (BvhTraversal t : bvh_traversals()) traversals.emplace_back(traversal_name(t));
-    cmd->add_option("--traversal", opts->traversal,
-                    "BVH traversal that traces the rays (same image; the heatmaps show its "
-                    "costs): " + traversal_names())
-        ->check(CLI::IsMember(traversals))
-        ->capture_default_str();
+    add_traversal_option(*cmd, opts->traversal, "BVH traversal that traces the rays (same image; the heatmaps show its costs)");
     add_threads_option(*cmd, opts->threads);
 
     cmd->callback([opts, &result] {

@@ -330,11 +330,7 @@ void add_trace_command(CLI::App& app, CommandResult& result) {
                     "ox,oy,oz,dx,dy,dz: origin and (non-zero) direction, t in [0, inf)")
         ->excludes(pixel);
     add_build_options(*cmd, opts->build);
-    std::vector<std::string> traversals;
-    for (BvhTraversal t : bvh_traversals()) traversals.emplace_back(traversal_name(t));
-    cmd->add_option("--traversal", opts->traversal, "BVH traversal: " + traversal_names())
-        ->check(CLI::IsMember(traversals))
-        ->capture_default_str();
+    add_traversal_option(*cmd, opts->traversal, "BVH traversal");
     cmd->add_flag("--any-hit", opts->any_hit,
                   "any-hit (occlusion) query: stop at the first primitive hit");
     cmd->add_option("--json", opts->json_out, "also write the events and summary as JSON here");

@@ -4,6 +4,7 @@
 // distance; popped nodes whose entry distance lies beyond the closest hit are culled.
 // The observer sees every step (section 9); with NullObserver the hooks compile away.
 #include "core/bvh/bvh.h"
+#include "core/bvh/leaf_test.h"
 #include "core/geometry/triangle.h"
 #include "core/observer/events.h"
 
@@ -16,26 +17,6 @@ inline constexpr int kBvhStackSize = 128;  // > max_depth limit, so it cannot ov
 // or edge-sharing triangles) is still entered, so the tie rule of closer() sees every candidate.
 inline float cull_distance(float hit_t) { return hit_t * kSlabFarScale; }
 
-namespace detail {
-template <class Observer>
-inline void test_leaf(const Bvh& bvh, const Triangle* tris, const WatertightRay& wr,
-                      const BvhNode& leaf, float tmin, Hit& hit, Observer& obs) {
-    const uint32_t* ids = bvh.prim_index.data() + leaf.first;
-    for (uint32_t i = 0, n = leaf.count(); i < n; ++i) {
-        const uint32_t prim = ids[i];
-        TriangleHit th;
-        const bool h = intersect_triangle(wr, tris[prim], tmin, hit.t, th) && closer(th.t, prim, hit);
-        obs.prim_test(prim, h, h ? th.t : 0.0f);
-        if (h) {
-            hit.t = th.t;
-            hit.u = th.u;
-            hit.v = th.v;
-            hit.prim = prim;
-            if constexpr (Observer::kEnabled) obs.interval_change(tmin, hit.t);
-        }
-    }
-}
-}  // namespace detail
 
 // Closest hit in [ray.tmin, min(ray.tmax, hit.t)]. `hit` may carry an earlier hit to beat.
 template <class Observer = NullObserver>
@@ -133,13 +114,7 @@ bool intersect_any(const Bvh& bvh, const Triangle* tris, const Ray& ray, Observe
         const BvhNode& node = nodes[current];
         if (node.is_leaf()) {
             obs.leaf_visit(current);
-            const uint32_t* ids = bvh.prim_index.data() + node.first;
-            for (uint32_t i = 0; i < node.count(); ++i) {
-                TriangleHit th;
-                const bool h = intersect_triangle(wr, tris[ids[i]], ray.tmin, ray.tmax, th);
-                obs.prim_test(ids[i], h, h ? th.t : 0.0f);
-                if (h) return true;
-            }
+            if (detail::test_leaf_any(bvh, tris, wr, node, ray.tmin, ray.tmax, obs)) return true;
         } else {
             const uint32_t l = node.left(), r = node.right();
             float a0, a1, b0, b1;

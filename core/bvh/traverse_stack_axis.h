@@ -29,22 +29,6 @@
 
 namespace accelscope {
 
-namespace detail {
-// The any-hit leaf test shared by both HDW11 traversals (so their primitive tests are identical):
-// primitives in leaf order, stopping at the first hit.
-template <class Observer>
-inline bool test_leaf_any(const Bvh& bvh, const Triangle* tris, const WatertightRay& wr,
-                          const BvhNode& leaf, float tmin, float tmax, Observer& obs) {
-    const uint32_t* ids = bvh.prim_index.data() + leaf.first;
-    for (uint32_t i = 0, n = leaf.count(); i < n; ++i) {
-        TriangleHit th;
-        const bool h = intersect_triangle(wr, tris[ids[i]], tmin, tmax, th);
-        obs.prim_test(ids[i], h, h ? th.t : 0.0f);
-        if (h) return true;
-    }
-    return false;
-}
-}  // namespace detail
 
 // Closest hit in [ray.tmin, min(ray.tmax, hit.t)]. `hit` may carry an earlier hit to beat.
 template <class Observer = NullObserver>
