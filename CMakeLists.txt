@@ -30,6 +30,8 @@ set(ACCELSCOPE_WARNINGS -Wall -Wextra -Werror)
 
 add_subdirectory(core)
 add_subdirectory(assets)
+add_subdirectory(render)
+add_subdirectory(ui)
 add_subdirectory(app)
 
 if(ACCELSCOPE_BUILD_TESTS)

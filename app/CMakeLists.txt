@@ -1,8 +1,8 @@
-# app: the accelscope executable (command-line subcommands; the explorer GUI comes later).
+# app: the accelscope executable (command-line subcommands and the explorer, `accelscope view`).
 file(GLOB APP_LIB_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(REMOVE_ITEM APP_LIB_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
 add_library(accelscope_app STATIC ${APP_LIB_SOURCES})
-target_link_libraries(accelscope_app PUBLIC accelscope_core accelscope_assets
+target_link_libraries(accelscope_app PUBLIC accelscope_core accelscope_assets accelscope_ui
   CLI11::CLI11 nlohmann_json::nlohmann_json PkgConfig::STB)
 target_compile_options(accelscope_app PRIVATE ${ACCELSCOPE_WARNINGS})
 if(TARGET embree)

@@ -26,6 +26,7 @@ int parse_and_run(int argc, char** argv, bool& ran_subcommand) {
     add_render_command(app, result);
     add_bench_command(app, result);
     add_trace_command(app, result);
+    add_view_command(app, result);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

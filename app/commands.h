@@ -15,5 +15,6 @@ void add_build_command(CLI::App& app, CommandResult& result);
 void add_render_command(CLI::App& app, CommandResult& result);
 void add_bench_command(CLI::App& app, CommandResult& result);
 void add_trace_command(CLI::App& app, CommandResult& result);
+void add_view_command(CLI::App& app, CommandResult& result);
 
 }  // namespace accelscope

@@ -1,0 +1,88 @@
+// `accelscope view [SCENE] [build options] [--frames N --screenshot OUT.png]
+//  [--depth-min A --depth-max B] [--leaves-only] [--wireframe] [--width W --height H] [--headless]`:
+// the explorer window (or, with --headless, the same frames rendered offscreen through EGL).
+#include "app/cli_common.h"
+#include "app/commands.h"
+#include "app/explorer.h"
+
+#include <cstdlib>
+#include <iostream>
+#include <memory>
+
+namespace accelscope {
+
+namespace {
+
+struct ViewCommandOptions {
+    std::string scene;
+    BuildOptions build;
+    unsigned threads = 0;
+    ExplorerOptions explorer;
+};
+
+constexpr uint32_t kMaxViewSize = 16384;
+
+}  // namespace
+
+void add_view_command(CLI::App& app, CommandResult& result) {
+    auto opts = std::make_shared<ViewCommandOptions>();
+    ExplorerOptions& e = opts->explorer;
+    CLI::App* cmd = app.add_subcommand(
+        "view", "open the explorer: the scene, its BVH node boxes and the structure panels");
+    add_scene_argument(*cmd, opts->scene);
+    add_build_options(*cmd, opts->build);
+    add_threads_option(*cmd, opts->threads);
+    cmd->add_option("--frames", e.frames,
+                    "render this many frames, then exit (0 = until the window is closed; "
+                    "--headless: " + std::to_string(ExplorerOptions::kHeadlessFrames) + ")")
+        ->capture_default_str();
+    cmd->add_option("--screenshot", e.screenshot, "write the final frame to this PNG (needs --frames or --headless)");
+    cmd->add_option("--depth-min", e.boxes.depth_min, "shallowest node boxes drawn (root = 0)")
+        ->capture_default_str();
+    cmd->add_option("--depth-max", e.boxes.depth_max, "deepest node boxes drawn")->capture_default_str();
+    cmd->add_flag("--leaves-only", e.boxes.leaves_only, "draw only the leaf boxes within the depth range");
+    cmd->add_flag("--wireframe", e.view.wireframe, "draw the triangle edges over the shaded mesh");
+    cmd->add_option("--width", e.width, "window / image width in pixels")
+        ->check(CLI::Range(1u, kMaxViewSize))
+        ->capture_default_str();
+    cmd->add_option("--height", e.height, "window / image height in pixels")
+        ->check(CLI::Range(1u, kMaxViewSize))
+        ->capture_default_str();
+    cmd->add_flag("--headless", e.headless,
+                  "no window: render into an offscreen framebuffer with EGL (no display needed)");
+
+    cmd->callback([opts, &result] {
+        if (const int rc = resolve_build_options(opts->build)) {
+            result.exit_code = rc;
+            return;
+        }
+        ExplorerOptions& e = opts->explorer;
+        if (e.boxes.depth_min > e.boxes.depth_max) {
+            std::cerr << "depth-min = " << e.boxes.depth_min << " is greater than depth-max = "
+                      << e.boxes.depth_max << "\n";
+            result.exit_code = kExitUsage;
+            return;
+        }
+        if (!e.screenshot.empty() && !e.headless && e.frames == 0) {
+            std::cerr << "--screenshot needs --frames N (or --headless): it saves the final frame\n";
+            result.exit_code = kExitUsage;
+            return;
+        }
+        if (!e.headless) {
+            const char* display = std::getenv("DISPLAY");
+            if (!display || !*display) {
+                std::cerr << "accelscope view: no display (DISPLAY is not set). The explorer window "
+                             "needs an X server: run it on a desktop or under xvfb-run, or pass "
+                             "--headless to render offscreen with EGL.\n";
+                result.exit_code = kExitFailure;
+                return;
+            }
+        }
+        const ThreadLimit limit(opts->threads);
+        e.scene = opts->scene;
+        e.params = opts->build.params;
+        result.exit_code = run_explorer(e);
+    });
+}
+
+}  // namespace accelscope

@@ -1,0 +1,215 @@
+#include "app/explorer.h"
+
+#include "app/cli_common.h"
+#include "app/write_png.h"
+#include "core/bvh/bvh_stats.h"
+#include "render/gl.h"
+#include "render/gl_context.h"
+#include "render/gl_debug.h"
+#include "render/offscreen_target.h"
+#include "render/readback.h"
+#include "ui/imgui_include.h"
+#include "ui/imgui_layer.h"
+#include "ui/panels.h"
+
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+
+namespace accelscope {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// Everything with GL objects lives here, declared after the context so it is destroyed first.
+struct Gpu {
+    std::unique_ptr<WindowContext> window;
+    std::unique_ptr<HeadlessContext> headless;
+    std::unique_ptr<GlDebugCounter> debug;
+    std::unique_ptr<OffscreenTarget> target;  // headless only
+    std::unique_ptr<SceneView> view;
+    std::unique_ptr<ImguiLayer> imgui;
+
+    ~Gpu() {
+        // Reverse order of creation; the context goes last.
+        imgui.reset();
+        view.reset();
+        target.reset();
+        debug.reset();
+    }
+};
+
+void rebuild(const Scene& scene, ExplorerState& state, SceneView& view) {
+    const TimedBvh built = build_bvh_with_progress(scene, state.params);
+    state.built_params = state.params;
+    state.build_seconds = built.seconds;
+    state.stats = compute_stats(built.bvh, state.params.cost);
+    state.has_bvh = !built.bvh.empty();
+    view.boxes().set_tree(built.bvh);
+    state.tree_depth = view.boxes().tree_depth();
+}
+
+// Interactive camera: mouse input that ImGui does not claim (it is not over a panel).
+void handle_camera_input(SceneView& view, uint32_t height) {
+    const ImGuiIO& io = ImGui::GetIO();
+    if (io.WantCaptureMouse) return;
+    OrbitCamera& cam = view.camera();
+    if (ImGui::IsMouseDown(ImGuiMouseButton_Left)) cam.orbit(io.MouseDelta.x, io.MouseDelta.y);
+    if (ImGui::IsMouseDown(ImGuiMouseButton_Right)) cam.pan(io.MouseDelta.x, io.MouseDelta.y, float(height));
+    if (io.MouseWheel != 0.0f) cam.zoom(io.MouseWheel);
+}
+
+bool save_screenshot(const std::string& path, uint32_t width, uint32_t height) {
+    const Image img = read_framebuffer(width, height);
+    if (const std::string err = write_png(path, img); !err.empty()) {
+        std::cerr << err << "\n";
+        return false;
+    }
+    std::printf("screenshot %s (%u x %u)\n", path.c_str(), width, height);
+    return true;
+}
+
+}  // namespace
+
+int run_explorer(const ExplorerOptions& o) {
+    const auto scene = load_scene_or_report(o.scene);
+    if (!scene) return kExitFailure;
+    if (scene->size() == 0) {
+        std::cerr << scene_display_name(o.scene) << ": no triangles to show\n";
+        return kExitFailure;
+    }
+
+    Gpu gpu;
+    GlContextOptions ctx_options;
+    ctx_options.width = o.width;
+    ctx_options.height = o.height;
+    ctx_options.title = "accelscope - " + scene_display_name(o.scene);
+    // A run with a frame count is a measurement or a screenshot: do not wait for vertical sync.
+    ctx_options.vsync = o.frames == 0;
+    std::string error;
+    if (o.headless)
+        gpu.headless = HeadlessContext::create(ctx_options, error);
+    else
+        gpu.window = WindowContext::create(ctx_options, error);
+    if (!gpu.window && !gpu.headless) {
+        std::cerr << "accelscope view: " << error << "\n";
+        return kExitFailure;
+    }
+    gpu.debug = std::make_unique<GlDebugCounter>();
+    if (o.headless) {
+        gpu.target = std::make_unique<OffscreenTarget>();
+        if (error = gpu.target->resize(o.width, o.height); !error.empty()) {
+            std::cerr << "accelscope view: " << error << "\n";
+            return kExitFailure;
+        }
+    }
+    gpu.view = std::make_unique<SceneView>();
+    if (error = gpu.view->init(); !error.empty()) {
+        std::cerr << "accelscope view: " << error << "\n";
+        return kExitFailure;
+    }
+    SceneView& view = *gpu.view;
+    view.mesh().upload(*scene);
+    view.camera().reset(scene->bounds);
+
+    ExplorerState state;
+    state.scene_name = scene_display_name(o.scene);
+    state.scene_triangles = scene->size();
+    state.params = o.params;
+    state.boxes = o.boxes;
+    state.view = o.view;
+    view.boxes().select(state.boxes);
+    rebuild(*scene, state, view);
+
+    gpu.imgui = std::make_unique<ImguiLayer>(gpu.window ? gpu.window->window() : nullptr);
+
+    const uint32_t frames = o.frames ? o.frames : (o.headless ? ExplorerOptions::kHeadlessFrames : 0);
+    double sum_ms = 0.0, min_ms = 1e30, max_ms = 0.0, first_ms = 0.0;
+    uint32_t timed = 0, drawn = 0;
+    int screenshots = 0;
+    bool write_failed = false;
+    Clock::time_point last = Clock::now();
+    for (uint32_t frame = 0; frames == 0 || frame < frames; ++frame) {
+        const Clock::time_point t0 = Clock::now();
+        uint32_t w = o.width, h = o.height;
+        if (gpu.window) {
+            gpu.window->poll_events();
+            if (gpu.window->should_close()) break;
+            gpu.window->framebuffer_size(w, h);
+            glBindFramebuffer(GL_FRAMEBUFFER, 0);
+        } else {
+            gpu.target->bind();
+        }
+        gpu.imgui->begin_frame(w, h, std::chrono::duration<float>(t0 - last).count());
+        last = t0;
+        bool f12 = false;
+        if (gpu.window) {
+            handle_camera_input(view, h);
+            f12 = !ImGui::GetIO().WantCaptureKeyboard && ImGui::IsKeyPressed(GLFW_KEY_F12, false);
+        }
+        draw_panels(state);
+
+        // Act on what the panels asked for, before drawing, so this frame shows it.
+        if (state.build_requested) {
+            state.build_requested = false;
+            rebuild(*scene, state, view);
+        }
+        if (state.reset_camera_requested) {
+            state.reset_camera_requested = false;
+            view.camera().reset(scene->bounds);
+        }
+        view.boxes().select(state.boxes);
+        state.boxes_drawn = view.boxes().instance_count();
+
+        view.draw(w, h, state.view);
+        gpu.imgui->end_frame();
+        // The frame is complete when the GL has executed it, not when the calls were queued.
+        glFinish();
+        const double ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+
+        const bool final_frame = frames != 0 && frame + 1 == frames;
+        if (final_frame && !o.screenshot.empty())
+            write_failed |= !save_screenshot(o.screenshot, w, h);
+        if (f12)
+            write_failed |= !save_screenshot(
+                "accelscope-screenshot-" + std::to_string(++screenshots) + ".png", w, h);
+        if (gpu.window) gpu.window->swap_buffers();
+
+        state.frame_ms = ms;
+        ++drawn;
+        // The first frame compiles and JITs shaders (llvmpipe): reported apart from the rest.
+        if (frame == 0) {
+            first_ms = ms;
+        } else {
+            sum_ms += ms;
+            min_ms = std::min(min_ms, ms);
+            max_ms = std::max(max_ms, ms);
+            ++timed;
+        }
+    }
+
+    std::printf("view       %s (%zu triangles), %s BVH of %llu nodes, depth %u, built in %.3f s\n",
+                state.scene_name.c_str(), scene->size(), builder_name(state.built_params.builder),
+                static_cast<unsigned long long>(state.stats.nodes), state.stats.depth_max,
+                state.build_seconds);
+    std::printf("context    %s, %s\n", o.headless ? "headless EGL" : "GLFW window",
+                current_gl_version().c_str());
+    std::printf("boxes      %llu drawn (depth %u..%u%s)\n",
+                static_cast<unsigned long long>(state.boxes_drawn), state.boxes.depth_min,
+                state.boxes.depth_max, state.boxes.leaves_only ? ", leaves only" : "");
+    std::printf("frames     %u at %u x %u, first %.2f ms\n", drawn, o.width, o.height, first_ms);
+    if (timed)
+        std::printf("frame time %.2f ms mean, %.2f min, %.2f max (frames 2..%u)\n", sum_ms / timed,
+                    min_ms, max_ms, drawn);
+    std::printf("gl errors  %llu\n", static_cast<unsigned long long>(gpu.debug->errors()));
+    for (const std::string& m : gpu.debug->messages()) std::fprintf(stderr, "gl error: %s\n", m.c_str());
+    return write_failed ? kExitFailure : kExitOk;
+}
+
+}  // namespace accelscope

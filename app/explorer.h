@@ -1,0 +1,32 @@
+#pragma once
+// The explorer: loads a scene, builds its BVH, and runs the frame loop of the 3D view and the UI
+// panels, in a GLFW window or headless (EGL surfaceless into an offscreen framebuffer).
+#include "core/bvh/build_params.h"
+#include "render/box_overlay.h"
+#include "render/scene_view.h"
+
+#include <cstdint>
+#include <string>
+
+namespace accelscope {
+
+struct ExplorerOptions {
+    std::string scene;  // a SCENE spec as load_scene takes it
+    BvhBuildParams params;
+    BoxSelection boxes;
+    ViewSettings view;
+    uint32_t width = 1280, height = 800;
+    // Frames to render before exiting; 0 = until the window is closed (headless: kHeadlessFrames).
+    uint32_t frames = 0;
+    std::string screenshot;  // PNG of the final frame, when set
+    bool headless = false;
+
+    // ImGui sizes an auto-fit window during its first frame and shows it from the second: a
+    // headless run draws three frames by default so its final frame shows the panels laid out.
+    static constexpr uint32_t kHeadlessFrames = 3;
+};
+
+// Returns the process exit code (kExitOk, kExitFailure).
+int run_explorer(const ExplorerOptions& options);
+
+}  // namespace accelscope

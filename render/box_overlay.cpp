@@ -1,0 +1,121 @@
+#include "render/box_overlay.h"
+
+#include "core/render/color_map.h"
+#include "render/gl.h"
+#include "render/shaders/box_frag.glsl.h"
+#include "render/shaders/box_vert.glsl.h"
+
+#include <algorithm>
+#include <glm/gtc/type_ptr.hpp>
+
+namespace accelscope {
+
+namespace {
+
+// The per-instance attributes, as the vertex shader reads them (locations 0, 1, 2).
+struct BoxInstance {
+    glm::vec3 bmin;
+    glm::vec3 bmax;
+    Rgba8 color;
+};
+static_assert(sizeof(BoxInstance) == 28);
+
+constexpr GLsizei kVerticesPerBox = 24;  // 12 edges
+
+}  // namespace
+
+std::vector<uint32_t> node_depths(const Bvh& bvh) {
+    std::vector<uint32_t> depth(bvh.nodes.size(), 0);
+    // Children are stored after their parent (first > parent index) by every builder, but do not
+    // rely on it: walk from the root with an explicit stack.
+    std::vector<uint32_t> stack;
+    if (!bvh.nodes.empty()) stack.push_back(0);
+    while (!stack.empty()) {
+        const uint32_t n = stack.back();
+        stack.pop_back();
+        const BvhNode& node = bvh.nodes[n];
+        if (node.is_leaf()) continue;
+        for (uint32_t c : {node.left(), node.right()}) {
+            depth[c] = depth[n] + 1;
+            stack.push_back(c);
+        }
+    }
+    return depth;
+}
+
+Rgba8 box_color(const BoxSelection& s, uint32_t depth) {
+    if (!s.color_by_depth) {
+        const glm::vec3 c = glm::clamp(s.color, 0.0f, 1.0f) * 255.0f + 0.5f;
+        return Rgba8{uint8_t(c.r), uint8_t(c.g), uint8_t(c.b), 255};
+    }
+    // The map spans the selected range, so the shown depths use all of it.
+    const float span = float(std::max(1u, s.depth_max - std::min(s.depth_min, s.depth_max)));
+    return viridis((float(depth) - float(s.depth_min)) / span);
+}
+
+BoxOverlay::~BoxOverlay() {
+    if (vbo_) glDeleteBuffers(1, &vbo_);
+    if (vao_) glDeleteVertexArrays(1, &vao_);
+}
+
+std::string BoxOverlay::init() {
+    if (std::string err = program_.build("box", shaders::k_box_vert, shaders::k_box_frag); !err.empty())
+        return err;
+    glCreateVertexArrays(1, &vao_);
+    glCreateBuffers(1, &vbo_);
+    glVertexArrayVertexBuffer(vao_, 0, vbo_, 0, sizeof(BoxInstance));
+    glVertexArrayBindingDivisor(vao_, 0, 1);  // every attribute advances once per box
+    const GLuint offsets[] = {offsetof(BoxInstance, bmin), offsetof(BoxInstance, bmax)};
+    for (GLuint a = 0; a < 2; ++a) {
+        glEnableVertexArrayAttrib(vao_, a);
+        glVertexArrayAttribFormat(vao_, a, 3, GL_FLOAT, GL_FALSE, offsets[a]);
+        glVertexArrayAttribBinding(vao_, a, 0);
+    }
+    glEnableVertexArrayAttrib(vao_, 2);
+    glVertexArrayAttribFormat(vao_, 2, 4, GL_UNSIGNED_BYTE, GL_TRUE, offsetof(BoxInstance, color));
+    glVertexArrayAttribBinding(vao_, 2, 0);
+    return {};
+}
+
+void BoxOverlay::set_tree(const Bvh& bvh) {
+    const std::vector<uint32_t> depth = node_depths(bvh);
+    nodes_.resize(bvh.nodes.size());
+    tree_depth_ = 0;
+    for (size_t i = 0; i < bvh.nodes.size(); ++i) {
+        nodes_[i] = Node{bvh.nodes[i].bmin, bvh.nodes[i].bmax, depth[i], bvh.nodes[i].is_leaf()};
+        tree_depth_ = std::max(tree_depth_, depth[i]);
+    }
+    upload_instances();
+}
+
+void BoxOverlay::select(const BoxSelection& selection) {
+    if (selection == selection_) return;
+    selection_ = selection;
+    upload_instances();
+}
+
+void BoxOverlay::upload_instances() {
+    std::vector<BoxInstance> boxes;
+    for (const Node& n : nodes_) {
+        if (n.depth < selection_.depth_min || n.depth > selection_.depth_max) continue;
+        if (selection_.leaves_only && !n.leaf) continue;
+        boxes.push_back(BoxInstance{n.bmin, n.bmax, box_color(selection_, n.depth)});
+    }
+    instances_ = boxes.size();
+    glNamedBufferData(vbo_, GLsizeiptr(boxes.size() * sizeof(BoxInstance)),
+                      boxes.empty() ? nullptr : boxes.data(), GL_STATIC_DRAW);
+}
+
+void BoxOverlay::draw(const glm::mat4& view_projection) const {
+    if (instances_ == 0) return;
+    program_.use();
+    glUniformMatrix4fv(program_.uniform("u_view_proj"), 1, GL_FALSE, glm::value_ptr(view_projection));
+    glBindVertexArray(vao_);
+    // Lines exactly on a mesh face should show, not flicker: LEQUAL against the mesh depth.
+    glDepthFunc(GL_LEQUAL);
+    glDrawArraysInstanced(GL_LINES, 0, kVerticesPerBox, GLsizei(instances_));
+    glDepthFunc(GL_LESS);
+    glBindVertexArray(0);
+}
+
+}  // namespace accelscope

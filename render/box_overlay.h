@@ -1,0 +1,67 @@
+#pragma once
+// The node boxes of a BVH as wire cubes: one instance per box, all drawn with ONE instanced draw
+// call (24 line vertices generated in the vertex shader), depth-tested against the mesh. Which
+// boxes are drawn is a BoxSelection: a depth range, or only the leaves within it, coloured by
+// depth through the viridis map over the selected range, or in one colour.
+#include "core/bvh/bvh.h"
+#include "core/render/image.h"
+#include "render/shader_program.h"
+
+#include <cstdint>
+#include <glm/glm.hpp>
+#include <string>
+#include <vector>
+
+namespace accelscope {
+
+struct BoxSelection {
+    uint32_t depth_min = 0;  // root = depth 0
+    uint32_t depth_max = 6;  // inclusive
+    bool leaves_only = false;
+    bool color_by_depth = true;
+    glm::vec3 color{1.0f, 0.55f, 0.1f};  // when not colouring by depth
+    friend bool operator==(const BoxSelection&, const BoxSelection&) = default;
+};
+
+// Depth of every node (root = 0), from the child links.
+std::vector<uint32_t> node_depths(const Bvh& bvh);
+
+// The colour of a box at `depth` under the selection (what the legend shows).
+Rgba8 box_color(const BoxSelection& selection, uint32_t depth);
+
+class BoxOverlay {
+  public:
+    BoxOverlay() = default;
+    ~BoxOverlay();
+    BoxOverlay(const BoxOverlay&) = delete;
+    BoxOverlay& operator=(const BoxOverlay&) = delete;
+
+    std::string init();
+    // Takes the boxes and depths of a new tree (copied: the overlay does not keep the Bvh) and
+    // re-applies the current selection.
+    void set_tree(const Bvh& bvh);
+    // Rebuilds the instance buffer when the selection changed.
+    void select(const BoxSelection& selection);
+    void draw(const glm::mat4& view_projection) const;
+
+    const BoxSelection& selection() const { return selection_; }
+    size_t instance_count() const { return instances_; }
+    uint32_t tree_depth() const { return tree_depth_; }  // deepest node; 0 for an empty tree
+
+  private:
+    struct Node {
+        glm::vec3 bmin, bmax;
+        uint32_t depth;
+        bool leaf;
+    };
+    void upload_instances();
+
+    ShaderProgram program_;
+    unsigned vao_ = 0, vbo_ = 0;
+    std::vector<Node> nodes_;
+    BoxSelection selection_;
+    size_t instances_ = 0;
+    uint32_t tree_depth_ = 0;
+};
+
+}  // namespace accelscope

@@ -1,0 +1,35 @@
+#pragma once
+// The explorer's camera: a core Camera (eye, target, up, vertical fov) moved by orbit, pan and zoom.
+// Its view and projection reproduce the core camera's rays exactly (glm::lookAt builds the same
+// frame as CameraRays: forward, right = forward x up, up' = right x forward; glm::perspective the
+// same tan(fov/2) scaling), so the raster view and the CPU ray tracer show the same picture.
+#include "core/geometry/aabb.h"
+#include "core/render/camera.h"
+
+#include <glm/glm.hpp>
+
+namespace accelscope {
+
+class OrbitCamera {
+  public:
+    // Camera::benchmark(bounds); near/far planes are fitted to the bounds.
+    void reset(const Aabb& scene_bounds);
+
+    const Camera& camera() const { return camera_; }
+    void set_camera(const Camera& c) { camera_ = c; }
+
+    // Mouse motion in pixels over a viewport `height` pixels tall.
+    void orbit(float dx, float dy);
+    void pan(float dx, float dy, float viewport_height);
+    // Wheel steps: positive moves closer.
+    void zoom(float steps);
+
+    glm::mat4 view() const;
+    glm::mat4 projection(float aspect) const;
+
+  private:
+    Camera camera_;
+    Aabb bounds_{glm::vec3(0.0f), glm::vec3(1.0f)};
+};
+
+}  // namespace accelscope

@@ -1,0 +1,116 @@
+// `accelscope view`: the explorer's frames saved as PNG, headless through EGL and in a real window
+// under Xvfb when xvfb-run is installed. These tests hold the x_display ctest lock (tests/CMakeLists).
+#include <gtest/gtest.h>
+
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wall"
+#pragma GCC diagnostic ignored "-Wextra"
+#include <stb_image.h>
+#pragma GCC diagnostic pop
+
+#include <cstdlib>
+#include <cstring>
+#include <set>
+
+#include "cli_runner.h"
+
+using namespace accelscope::test;
+
+namespace {
+
+struct Png {
+    int width = 0, height = 0;
+    std::set<uint32_t> colours;  // distinct RGBA values
+};
+
+Png read_png(const std::filesystem::path& p) {
+    Png png;
+    int channels = 0;
+    unsigned char* data = stbi_load(p.string().c_str(), &png.width, &png.height, &channels, 4);
+    if (!data) return png;
+    for (int i = 0; i < png.width * png.height; ++i) {
+        uint32_t c;
+        std::memcpy(&c, data + 4 * i, 4);
+        png.colours.insert(c);
+    }
+    stbi_image_free(data);
+    return png;
+}
+
+void expect_explorer_frame(const RunResult& r, const std::filesystem::path& png_path) {
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_NE(r.output.find("gl errors  0"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("frames     3"), std::string::npos) << r.output;
+    const Png png = read_png(png_path);
+    EXPECT_EQ(png.width, 640);
+    EXPECT_EQ(png.height, 400);
+    // Mesh shading, box colours, panels: far from a uniform image.
+    EXPECT_GT(png.colours.size(), 50u);
+}
+
+// Runs a shell command line (for the prefixes run_accelscope cannot add: xvfb-run, env).
+RunResult run_shell(const std::string& cmd) {
+    RunResult r;
+    FILE* pipe = popen((cmd + " 2>&1").c_str(), "r");
+    if (!pipe) return r;
+    char buf[4096];
+    size_t got;
+    while ((got = fread(buf, 1, sizeof buf, pipe)) > 0) r.output.append(buf, got);
+    const int status = pclose(pipe);
+    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    return r;
+}
+
+std::string exe() { return quoted(accelscope_exe()); }
+
+bool have_xvfb() { return std::system("command -v xvfb-run > /dev/null 2>&1") == 0; }
+
+TEST(CliView, HeadlessScreenshot) {
+    TempDir dir;
+    const auto out = dir / "out.png";
+    const RunResult r = run_accelscope(
+        args("view --headless --frames 3 --width 640 --height 400 --screenshot", quoted(out)));
+    if (r.exit_code == 1 && r.output.find("EGL") != std::string::npos)
+        GTEST_SKIP() << "no EGL surfaceless context here: " << r.output;
+    expect_explorer_frame(r, out);
+    EXPECT_NE(r.output.find("headless EGL"), std::string::npos) << r.output;
+}
+
+TEST(CliView, DepthRangeChangesTheScreenshot) {
+    TempDir dir;
+    const auto a = dir / "a.png", b = dir / "b.png";
+    const RunResult ra = run_accelscope(args("view --headless --width 320 --height 200 --depth-max 0 --screenshot", quoted(a)));
+    if (ra.exit_code == 1 && ra.output.find("EGL") != std::string::npos)
+        GTEST_SKIP() << "no EGL surfaceless context here: " << ra.output;
+    const RunResult rb = run_accelscope(args("view --headless --width 320 --height 200 --depth-max 8 --leaves-only --screenshot", quoted(b)));
+    ASSERT_EQ(ra.exit_code, 0) << ra.output;
+    ASSERT_EQ(rb.exit_code, 0) << rb.output;
+    EXPECT_NE(ra.output.find("boxes      1 drawn"), std::string::npos) << ra.output;
+    EXPECT_NE(read_png(a).colours, read_png(b).colours);
+}
+
+TEST(CliView, WindowScreenshotUnderXvfb) {
+    if (!have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed: the windowed path is not tested";
+    TempDir dir;
+    const auto out = dir / "out.png";
+    const RunResult r = run_shell(args("xvfb-run -a -s '-screen 0 1280x800x24'", exe(),
+                                       "view --frames 3 --width 640 --height 400 --screenshot",
+                                       quoted(out)));
+    expect_explorer_frame(r, out);
+    EXPECT_NE(r.output.find("GLFW window"), std::string::npos) << r.output;
+}
+
+TEST(CliView, NoDisplayIsAClearError) {
+    const RunResult r = run_shell(args("env -u DISPLAY", exe(), "view"));
+    EXPECT_EQ(r.exit_code, 1) << r.output;
+    EXPECT_NE(r.output.find("no display (DISPLAY is not set)"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("--headless"), std::string::npos) << r.output;
+}
+
+TEST(CliView, InvertedDepthRangeIsAUsageError) {
+    const RunResult r = run_accelscope("view --headless --depth-min 5 --depth-max 2");
+    EXPECT_EQ(r.exit_code, 2) << r.output;
+    EXPECT_NE(r.output.find("depth-min = 5"), std::string::npos) << r.output;
+}
+
+}  // namespace

@@ -1,0 +1,14 @@
+#pragma once
+// The explorer's panels, one file each; draw_panels lays them out on first use.
+#include "ui/explorer_state.h"
+
+namespace accelscope {
+
+void draw_structure_panel(ExplorerState& state);
+void draw_boxes_panel(ExplorerState& state);
+void draw_view_panel(ExplorerState& state);
+void draw_statistics_panel(const ExplorerState& state);
+
+void draw_panels(ExplorerState& state);
+
+}  // namespace accelscope

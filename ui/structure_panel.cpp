@@ -1,0 +1,64 @@
+// Structure panel: the builder and every BvhBuildParams field, each limited to the range core
+// validate() accepts, and the Build button.
+#include "core/bvh/build_params.h"
+#include "ui/imgui_include.h"
+#include "ui/panels.h"
+
+#include <algorithm>
+
+namespace accelscope {
+
+namespace {
+
+constexpr BvhBuilder kBuilders[] = {BvhBuilder::MedianSpatial, BvhBuilder::MedianObject,
+                                    BvhBuilder::SweepSah, BvhBuilder::BinnedSah};
+
+// An unsigned field edited as an int, clamped to [lo, hi] (InputInt itself does not clamp).
+void input_uint(const char* label, uint32_t& value, uint32_t lo, uint32_t hi, const char* help) {
+    int v = int(value);
+    if (ImGui::InputInt(label, &v)) value = uint32_t(std::clamp<int64_t>(v, lo, hi));
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s (%u..%u)", help, lo, hi);
+}
+
+}  // namespace
+
+void draw_structure_panel(ExplorerState& state) {
+    if (!ImGui::Begin("Structure")) {
+        ImGui::End();
+        return;
+    }
+    BvhBuildParams& p = state.params;
+    if (ImGui::BeginCombo("builder", builder_name(p.builder))) {
+        for (BvhBuilder b : kBuilders)
+            if (ImGui::Selectable(builder_name(b), b == p.builder)) p.builder = b;
+        ImGui::EndCombo();
+    }
+    ImGui::DragFloat("K_T", &p.cost.kt, 0.01f, 0.0f, 1e6f, "%.3f", ImGuiSliderFlags_AlwaysClamp);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("SAH cost of one traversal step (0..1e6)");
+    ImGui::DragFloat("K_I", &p.cost.ki, 0.01f, 1e-6f, 1e6f, "%.3f", ImGuiSliderFlags_AlwaysClamp);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("SAH cost of one ray/triangle test (1e-6..1e6)");
+    input_uint("max leaf", p.max_leaf, 1, BvhBuildParams::kMaxLeafLimit, "most primitives per leaf");
+    // min_leaf's upper end is max_leaf, as validate() requires.
+    p.min_leaf = std::min(p.min_leaf, p.max_leaf);
+    input_uint("min leaf", p.min_leaf, 1, p.max_leaf, "SAH builders do not split nodes this small");
+    const bool binned = p.builder == BvhBuilder::BinnedSah;
+    ImGui::BeginDisabled(!binned);  // the other builders ignore the bin count
+    input_uint("bins", p.bins, 2, BvhBuildParams::kMaxBins, "binned SAH: bins per axis");
+    ImGui::EndDisabled();
+    input_uint("max depth", p.max_depth, 1, BvhBuildParams::kMaxDepth, "deeper nodes become leaves");
+    ImGui::Checkbox("parallel", &p.parallel);
+
+    const std::string err = validate(p);
+    ImGui::BeginDisabled(!err.empty());
+    if (ImGui::Button("Build")) state.build_requested = true;
+    ImGui::EndDisabled();
+    if (!err.empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.4f, 1), "%s", err.c_str());
+    if (state.has_bvh) {
+        ImGui::SameLine();
+        ImGui::TextDisabled("last: %s, %.3f s", builder_name(state.built_params.builder),
+                            state.build_seconds);
+    }
+    ImGui::End();
+}
+
+}  // namespace accelscope
