@@ -1,5 +1,6 @@
-// `accelscope view [SCENE] [build options] [--frames N --screenshot OUT.png]
-//  [--depth-min A --depth-max B] [--leaves-only] [--wireframe] [--width W --height H] [--headless]`:
+// `accelscope view [SCENE] [build options] [--build B1,B2,...] [--frames N --screenshot OUT.png]
+//  [--depth-min A --depth-max B] [--leaves-only] [--wireframe] [--select-node N] [--raytrace MODE]
+//  [--width W --height H] [--headless]`:
 // the explorer window (or, with --headless, the same frames rendered offscreen through EGL).
 #include "app/cli_common.h"
 #include "app/commands.h"
@@ -8,6 +9,9 @@
 #include <cstdlib>
 #include <iostream>
 #include <memory>
+#include <optional>
+#include <string>
+#include <vector>
 
 namespace accelscope {
 
@@ -16,8 +20,10 @@ namespace {
 struct ViewCommandOptions {
     std::string scene;
     BuildOptions build;
+    std::vector<std::string> builds;  // --build: builder names, one structure each
     unsigned threads = 0;
     ExplorerOptions explorer;
+    std::string raytrace;  // --raytrace MODE
 };
 
 constexpr uint32_t kMaxViewSize = 16384;
@@ -32,6 +38,10 @@ void add_view_command(CLI::App& app, CommandResult& result) {
     add_scene_argument(*cmd, opts->scene);
     add_build_options(*cmd, opts->build);
     add_threads_option(*cmd, opts->threads);
+    cmd->add_option("--build", opts->builds,
+                    "build one structure per builder named (comma-separated: " + builder_names() +
+                        ") with the build options, side by side; the first is active")
+        ->delimiter(',');
     cmd->add_option("--frames", e.frames,
                     "render this many frames, then exit (0 = until the window is closed; "
                     "--headless: " + std::to_string(ExplorerOptions::kHeadlessFrames) + ")")
@@ -42,6 +52,10 @@ void add_view_command(CLI::App& app, CommandResult& result) {
     cmd->add_option("--depth-max", e.boxes.depth_max, "deepest node boxes drawn")->capture_default_str();
     cmd->add_flag("--leaves-only", e.boxes.leaves_only, "draw only the leaf boxes within the depth range");
     cmd->add_flag("--wireframe", e.view.wireframe, "draw the triangle edges over the shaded mesh");
+    cmd->add_option("--select-node", e.select_node,
+                    "select this node of the active structure (tree view, inspector, highlighted boxes)");
+    cmd->add_option("--raytrace", opts->raytrace,
+                    "show the CPU ray tracer's image in this mode (" + render_mode_names() + ")");
     cmd->add_option("--width", e.width, "window / image width in pixels")
         ->check(CLI::Range(1u, kMaxViewSize))
         ->capture_default_str();
@@ -78,9 +92,29 @@ void add_view_command(CLI::App& app, CommandResult& result) {
                 return;
             }
         }
+        if (!opts->raytrace.empty()) {
+            e.raytrace = parse_render_mode(opts->raytrace);
+            if (!e.raytrace) {
+                std::cerr << "--raytrace: unknown mode '" << opts->raytrace << "' (valid: " << render_mode_names()
+                          << ")\n";
+                result.exit_code = kExitUsage;
+                return;
+            }
+        }
         const ThreadLimit limit(opts->threads);
         e.scene = opts->scene;
         e.params = opts->build.params;
+        for (const std::string& name : opts->builds) {
+            const std::optional<BvhBuilder> b = parse_builder(name);
+            if (!b) {
+                std::cerr << "--build: unknown builder '" << name << "' (valid: " << builder_names() << ")\n";
+                result.exit_code = kExitUsage;
+                return;
+            }
+            BvhBuildParams p = e.params;
+            p.builder = *b;
+            e.builds.push_back(p);
+        }
         result.exit_code = run_explorer(e);
     });
 }

@@ -1,6 +1,7 @@
 #include "app/explorer.h"
 
 #include "app/cli_common.h"
+#include "app/explorer_inspection.h"
 #include "app/write_png.h"
 #include "core/bvh/bvh_stats.h"
 #include "render/gl.h"
@@ -8,6 +9,7 @@
 #include "render/gl_debug.h"
 #include "render/offscreen_target.h"
 #include "render/readback.h"
+#include "ui/build_controller.h"
 #include "ui/imgui_include.h"
 #include "ui/imgui_layer.h"
 #include "ui/panels.h"
@@ -35,9 +37,11 @@ struct Gpu {
     std::unique_ptr<OffscreenTarget> target;  // headless only
     std::unique_ptr<SceneView> view;
     std::unique_ptr<ImguiLayer> imgui;
+    std::unique_ptr<ExplorerInspection> inspection;
 
     ~Gpu() {
         // Reverse order of creation; the context goes last.
+        inspection.reset();
         imgui.reset();
         view.reset();
         target.reset();
@@ -45,14 +49,14 @@ struct Gpu {
     }
 };
 
-void rebuild(const Scene& scene, ExplorerState& state, SceneView& view) {
-    const TimedBvh built = build_bvh_with_progress(scene, state.params);
-    state.built_params = state.params;
-    state.build_seconds = built.seconds;
-    state.stats = compute_stats(built.bvh, state.params.cost);
-    state.has_bvh = !built.bvh.empty();
-    view.boxes().set_tree(built.bvh);
-    state.tree_depth = view.boxes().tree_depth();
+// The box overlay shows the active structure (none: no boxes).
+void show_active(const ExplorerState& state, SceneView& view, uint32_t& tree_depth) {
+    const BuiltStructure* active = state.structures.active();
+    if (active)
+        view.boxes().set_tree(active->bvh);
+    else
+        view.boxes().set_tree(Bvh{});
+    tree_depth = view.boxes().tree_depth();
 }
 
 // Interactive camera: mouse input that ImGui does not claim (it is not over a panel).
@@ -121,13 +125,31 @@ int run_explorer(const ExplorerOptions& o) {
     ExplorerState state;
     state.scene_name = scene_display_name(o.scene);
     state.scene_triangles = scene->size();
+    state.log.info("loaded " + state.scene_name + ", " + std::to_string(scene->size()) + " triangles");
     state.params = o.params;
     state.boxes = o.boxes;
     state.view = o.view;
     view.boxes().select(state.boxes);
-    rebuild(*scene, state, view);
+    // The structures asked for up front are built before the first frame (a headless run's
+    // screenshot shows them); later builds run on the controller's background job.
+    BuildController builds(*scene);
+    if (o.builds.empty()) builds.build_now(state, o.params);
+    for (const BvhBuildParams& p : o.builds) builds.build_now(state, p);
+    state.structures.set_active(0);
+    builds.update(state);
+    show_active(state, view, state.tree_depth);
 
     gpu.imgui = std::make_unique<ImguiLayer>(gpu.window ? gpu.window->window() : nullptr);
+    gpu.inspection = std::make_unique<ExplorerInspection>(*scene, o.select_node);
+    if (error = gpu.inspection->init(); !error.empty()) {
+        std::cerr << "accelscope view: " << error << "\n";
+        return kExitFailure;
+    }
+    ExplorerInspection& inspection = *gpu.inspection;
+    if (o.raytrace) {
+        state.raytrace = true;
+        state.raytrace_mode = *o.raytrace;
+    }
 
     const uint32_t frames = o.frames ? o.frames : (o.headless ? ExplorerOptions::kHeadlessFrames : 0);
     double sum_ms = 0.0, min_ms = 1e30, max_ms = 0.0, first_ms = 0.0;
@@ -151,15 +173,13 @@ int run_explorer(const ExplorerOptions& o) {
         bool f12 = false;
         if (gpu.window) {
             handle_camera_input(view, h);
+            inspection.handle_click(state, view, w, h);
             f12 = !ImGui::GetIO().WantCaptureKeyboard && ImGui::IsKeyPressed(GLFW_KEY_F12, false);
         }
         draw_panels(state);
 
         // Act on what the panels asked for, before drawing, so this frame shows it.
-        if (state.build_requested) {
-            state.build_requested = false;
-            rebuild(*scene, state, view);
-        }
+        if (builds.update(state)) show_active(state, view, state.tree_depth);
         if (state.reset_camera_requested) {
             state.reset_camera_requested = false;
             view.camera().reset(scene->bounds);
@@ -167,7 +187,9 @@ int run_explorer(const ExplorerOptions& o) {
         view.boxes().select(state.boxes);
         state.boxes_drawn = view.boxes().instance_count();
 
-        view.draw(w, h, state.view);
+        // Headless frames wait for the ray-traced image, so a screenshot shows it.
+        inspection.update(state, view, w, h, o.headless);
+        inspection.draw(state, view, w, h);
         gpu.imgui->end_frame();
         // The frame is complete when the GL has executed it, not when the calls were queued.
         glFinish();
@@ -198,6 +220,8 @@ int run_explorer(const ExplorerOptions& o) {
                 state.scene_name.c_str(), scene->size(), builder_name(state.built_params.builder),
                 static_cast<unsigned long long>(state.stats.nodes), state.stats.depth_max,
                 state.build_seconds);
+    std::printf("structures %zu, active %s\n", state.structures.size(),
+                state.structures.active() ? state.structures.active()->name.c_str() : "none");
     std::printf("context    %s, %s\n", o.headless ? "headless EGL" : "GLFW window",
                 current_gl_version().c_str());
     std::printf("boxes      %llu drawn (depth %u..%u%s)\n",
@@ -207,6 +231,7 @@ int run_explorer(const ExplorerOptions& o) {
     if (timed)
         std::printf("frame time %.2f ms mean, %.2f min, %.2f max (frames 2..%u)\n", sum_ms / timed,
                     min_ms, max_ms, drawn);
+    inspection.report(state);
     std::printf("gl errors  %llu\n", static_cast<unsigned long long>(gpu.debug->errors()));
     for (const std::string& m : gpu.debug->messages()) std::fprintf(stderr, "gl error: %s\n", m.c_str());
     return write_failed ? kExitFailure : kExitOk;

@@ -2,23 +2,30 @@
 // The explorer: loads a scene, builds its BVH, and runs the frame loop of the 3D view and the UI
 // panels, in a GLFW window or headless (EGL surfaceless into an offscreen framebuffer).
 #include "core/bvh/build_params.h"
+#include "core/render/render_modes.h"
 #include "render/box_overlay.h"
 #include "render/scene_view.h"
 
 #include <cstdint>
+#include <optional>
 #include <string>
+#include <vector>
 
 namespace accelscope {
 
 struct ExplorerOptions {
     std::string scene;  // a SCENE spec as load_scene takes it
     BvhBuildParams params;
+    // Structures built before the first frame, the first one active; empty: one of params.
+    std::vector<BvhBuildParams> builds;
     BoxSelection boxes;
     ViewSettings view;
     uint32_t width = 1280, height = 800;
     // Frames to render before exiting; 0 = until the window is closed (headless: kHeadlessFrames).
     uint32_t frames = 0;
     std::string screenshot;  // PNG of the final frame, when set
+    uint32_t select_node = kInvalidId;     // node selected in the first structure (tree, inspector)
+    std::optional<RenderMode> raytrace;    // start in the ray-traced view, in this mode
     bool headless = false;
 
     // ImGui sizes an auto-fit window during its first frame and shows it from the second: a

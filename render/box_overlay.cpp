@@ -21,6 +21,8 @@ struct BoxInstance {
 static_assert(sizeof(BoxInstance) == 28);
 
 constexpr GLsizei kVerticesPerBox = 24;  // 12 edges
+constexpr Rgba8 kHighlightColor{255, 255, 255, 255};  // the selected node's own box
+constexpr float kDim = 0.3f;                           // colour scale outside the highlighted subtree
 
 }  // namespace
 
@@ -81,8 +83,10 @@ void BoxOverlay::set_tree(const Bvh& bvh) {
     const std::vector<uint32_t> depth = node_depths(bvh);
     nodes_.resize(bvh.nodes.size());
     tree_depth_ = 0;
+    highlight_ = kInvalidId;  // node ids of the previous tree mean nothing in this one
     for (size_t i = 0; i < bvh.nodes.size(); ++i) {
-        nodes_[i] = Node{bvh.nodes[i].bmin, bvh.nodes[i].bmax, depth[i], bvh.nodes[i].is_leaf()};
+        const BvhNode& n = bvh.nodes[i];
+        nodes_[i] = Node{n.bmin, n.bmax, depth[i], n.is_leaf() ? kInvalidId : n.left()};
         tree_depth_ = std::max(tree_depth_, depth[i]);
     }
     upload_instances();
@@ -94,12 +98,41 @@ void BoxOverlay::select(const BoxSelection& selection) {
     upload_instances();
 }
 
+void BoxOverlay::highlight(uint32_t node) {
+    if (node >= nodes_.size()) node = kInvalidId;
+    if (node == highlight_) return;
+    highlight_ = node;
+    upload_instances();
+}
+
 void BoxOverlay::upload_instances() {
+    // With a highlighted node: 1 for the boxes of its subtree, found by walking the child links.
+    std::vector<uint8_t> lit;
+    if (highlight_ != kInvalidId) {
+        lit.assign(nodes_.size(), 0);
+        std::vector<uint32_t> stack{highlight_};
+        while (!stack.empty()) {
+            const uint32_t n = stack.back();
+            stack.pop_back();
+            lit[n] = 1;
+            if (nodes_[n].left != kInvalidId) {
+                stack.push_back(nodes_[n].left);
+                stack.push_back(nodes_[n].left + 1);
+            }
+        }
+    }
     std::vector<BoxInstance> boxes;
-    for (const Node& n : nodes_) {
+    for (uint32_t i = 0; i < nodes_.size(); ++i) {
+        const Node& n = nodes_[i];
         if (n.depth < selection_.depth_min || n.depth > selection_.depth_max) continue;
-        if (selection_.leaves_only && !n.leaf) continue;
-        boxes.push_back(BoxInstance{n.bmin, n.bmax, box_color(selection_, n.depth)});
+        if (selection_.leaves_only && n.left != kInvalidId) continue;
+        Rgba8 c = box_color(selection_, n.depth);
+        if (i == highlight_) {
+            c = kHighlightColor;
+        } else if (!lit.empty() && !lit[i]) {
+            c = Rgba8{uint8_t(c.r * kDim), uint8_t(c.g * kDim), uint8_t(c.b * kDim), 255};
+        }
+        boxes.push_back(BoxInstance{n.bmin, n.bmax, c});
     }
     instances_ = boxes.size();
     glNamedBufferData(vbo_, GLsizeiptr(boxes.size() * sizeof(BoxInstance)),

@@ -42,17 +42,21 @@ class BoxOverlay {
     void set_tree(const Bvh& bvh);
     // Rebuilds the instance buffer when the selection changed.
     void select(const BoxSelection& selection);
+    // Highlights node `node`'s subtree: its boxes keep their colours (the node itself is drawn
+    // white), every other box is dimmed. kInvalidId (the default) highlights nothing.
+    void highlight(uint32_t node);
     void draw(const glm::mat4& view_projection) const;
 
     const BoxSelection& selection() const { return selection_; }
     size_t instance_count() const { return instances_; }
     uint32_t tree_depth() const { return tree_depth_; }  // deepest node; 0 for an empty tree
+    uint32_t highlighted() const { return highlight_; }
 
   private:
     struct Node {
         glm::vec3 bmin, bmax;
         uint32_t depth;
-        bool leaf;
+        uint32_t left;  // kInvalidId for a leaf; the right child is left + 1
     };
     void upload_instances();
 
@@ -62,6 +66,7 @@ class BoxOverlay {
     BoxSelection selection_;
     size_t instances_ = 0;
     uint32_t tree_depth_ = 0;
+    uint32_t highlight_ = kInvalidId;
 };
 
 }  // namespace accelscope

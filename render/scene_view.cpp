@@ -34,4 +34,23 @@ void SceneView::draw(uint32_t width, uint32_t height, const ViewSettings& s) con
     glDisable(GL_DEPTH_TEST);
 }
 
+void SceneView::draw_boxes_over(uint32_t width, uint32_t height, const ViewSettings& s) const {
+    if (width == 0 || height == 0 || !s.show_boxes) return;
+    glViewport(0, 0, GLsizei(width), GLsizei(height));
+    glClearDepth(1.0);
+    glClear(GL_DEPTH_BUFFER_BIT);
+    glDisable(GL_BLEND);
+    glDisable(GL_SCISSOR_TEST);
+    glDisable(GL_CULL_FACE);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    const glm::mat4 view = camera_.view();
+    const glm::mat4 proj = camera_.projection(float(width) / float(height));
+    glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+    mesh_.draw(view, proj, false);
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    boxes_.draw(proj * view);
+    glDisable(GL_DEPTH_TEST);
+}
+
 }  // namespace accelscope

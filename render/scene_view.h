@@ -28,6 +28,9 @@ class SceneView {
 
     // Draws into the bound framebuffer's (0, 0, width, height).
     void draw(uint32_t width, uint32_t height, const ViewSettings& settings) const;
+    // Draws the node boxes (when shown) over what the framebuffer holds, e.g. a ray-traced image:
+    // the mesh goes into the depth buffer only, so it hides the boxes behind it as in draw().
+    void draw_boxes_over(uint32_t width, uint32_t height, const ViewSettings& settings) const;
     // The view-projection the last draw of a width x height frame uses (tests project boxes).
     glm::mat4 view_projection(uint32_t width, uint32_t height) const;
 

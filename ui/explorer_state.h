@@ -4,11 +4,17 @@
 // function serves the panel, the CLI and the tests alike.
 #include "core/bvh/build_params.h"
 #include "core/bvh/bvh_stats.h"
+#include "core/render/render_modes.h"
 #include "render/box_overlay.h"
+#include "render/node_queries.h"
 #include "render/scene_view.h"
+#include "ui/message_log.h"
+#include "ui/structure_list.h"
 
 #include <cstdint>
+#include <memory>
 #include <string>
+#include <unordered_set>
 
 namespace accelscope {
 
@@ -25,12 +31,40 @@ struct ExplorerState {
     BvhStats stats;
     double build_seconds = 0.0;
 
+    // Built structures side by side, one active (the fields above mirror the active one); the
+    // background build (BuildController) and the requests the panels raise for it.
+    StructureList structures;
+    bool auto_rebuild = false;      // a parameter change rebuilds (debounced) into the active one
+    bool cancel_requested = false;  // Cancel button; the app clears it
+    bool build_running = false;     // set by the app each frame
+    float build_progress = 0.0f;    // 0..1 of the running build
+    bool rebuild_pending = false;   // auto-rebuild waits for the parameters to settle
+
+    // Messages: load errors, builds finished or cancelled.
+    MessageLog log;
+
     // Boxes and view.
     BoxSelection boxes;
     ViewSettings view;
     bool reset_camera_requested = false;
     uint32_t tree_depth = 0;   // deepest node of the current tree (slider range)
     uint64_t boxes_drawn = 0;  // instances in the overlay after the last selection
+
+    // Inspection of the active structure: a shared copy of its tree and lookups (set by the app
+    // whenever the active structure changes; the ray-traced view's job holds it while rendering),
+    // the selected node (tree view, inspector links, picking) and the tree view's open nodes.
+    std::shared_ptr<const Bvh> tree;
+    std::shared_ptr<const BvhIndex> tree_index;
+    uint32_t selected_node = kInvalidId;
+    bool reveal_selected = false;  // tree view: open the selected node's ancestors and scroll to it
+    std::unordered_set<uint32_t> tree_open;
+
+    // Ray-traced view: the viewport shows the CPU renderer's image in raytrace_mode.
+    bool raytrace = false;
+    RenderMode raytrace_mode = RenderMode::Shaded;
+    bool raytrace_running = false;     // set by the app each frame
+    double raytrace_progress = 0.0;    // 0..1 of the running render
+    uint32_t raytrace_scale = 0;       // heatmap modes: the count at the top of the shown image's colour bar
 
     // Frame timing, measured by the app: the previous frame's wall time.
     double frame_ms = 0.0;

@@ -8,6 +8,10 @@ void draw_structure_panel(ExplorerState& state);
 void draw_boxes_panel(ExplorerState& state);
 void draw_view_panel(ExplorerState& state);
 void draw_statistics_panel(const ExplorerState& state);
+void draw_structures_panel(ExplorerState& state);  // comparison table of the built structures
+void draw_messages_panel(ExplorerState& state);
+void draw_tree_panel(ExplorerState& state);  // lazily expanded tree of the active BVH
+void draw_node_inspector_panel(ExplorerState& state);  // the selected node
 
 void draw_panels(ExplorerState& state);
 

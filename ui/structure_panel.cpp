@@ -1,5 +1,6 @@
 // Structure panel: the builder and every BvhBuildParams field, each limited to the range core
-// validate() accepts, and the Build button.
+// validate() accepts, the Build button, the running build's progress bar and Cancel button, and
+// the auto-rebuild option.
 #include "core/bvh/build_params.h"
 #include "ui/imgui_include.h"
 #include "ui/panels.h"
@@ -49,15 +50,24 @@ void draw_structure_panel(ExplorerState& state) {
     ImGui::Checkbox("parallel", &p.parallel);
 
     const std::string err = validate(p);
-    ImGui::BeginDisabled(!err.empty());
+    ImGui::BeginDisabled(!err.empty() || state.build_running);
     if (ImGui::Button("Build")) state.build_requested = true;
     ImGui::EndDisabled();
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("build a new structure next to the others, on a background job");
+    ImGui::SameLine();
+    ImGui::Checkbox("auto-rebuild", &state.auto_rebuild);
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("a parameter change rebuilds the active structure (cancelling a running build)");
     if (!err.empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.4f, 1), "%s", err.c_str());
-    if (state.has_bvh) {
+    if (state.build_running) {
+        ImGui::ProgressBar(state.build_progress, ImVec2(-70.0f, 0.0f));
         ImGui::SameLine();
-        ImGui::TextDisabled("last: %s, %.3f s", builder_name(state.built_params.builder),
-                            state.build_seconds);
+        if (ImGui::Button("Cancel")) state.cancel_requested = true;
+    } else if (state.rebuild_pending) {
+        ImGui::TextDisabled("rebuild when the parameters settle");
     }
+    if (const BuiltStructure* active = state.structures.active())
+        ImGui::TextDisabled("active: %s, %.3f s", active->name.c_str(), active->seconds);
     ImGui::End();
 }
 

@@ -107,6 +107,29 @@ TEST(CliView, NoDisplayIsAClearError) {
     EXPECT_NE(r.output.find("--headless"), std::string::npos) << r.output;
 }
 
+TEST(CliView, BuildSeveralStructuresFirstActive) {
+    TempDir dir;
+    const auto a = dir / "a.png", b = dir / "b.png";
+    const RunResult ra = run_accelscope(args(
+        "view --headless --width 640 --height 400 --build binned-sah,median-spatial --screenshot", quoted(a)));
+    if (ra.exit_code == 1 && ra.output.find("EGL") != std::string::npos)
+        GTEST_SKIP() << "no EGL surfaceless context here: " << ra.output;
+    expect_explorer_frame(ra, a);
+    EXPECT_NE(ra.output.find("structures 2, active BVH binned-sah #1"), std::string::npos) << ra.output;
+    // The other one active: other boxes, other statistics.
+    const RunResult rb = run_accelscope(args(
+        "view --headless --width 640 --height 400 --build median-spatial,binned-sah --screenshot", quoted(b)));
+    ASSERT_EQ(rb.exit_code, 0) << rb.output;
+    EXPECT_NE(rb.output.find("structures 2, active BVH median-spatial #1"), std::string::npos) << rb.output;
+    EXPECT_NE(read_png(a).colours, read_png(b).colours);
+}
+
+TEST(CliView, UnknownBuildIsAUsageError) {
+    const RunResult r = run_accelscope("view --headless --build binned-sah,quadtree");
+    EXPECT_EQ(r.exit_code, 2) << r.output;
+    EXPECT_NE(r.output.find("unknown builder 'quadtree'"), std::string::npos) << r.output;
+}
+
 TEST(CliView, InvertedDepthRangeIsAUsageError) {
     const RunResult r = run_accelscope("view --headless --depth-min 5 --depth-max 2");
     EXPECT_EQ(r.exit_code, 2) << r.output;

@@ -1,0 +1,76 @@
+// The Structure panel drawn by ImGui into an offscreen target (EGL surfaceless): while a build
+// runs it shows the progress bar (ImGui's PlotHistogram colour, filled to the progress) next to the
+// Cancel button, and without a running build it shows neither. Skips without EGL surfaceless.
+#include "../render/gl_test_context.h"
+#include "render/gl.h"
+#include "render/readback.h"
+#include "ui/imgui_include.h"
+#include "ui/imgui_layer.h"
+#include "ui/panels.h"
+
+#include <algorithm>
+#include <cstdlib>
+#include <memory>
+
+using namespace accelscope;
+
+namespace {
+
+constexpr uint32_t kW = 400, kH = 360;
+
+class StructurePanelTest : public test::GlTest {
+  protected:
+    void SetUp() override {
+        test::GlTest::SetUp();
+        if (IsSkipped()) return;
+        target_ = make_target(kW, kH);
+        imgui_ = std::make_unique<ImguiLayer>(nullptr);
+    }
+    void TearDown() override {
+        imgui_.reset();
+        target_.reset();
+        test::GlTest::TearDown();
+    }
+    // Pixels of the progress bar's fill colour after a few frames (the panel auto-fits first).
+    size_t progress_fill_pixels(const ExplorerState& s) {
+        ExplorerState state = s;
+        Image img;
+        for (int frame = 0; frame < 3; ++frame) {
+            glClearColor(0, 0, 0, 1);
+            glClear(GL_COLOR_BUFFER_BIT);
+            imgui_->begin_frame(kW, kH, 1.0f / 60.0f);
+            ImGui::SetNextWindowPos(ImVec2(0, 0), ImGuiCond_Always);
+            ImGui::SetNextWindowSize(ImVec2(float(kW), float(kH)), ImGuiCond_Always);
+            draw_structure_panel(state);
+            imgui_->end_frame();
+        }
+        img = read_framebuffer(kW, kH);
+        const ImVec4 c = ImGui::GetStyle().Colors[ImGuiCol_PlotHistogram];
+        const Rgba8 fill{uint8_t(c.x * 255 + 0.5f), uint8_t(c.y * 255 + 0.5f), uint8_t(c.z * 255 + 0.5f), 255};
+        return size_t(std::count_if(img.pixels.begin(), img.pixels.end(), [&](Rgba8 p) {
+            return std::abs(p.r - fill.r) <= 2 && std::abs(p.g - fill.g) <= 2 && std::abs(p.b - fill.b) <= 2;
+        }));
+    }
+
+    std::unique_ptr<OffscreenTarget> target_;
+    std::unique_ptr<ImguiLayer> imgui_;
+};
+
+TEST_F(StructurePanelTest, ProgressBarOnlyWhileBuilding) {
+    ExplorerState idle;
+    EXPECT_EQ(progress_fill_pixels(idle), 0u);
+
+    ExplorerState running;
+    running.build_running = true;
+    running.build_progress = 0.25f;
+    const size_t quarter = progress_fill_pixels(running);
+    EXPECT_GT(quarter, 100u);
+    running.build_progress = 0.75f;
+    const size_t three_quarters = progress_fill_pixels(running);
+    // The fill grows with the progress: about three times as wide.
+    EXPECT_GT(three_quarters, 2 * quarter);
+    EXPECT_LT(three_quarters, 4 * quarter);
+    EXPECT_EQ(debug().errors(), 0u);
+}
+
+}  // namespace

@@ -1,0 +1,29 @@
+// Messages panel: the explorer's log (load errors, builds finished or cancelled), newest last,
+// errors in red; it follows new messages while scrolled to the bottom.
+#include "ui/imgui_include.h"
+#include "ui/panels.h"
+
+namespace accelscope {
+
+void draw_messages_panel(ExplorerState& state) {
+    if (!ImGui::Begin("Messages")) {
+        ImGui::End();
+        return;
+    }
+    if (ImGui::SmallButton("Clear")) state.log.clear();
+    ImGui::Separator();
+    ImGui::BeginChild("log");
+    for (const MessageLog::Entry& e : state.log.entries()) {
+        ImGui::TextDisabled("%s", e.time.c_str());
+        ImGui::SameLine();
+        if (e.level == MessageLog::Level::Error)
+            ImGui::TextColored(ImVec4(1, 0.4f, 0.4f, 1), "%s", e.text.c_str());
+        else
+            ImGui::TextUnformatted(e.text.c_str());
+    }
+    if (ImGui::GetScrollY() >= ImGui::GetScrollMaxY()) ImGui::SetScrollHereY(1.0f);
+    ImGui::EndChild();
+    ImGui::End();
+}
+
+}  // namespace accelscope
