@@ -134,8 +134,13 @@ TEST(BuildController, AutoRebuildDebouncesAndReplacesActive) {
 }
 
 TEST(BuildController, AutoRebuildReplacesTheStructureActiveAtItsStart) {
-    const Scene scene = make_sphere(5000);
+    // The rebuild must still be running when the user switches: a one-thread sweep-SAH build of
+    // 200k triangles takes far longer than the few statements between start and switch (a fast
+    // build could finish inside the update() that starts it, and the switch would come after).
+    const Scene scene = make_random_soup(200000);
     ExplorerState state;
+    state.params.builder = BvhBuilder::SweepSah;
+    state.params.parallel = false;
     BuildController c(scene);
     c.build_now(state, state.params);
     c.build_now(state, state.params);
@@ -146,12 +151,13 @@ TEST(BuildController, AutoRebuildReplacesTheStructureActiveAtItsStart) {
     state.params.max_leaf = 8;
     c.update(state, t0);
     c.update(state, t0 + BuildController::kAutoRebuildDelay);  // starts the rebuild of #1
+    ASSERT_TRUE(state.build_running);
     state.structures.set_active(1);                            // the user switches meanwhile
     poll_until_idle(c, state);
     ASSERT_EQ(state.structures.size(), 2u);
-    EXPECT_EQ(state.structures.items()[0].name, "BVH binned-sah #3");
+    EXPECT_EQ(state.structures.items()[0].name, "BVH sweep-sah #3");
     EXPECT_EQ(state.structures.items()[0].params.max_leaf, 8u);
-    EXPECT_EQ(state.structures.items()[1].name, "BVH binned-sah #2");
+    EXPECT_EQ(state.structures.items()[1].name, "BVH sweep-sah #2");
     EXPECT_EQ(state.structures.active_index(), 0u);  // the rebuilt one is shown
 }
 
