@@ -299,7 +299,7 @@ TEST_F(RendererTest, StopRequestEndsRenderEarly) {
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     EXPECT_FALSE(r.complete);
     EXPECT_LT(r.rays, uint64_t(s.width) * s.height / 10);
-    EXPECT_LT(seconds, 1.0);
+    EXPECT_LT(seconds, 5.0);  // loose: shared CI machines; the ray count above is the real check
 }
 
 TEST(TextOverlay, DrawsInsideItsExtent) {

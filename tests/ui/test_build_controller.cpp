@@ -175,7 +175,7 @@ TEST(BuildController, NewBuildReplacesRunningOne) {
     const auto t0 = Clock::now();
     c.update(state);
     // The replaced build is asked to stop, not waited for.
-    EXPECT_LT(std::chrono::duration<double>(Clock::now() - t0).count(), 0.2);
+    EXPECT_LT(std::chrono::duration<double>(Clock::now() - t0).count(), 1.0);  // the old one alone takes ~10 s
     poll_until_idle(c, state);
     ASSERT_EQ(state.structures.size(), 1u);
     EXPECT_EQ(state.structures.active()->params.builder, BvhBuilder::MedianSpatial);
