@@ -1,6 +1,7 @@
 // `accelscope view [SCENE] [build options] [--build B1,B2,...] [--frames N --screenshot OUT.png]
 //  [--depth-min A --depth-max B] [--leaves-only] [--wireframe] [--select-node N] [--raytrace MODE]
-//  [--width W --height H] [--headless]`:
+//  [--width W --height H] [--headless] [--no-settings]`:
+// (with no SCENE, the last scene of the saved settings, when it still loads)
 // the explorer window (or, with --headless, the same frames rendered offscreen through EGL).
 #include "app/cli_common.h"
 #include "app/commands.h"
@@ -62,6 +63,8 @@ void add_view_command(CLI::App& app, CommandResult& result) {
     cmd->add_option("--height", e.height, "window / image height in pixels")
         ->check(CLI::Range(1u, kMaxViewSize))
         ->capture_default_str();
+    cmd->add_flag("--no-settings", e.no_settings,
+                  "neither read nor write the settings in the config folder ($XDG_CONFIG_HOME/accelscope)");
     cmd->add_flag("--headless", e.headless,
                   "no window: render into an offscreen framebuffer with EGL (no display needed)");
 

@@ -2,6 +2,10 @@
 
 #include "app/cli_common.h"
 #include "app/explorer_inspection.h"
+#include "app/explorer_settings.h"
+#include "app/scene_loader.h"
+#include "assets/load_scene.h"
+#include "assets/procedural.h"
 #include "app/write_png.h"
 #include "core/bvh/bvh_stats.h"
 #include "render/gl.h"
@@ -20,6 +24,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 
@@ -53,20 +59,48 @@ struct Gpu {
 void show_active(const ExplorerState& state, SceneView& view, uint32_t& tree_depth) {
     const BuiltStructure* active = state.structures.active();
     if (active)
-        view.boxes().set_tree(active->bvh);
+        view.boxes().set_tree(active->bvh, active->params.cost);
     else
         view.boxes().set_tree(Bvh{});
     tree_depth = view.boxes().tree_depth();
 }
 
 // Interactive camera: mouse input that ImGui does not claim (it is not over a panel).
-void handle_camera_input(SceneView& view, uint32_t height) {
+// Fly mode: WASD moves, Q/E go down/up, right drag looks around; the wheel still zooms.
+void handle_camera_input(SceneView& view, uint32_t height, bool fly) {
     const ImGuiIO& io = ImGui::GetIO();
-    if (io.WantCaptureMouse) return;
     OrbitCamera& cam = view.camera();
+    if (fly && !io.WantCaptureKeyboard) {
+        const auto key = [](int k) { return ImGui::IsKeyDown(k) ? 1.0f : 0.0f; };
+        const glm::vec3 move(key(GLFW_KEY_D) - key(GLFW_KEY_A), key(GLFW_KEY_E) - key(GLFW_KEY_Q),
+                             key(GLFW_KEY_W) - key(GLFW_KEY_S));
+        if (move != glm::vec3(0.0f)) cam.fly(move, io.DeltaTime);
+    }
+    if (io.WantCaptureMouse) return;
+    if (fly) {
+        if (ImGui::IsMouseDown(ImGuiMouseButton_Right)) cam.look(io.MouseDelta.x, io.MouseDelta.y);
+        if (io.MouseWheel != 0.0f) cam.zoom(io.MouseWheel);
+        return;
+    }
     if (ImGui::IsMouseDown(ImGuiMouseButton_Left)) cam.orbit(io.MouseDelta.x, io.MouseDelta.y);
     if (ImGui::IsMouseDown(ImGuiMouseButton_Right)) cam.pan(io.MouseDelta.x, io.MouseDelta.y, float(height));
     if (io.MouseWheel != 0.0f) cam.zoom(io.MouseWheel);
+}
+
+// Files dropped onto the window since the last frame (GLFW drop callback, main thread).
+std::vector<std::string> g_dropped;
+
+void on_drop(GLFWwindow*, int count, const char** paths) {
+    for (int i = 0; i < count; ++i) g_dropped.emplace_back(paths[i]);
+}
+
+// How a spec is remembered (recent list, last scene): a file path made absolute, so it still
+// names the file from another working directory; procedural specs and "" as they are.
+std::string remembered_spec(const std::string& spec) {
+    if (spec.empty() || spec.rfind("procedural:", 0) == 0) return spec;
+    std::error_code ec;
+    const std::filesystem::path abs = std::filesystem::absolute(spec, ec);
+    return ec ? spec : abs.lexically_normal().string();
 }
 
 bool save_screenshot(const std::string& path, uint32_t width, uint32_t height) {
@@ -82,18 +116,50 @@ bool save_screenshot(const std::string& path, uint32_t width, uint32_t height) {
 }  // namespace
 
 int run_explorer(const ExplorerOptions& o) {
-    const auto scene = load_scene_or_report(o.scene);
-    if (!scene) return kExitFailure;
+    // Settings: with no SCENE, the last scene shown, when it still loads (else the default).
+    const std::filesystem::path settings_folder = o.no_settings ? std::filesystem::path() : settings_dir();
+    ExplorerSettings settings;
+    if (!settings_folder.empty()) {
+        std::string err;
+        settings = read_settings(settings_folder, err);
+        if (!err.empty()) std::cerr << "accelscope view: ignoring settings: " << err << "\n";
+    }
+    std::string spec = o.scene;
+    std::unique_ptr<Scene> scene;
+    std::string restore_error;
+    if (spec.empty() && !settings.last_scene.empty()) {
+        LoadResult last = load_scene(settings.last_scene);
+        if (last && last.scene->size() > 0) {
+            spec = settings.last_scene;
+            scene = std::make_unique<Scene>(std::move(*last.scene));
+        } else {
+            restore_error = "last scene " + settings.last_scene + " not loaded (" +
+                            (last ? std::string("no triangles") : last.error) + "), showing the default";
+        }
+    }
+    if (!scene) {
+        auto loaded = load_scene_or_report(spec);
+        if (!loaded) return kExitFailure;
+        scene = std::make_unique<Scene>(std::move(*loaded));
+    }
     if (scene->size() == 0) {
-        std::cerr << scene_display_name(o.scene) << ": no triangles to show\n";
+        std::cerr << scene_display_name(spec) << ": no triangles to show\n";
         return kExitFailure;
+    }
+    // ImGui reads the layout from here at its first frame and writes it when its context goes,
+    // which is before this string goes (declared before gpu).
+    std::string ini_path;
+    if (!settings_folder.empty()) {
+        std::error_code ec;
+        std::filesystem::create_directories(settings_folder, ec);
+        if (!ec) ini_path = (settings_folder / "imgui.ini").string();
     }
 
     Gpu gpu;
     GlContextOptions ctx_options;
     ctx_options.width = o.width;
     ctx_options.height = o.height;
-    ctx_options.title = "accelscope - " + scene_display_name(o.scene);
+    ctx_options.title = "accelscope - " + scene_display_name(spec);
     // A run with a frame count is a measurement or a screenshot: do not wait for vertical sync.
     ctx_options.vsync = o.frames == 0;
     std::string error;
@@ -123,8 +189,22 @@ int run_explorer(const ExplorerOptions& o) {
     view.camera().reset(scene->bounds);
 
     ExplorerState state;
-    state.scene_name = scene_display_name(o.scene);
+    state.scene_name = scene_display_name(spec);
+    state.scene_spec = spec;
     state.scene_triangles = scene->size();
+    state.scene_extensions = supported_extensions();
+    for (const ProceduralInfo& p : procedural_scenes()) state.procedural_specs.push_back(std::string("procedural:") + p.name);
+    state.recent = settings.recent;
+    {
+        ExplorerSettings add;
+        add.recent = state.recent;
+        add.add_recent(remembered_spec(spec));
+        state.recent = add.recent;
+    }
+    for (size_t i = 0; i < kPanelCount; ++i)
+        if (const auto it = settings.panels.find(panel_names()[i]); it != settings.panels.end())
+            state.panel_open[i] = it->second;
+    if (!restore_error.empty()) state.log.error(restore_error);
     state.log.info("loaded " + state.scene_name + ", " + std::to_string(scene->size()) + " triangles");
     state.params = o.params;
     state.boxes = o.boxes;
@@ -132,20 +212,22 @@ int run_explorer(const ExplorerOptions& o) {
     view.boxes().select(state.boxes);
     // The structures asked for up front are built before the first frame (a headless run's
     // screenshot shows them); later builds run on the controller's background job.
-    BuildController builds(*scene);
-    if (o.builds.empty()) builds.build_now(state, o.params);
-    for (const BvhBuildParams& p : o.builds) builds.build_now(state, p);
+    auto builds = std::make_unique<BuildController>(*scene);
+    if (o.builds.empty()) builds->build_now(state, o.params);
+    for (const BvhBuildParams& p : o.builds) builds->build_now(state, p);
     state.structures.set_active(0);
-    builds.update(state);
+    builds->update(state);
+    SceneLoader loader;
     show_active(state, view, state.tree_depth);
 
     gpu.imgui = std::make_unique<ImguiLayer>(gpu.window ? gpu.window->window() : nullptr);
+    if (!ini_path.empty()) ImGui::GetIO().IniFilename = ini_path.c_str();
+    if (gpu.window) glfwSetDropCallback(gpu.window->window(), on_drop);
     gpu.inspection = std::make_unique<ExplorerInspection>(*scene, o.select_node);
     if (error = gpu.inspection->init(); !error.empty()) {
         std::cerr << "accelscope view: " << error << "\n";
         return kExitFailure;
     }
-    ExplorerInspection& inspection = *gpu.inspection;
     if (o.raytrace) {
         state.raytrace = true;
         state.raytrace_mode = *o.raytrace;
@@ -172,24 +254,80 @@ int run_explorer(const ExplorerOptions& o) {
         last = t0;
         bool f12 = false;
         if (gpu.window) {
-            handle_camera_input(view, h);
-            inspection.handle_click(state, view, w, h);
+            handle_camera_input(view, h, state.fly_camera);
+            gpu.inspection->handle_click(state, view, w, h);
             f12 = !ImGui::GetIO().WantCaptureKeyboard && ImGui::IsKeyPressed(GLFW_KEY_F12, false);
         }
         draw_panels(state);
+        if (state.quit_requested && gpu.window) glfwSetWindowShouldClose(gpu.window->window(), 1);
+        if (state.screenshot_requested) {
+            state.screenshot_requested = false;
+            f12 = true;
+        }
 
+        // Scenes: a dropped file or a browser / recent choice starts a background load; a finished
+        // load replaces the scene (what refers to the old one goes first) or logs its error.
+        if (!g_dropped.empty()) {
+            state.open_requested = g_dropped.back();
+            g_dropped.clear();
+        }
+        if (!state.open_requested.empty()) {
+            loader.start(state.open_requested);
+            state.loading_spec = state.open_requested;
+            state.open_requested.clear();
+        }
+        state.loading = loader.running();
+        if (std::optional<LoadResult> loaded = loader.take()) {
+            state.loading = false;
+            if (std::unique_ptr<Scene> next = apply_load(state, loader.spec(), std::move(*loaded))) {
+                gpu.inspection.reset();
+                builds.reset();
+                scene = std::move(next);
+                builds = std::make_unique<BuildController>(*scene);
+                gpu.inspection = std::make_unique<ExplorerInspection>(*scene, kInvalidId);
+                if (error = gpu.inspection->init(); !error.empty()) {
+                    std::cerr << "accelscope view: " << error << "\n";
+                    return kExitFailure;
+                }
+                view.mesh().upload(*scene);
+                view.camera().reset(scene->bounds);
+                ExplorerSettings add;
+                add.recent = state.recent;
+                add.add_recent(remembered_spec(state.scene_spec));
+                state.recent = add.recent;
+                state.params.builder = BvhBuilder::BinnedSah;
+                state.build_requested = true;
+                show_active(state, view, state.tree_depth);
+                if (gpu.window) glfwSetWindowTitle(gpu.window->window(), ("accelscope - " + state.scene_name).c_str());
+            }
+        }
+    
         // Act on what the panels asked for, before drawing, so this frame shows it.
-        if (builds.update(state)) show_active(state, view, state.tree_depth);
+        if (builds->update(state)) show_active(state, view, state.tree_depth);
         if (state.reset_camera_requested) {
             state.reset_camera_requested = false;
             view.camera().reset(scene->bounds);
         }
+        // Measurement aid: ACCELSCOPE_BENCH_ORBIT set orbits the camera every frame, so a headless
+        // run times frames whose mesh pass cannot come from the cache (a moving camera).
+        static const bool bench_orbit = std::getenv("ACCELSCOPE_BENCH_ORBIT") != nullptr;
+        if (bench_orbit) view.camera().orbit(2.0f, 0.0f);
+        if (state.frame_all_requested) {
+            state.frame_all_requested = false;
+            view.camera().frame(scene->bounds, h ? float(w) / float(h) : 1.0f);
+        }
+        if (state.frame_selection_requested) {
+            state.frame_selection_requested = false;
+            if (state.tree && state.selected_node < state.tree->nodes.size())
+                view.camera().frame(state.tree->nodes[state.selected_node].box(), h ? float(w) / float(h) : 1.0f);
+        }
         view.boxes().select(state.boxes);
         state.boxes_drawn = view.boxes().instance_count();
+        state.box_range = view.boxes().value_range();
 
         // Headless frames wait for the ray-traced image, so a screenshot shows it.
-        inspection.update(state, view, w, h, o.headless);
-        inspection.draw(state, view, w, h);
+        gpu.inspection->update(state, view, w, h, o.headless);
+        gpu.inspection->draw(state, view, w, h);
         gpu.imgui->end_frame();
         // The frame is complete when the GL has executed it, not when the calls were queued.
         glFinish();
@@ -231,9 +369,18 @@ int run_explorer(const ExplorerOptions& o) {
     if (timed)
         std::printf("frame time %.2f ms mean, %.2f min, %.2f max (frames 2..%u)\n", sum_ms / timed,
                     min_ms, max_ms, drawn);
-    inspection.report(state);
+    gpu.inspection->report(state);
     std::printf("gl errors  %llu\n", static_cast<unsigned long long>(gpu.debug->errors()));
     for (const std::string& m : gpu.debug->messages()) std::fprintf(stderr, "gl error: %s\n", m.c_str());
+    if (!settings_folder.empty()) {
+        settings.recent = state.recent;
+        settings.last_scene = remembered_spec(state.scene_spec);
+        for (size_t i = 0; i < kPanelCount; ++i) settings.panels[panel_names()[i]] = state.panel_open[i];
+        if (const std::string err = write_settings(settings_folder, settings); !err.empty())
+            std::cerr << "accelscope view: settings not saved: " << err << "\n";
+        else
+            std::printf("settings   %s\n", (settings_folder / "settings.json").string().c_str());
+    }
     return write_failed ? kExitFailure : kExitOk;
 }
 

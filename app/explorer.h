@@ -27,6 +27,9 @@ struct ExplorerOptions {
     uint32_t select_node = kInvalidId;     // node selected in the first structure (tree, inspector)
     std::optional<RenderMode> raytrace;    // start in the ray-traced view, in this mode
     bool headless = false;
+    // Settings (ui layout, recent scenes, last scene, open panels) are read from and written to
+    // the user's config folder (app/explorer_settings.h) unless this is set.
+    bool no_settings = false;
 
     // ImGui sizes an auto-fit window during its first frame and shows it from the second: a
     // headless run draws three frames by default so its final frame shows the panels laid out.

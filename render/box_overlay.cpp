@@ -2,10 +2,12 @@
 
 #include "core/render/color_map.h"
 #include "render/gl.h"
+#include "render/node_queries.h"
 #include "render/shaders/box_frag.glsl.h"
 #include "render/shaders/box_vert.glsl.h"
 
 #include <algorithm>
+#include <cmath>
 #include <glm/gtc/type_ptr.hpp>
 
 namespace accelscope {
@@ -55,6 +57,32 @@ Rgba8 box_color(const BoxSelection& s, uint32_t depth) {
     return viridis((float(depth) - float(s.depth_min)) / span);
 }
 
+const char* box_color_mode_name(BoxColorMode mode) {
+    switch (mode) {
+        case BoxColorMode::Depth: return "depth";
+        case BoxColorMode::SahCost: return "SAH cost";
+        case BoxColorMode::PrimCount: return "primitives";
+    }
+    return "?";
+}
+
+Rgba8 box_value_color(double value, const BoxValueRange& r) {
+    const double lo = std::max(r.lo, 1e-30), hi = std::max(r.hi, lo);
+    const double v = std::clamp(value, lo, hi);
+    const double span = std::log(hi) - std::log(lo);
+    return viridis(span > 0.0 ? float((std::log(v) - std::log(lo)) / span) : 0.5f);
+}
+
+double BoxOverlay::node_value(uint32_t n, BoxColorMode mode) const {
+    if (n >= nodes_.size()) return 0.0;
+    switch (mode) {
+        case BoxColorMode::Depth: return nodes_[n].depth;
+        case BoxColorMode::SahCost: return nodes_[n].sah;
+        case BoxColorMode::PrimCount: return nodes_[n].prims;
+    }
+    return 0.0;
+}
+
 BoxOverlay::~BoxOverlay() {
     if (vbo_) glDeleteBuffers(1, &vbo_);
     if (vao_) glDeleteVertexArrays(1, &vao_);
@@ -79,14 +107,16 @@ std::string BoxOverlay::init() {
     return {};
 }
 
-void BoxOverlay::set_tree(const Bvh& bvh) {
-    const std::vector<uint32_t> depth = node_depths(bvh);
+void BoxOverlay::set_tree(const Bvh& bvh, const SahCost& cost) {
+    const BvhIndex index = index_bvh(bvh, 0);
+    const std::vector<uint32_t>& depth = index.depth;
     nodes_.resize(bvh.nodes.size());
     tree_depth_ = 0;
     highlight_ = kInvalidId;  // node ids of the previous tree mean nothing in this one
     for (size_t i = 0; i < bvh.nodes.size(); ++i) {
         const BvhNode& n = bvh.nodes[i];
-        nodes_[i] = Node{n.bmin, n.bmax, depth[i], n.is_leaf() ? kInvalidId : n.left()};
+        nodes_[i] = Node{n.bmin, n.bmax, depth[i], n.is_leaf() ? kInvalidId : n.left(), index.prims[i],
+                         sah_contribution(bvh, uint32_t(i), cost)};
         tree_depth_ = std::max(tree_depth_, depth[i]);
     }
     upload_instances();
@@ -121,12 +151,29 @@ void BoxOverlay::upload_instances() {
             }
         }
     }
+    const auto drawn = [&](const Node& n) {
+        if (n.depth < selection_.depth_min || n.depth > selection_.depth_max) return false;
+        return !(selection_.leaves_only && n.left != kInvalidId);
+    };
+    // The value modes' range over the drawn boxes (positive values only: the map is logarithmic).
+    const bool by_value = selection_.color_by_depth && selection_.mode != BoxColorMode::Depth;
+    range_ = BoxValueRange{};
+    if (by_value) {
+        double lo = INFINITY, hi = 0.0;
+        for (uint32_t i = 0; i < nodes_.size(); ++i) {
+            if (!drawn(nodes_[i])) continue;
+            const double v = node_value(i, selection_.mode);
+            if (v > 0.0) lo = std::min(lo, v), hi = std::max(hi, v);
+        }
+        if (hi > 0.0) range_ = BoxValueRange{lo, hi};
+    }
+    colors_.assign(nodes_.size(), Rgba8{0, 0, 0, 0});
     std::vector<BoxInstance> boxes;
     for (uint32_t i = 0; i < nodes_.size(); ++i) {
         const Node& n = nodes_[i];
-        if (n.depth < selection_.depth_min || n.depth > selection_.depth_max) continue;
-        if (selection_.leaves_only && n.left != kInvalidId) continue;
-        Rgba8 c = box_color(selection_, n.depth);
+        if (!drawn(n)) continue;
+        Rgba8 c = by_value ? box_value_color(node_value(i, selection_.mode), range_) : box_color(selection_, n.depth);
+        colors_[i] = c;
         if (i == highlight_) {
             c = kHighlightColor;
         } else if (!lit.empty() && !lit[i]) {
@@ -135,6 +182,7 @@ void BoxOverlay::upload_instances() {
         boxes.push_back(BoxInstance{n.bmin, n.bmax, c});
     }
     instances_ = boxes.size();
+    ++generation_;
     glNamedBufferData(vbo_, GLsizeiptr(boxes.size() * sizeof(BoxInstance)),
                       boxes.empty() ? nullptr : boxes.data(), GL_STATIC_DRAW);
 }

@@ -3,6 +3,7 @@
 // call (24 line vertices generated in the vertex shader), depth-tested against the mesh. Which
 // boxes are drawn is a BoxSelection: a depth range, or only the leaves within it, coloured by
 // depth through the viridis map over the selected range, or in one colour.
+#include "core/bvh/build_params.h"
 #include "core/bvh/bvh.h"
 #include "core/render/image.h"
 #include "render/shader_program.h"
@@ -14,11 +15,20 @@
 
 namespace accelscope {
 
+// What a box's colour shows when colouring by value (BoxSelection::color_by_depth on).
+enum class BoxColorMode : uint8_t {
+    Depth,      // node depth, viridis over the selected depth range
+    SahCost,    // the node's term of the SAH cost (sah_contribution), log-scaled viridis
+    PrimCount,  // primitives in the node's subtree (a leaf: its own), log-scaled viridis
+};
+const char* box_color_mode_name(BoxColorMode mode);
+
 struct BoxSelection {
     uint32_t depth_min = 0;  // root = depth 0
     uint32_t depth_max = 6;  // inclusive
     bool leaves_only = false;
-    bool color_by_depth = true;
+    bool color_by_depth = true;  // colour by `mode`'s value; false: one colour
+    BoxColorMode mode = BoxColorMode::Depth;
     glm::vec3 color{1.0f, 0.55f, 0.1f};  // when not colouring by depth
     friend bool operator==(const BoxSelection&, const BoxSelection&) = default;
 };
@@ -28,6 +38,14 @@ std::vector<uint32_t> node_depths(const Bvh& bvh);
 
 // The colour of a box at `depth` under the selection (what the legend shows).
 Rgba8 box_color(const BoxSelection& selection, uint32_t depth);
+
+// The value range of the boxes a selection draws, for the SahCost and PrimCount modes' log-scaled
+// colour map (what the legend shows); lo <= hi, both > 0 when there are boxes.
+struct BoxValueRange {
+    double lo = 1.0, hi = 1.0;
+};
+// The colour of a value under a log-scaled map over `range`.
+Rgba8 box_value_color(double value, const BoxValueRange& range);
 
 class BoxOverlay {
   public:
@@ -39,7 +57,8 @@ class BoxOverlay {
     std::string init();
     // Takes the boxes and depths of a new tree (copied: the overlay does not keep the Bvh) and
     // re-applies the current selection.
-    void set_tree(const Bvh& bvh);
+    // `cost` gives the SahCost mode's per-node terms (sah_contribution).
+    void set_tree(const Bvh& bvh, const SahCost& cost = {});
     // Rebuilds the instance buffer when the selection changed.
     void select(const BoxSelection& selection);
     // Highlights node `node`'s subtree: its boxes keep their colours (the node itself is drawn
@@ -49,14 +68,25 @@ class BoxOverlay {
 
     const BoxSelection& selection() const { return selection_; }
     size_t instance_count() const { return instances_; }
+    // Counts instance uploads: a cached image of the boxes is stale once it changes.
+    uint64_t generation() const { return generation_; }
     uint32_t tree_depth() const { return tree_depth_; }  // deepest node; 0 for an empty tree
     uint32_t highlighted() const { return highlight_; }
+    // The SahCost / PrimCount value range of the drawn boxes (the legend's ends).
+    const BoxValueRange& value_range() const { return range_; }
+    // The colour each node gets under the current selection (before highlighting), by node id;
+    // nodes the selection does not draw have alpha 0. Computed on the CPU once per tree/selection.
+    const std::vector<Rgba8>& node_colors() const { return colors_; }
+    // The value of node `n` under `mode` (depth, SAH term, primitive count).
+    double node_value(uint32_t n, BoxColorMode mode) const;
 
   private:
     struct Node {
         glm::vec3 bmin, bmax;
         uint32_t depth;
         uint32_t left;  // kInvalidId for a leaf; the right child is left + 1
+        uint32_t prims;  // primitives in the subtree
+        double sah;      // the node's SAH term
     };
     void upload_instances();
 
@@ -64,7 +94,10 @@ class BoxOverlay {
     unsigned vao_ = 0, vbo_ = 0;
     std::vector<Node> nodes_;
     BoxSelection selection_;
+    std::vector<Rgba8> colors_;
+    BoxValueRange range_;
     size_t instances_ = 0;
+    uint64_t generation_ = 0;
     uint32_t tree_depth_ = 0;
     uint32_t highlight_ = kInvalidId;
 };

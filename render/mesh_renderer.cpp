@@ -6,11 +6,54 @@
 
 #include <glm/gtc/type_ptr.hpp>
 
+#include <algorithm>
+#include <array>
+#include <bit>
+
 namespace accelscope {
 
 static_assert(sizeof(Triangle) == 9 * sizeof(float), "triangles are uploaded as they lie in memory");
 
+std::vector<glm::vec3> smooth_normals(const Scene& scene) {
+    const size_t corners = scene.size() * 3;
+    // Corners sorted by their position's bits: equal positions become runs.
+    struct Key {
+        std::array<uint32_t, 3> bits;
+        uint32_t corner;
+    };
+    std::vector<Key> keys(corners);
+    std::vector<glm::vec3> face(scene.size());
+    for (size_t t = 0; t < scene.size(); ++t) {
+        const Triangle& tri = scene.triangles[t];
+        face[t] = glm::cross(tri.v1 - tri.v0, tri.v2 - tri.v0);  // length = 2 x area: area weighting
+        const glm::vec3* v = &tri.v0;
+        for (size_t k = 0; k < 3; ++k) {
+            // +0.0f turns -0 into +0 so both spellings of zero share a vertex.
+            const glm::vec3 p = v[k] + 0.0f;
+            keys[t * 3 + k] = Key{{std::bit_cast<uint32_t>(p.x), std::bit_cast<uint32_t>(p.y),
+                                   std::bit_cast<uint32_t>(p.z)},
+                                  uint32_t(t * 3 + k)};
+        }
+    }
+    std::sort(keys.begin(), keys.end(), [](const Key& a, const Key& b) { return a.bits < b.bits; });
+    std::vector<glm::vec3> normals(corners);
+    for (size_t i = 0; i < corners;) {
+        size_t j = i;
+        glm::vec3 sum(0.0f);
+        for (; j < corners && keys[j].bits == keys[i].bits; ++j) sum += face[keys[j].corner / 3];
+        const float len = glm::length(sum);
+        for (size_t k = i; k < j; ++k) {
+            const glm::vec3 own = face[keys[k].corner / 3];
+            const float own_len = glm::length(own);
+            normals[keys[k].corner] = len > 0.0f ? sum / len : (own_len > 0.0f ? own / own_len : glm::vec3(0, 0, 1));
+        }
+        i = j;
+    }
+    return normals;
+}
+
 MeshRenderer::~MeshRenderer() {
+    if (normal_vbo_) glDeleteBuffers(1, &normal_vbo_);
     if (vbo_) glDeleteBuffers(1, &vbo_);
     if (vao_) glDeleteVertexArrays(1, &vao_);
 }
@@ -24,6 +67,11 @@ std::string MeshRenderer::init() {
     glEnableVertexArrayAttrib(vao_, 0);
     glVertexArrayAttribFormat(vao_, 0, 3, GL_FLOAT, GL_FALSE, 0);
     glVertexArrayAttribBinding(vao_, 0, 0);
+    glCreateBuffers(1, &normal_vbo_);
+    glVertexArrayVertexBuffer(vao_, 1, normal_vbo_, 0, sizeof(glm::vec3));
+    glEnableVertexArrayAttrib(vao_, 1);
+    glVertexArrayAttribFormat(vao_, 1, 3, GL_FLOAT, GL_FALSE, 0);
+    glVertexArrayAttribBinding(vao_, 1, 1);
     return {};
 }
 
@@ -32,9 +80,13 @@ void MeshRenderer::upload(const Scene& scene) {
     // glNamedBufferData rather than immutable storage: a new scene re-specifies the same buffer.
     glNamedBufferData(vbo_, GLsizeiptr(triangles_ * sizeof(Triangle)),
                       triangles_ ? scene.triangles.data() : nullptr, GL_STATIC_DRAW);
+    const std::vector<glm::vec3> normals = smooth_normals(scene);
+    glNamedBufferData(normal_vbo_, GLsizeiptr(normals.size() * sizeof(glm::vec3)),
+                      normals.empty() ? nullptr : normals.data(), GL_STATIC_DRAW);
+    ++generation_;
 }
 
-void MeshRenderer::draw(const glm::mat4& view, const glm::mat4& projection, bool wireframe) const {
+void MeshRenderer::draw(const glm::mat4& view, const glm::mat4& projection, bool wireframe, bool smooth) const {
     if (triangles_ == 0) return;
     program_.use();
     glUniformMatrix4fv(program_.uniform("u_view"), 1, GL_FALSE, glm::value_ptr(view));
@@ -42,6 +94,7 @@ void MeshRenderer::draw(const glm::mat4& view, const glm::mat4& projection, bool
     glUniform3f(program_.uniform("u_base_color"), 0.82f, 0.80f, 0.76f);
     glUniform3f(program_.uniform("u_wire_color"), 0.10f, 0.10f, 0.12f);
     glUniform1i(program_.uniform("u_wire"), 0);
+    glUniform1i(program_.uniform("u_smooth"), smooth ? 1 : 0);
     glBindVertexArray(vao_);
     if (wireframe) {
         glEnable(GL_POLYGON_OFFSET_FILL);

@@ -54,6 +54,45 @@ void OrbitCamera::zoom(float steps) {
     camera_.eye = camera_.target + offset * std::pow(kZoomPerStep, steps);
 }
 
+void OrbitCamera::frame(const Aabb& box, float aspect) {
+    if (box.is_empty()) return;
+    const float radius = std::max(0.5f * glm::length(box.extent()), 1e-6f);
+    glm::vec3 dir = camera_.eye - camera_.target;
+    if (glm::length(dir) <= 0.0f) dir = glm::vec3(0, 0, 1);
+    dir = glm::normalize(dir);
+    // The narrower of the vertical and horizontal half angles decides.
+    const float half_v = glm::radians(camera_.vfov_degrees) * 0.5f;
+    const float half_h = std::atan(std::tan(half_v) * std::max(aspect, 1e-3f));
+    const float dist = radius / std::sin(std::min(half_v, half_h));
+    camera_.target = box.center();
+    camera_.eye = camera_.target + dir * dist;
+}
+
+float OrbitCamera::fly_speed() const { return 0.5f * glm::length(bounds_.extent()); }
+
+void OrbitCamera::fly(const glm::vec3& move, float seconds) {
+    const glm::vec3 forward = glm::normalize(camera_.target - camera_.eye);
+    const glm::vec3 right = glm::normalize(glm::cross(forward, camera_.up));
+    const glm::vec3 up = glm::normalize(camera_.up);
+    const glm::vec3 step = (move.x * right + move.y * up + move.z * forward) * (fly_speed() * seconds);
+    camera_.eye += step;
+    camera_.target += step;
+}
+
+void OrbitCamera::look(float dx, float dy) {
+    const glm::vec3 up = glm::normalize(camera_.up);
+    glm::vec3 offset = camera_.target - camera_.eye;
+    const float dist = glm::length(offset);
+    if (dist <= 0.0f) return;
+    offset = glm::vec3(glm::rotate(glm::mat4(1.0f), -dx * kRadiansPerPixel, up) * glm::vec4(offset, 0.0f));
+    const float polar = std::acos(std::clamp(glm::dot(offset / dist, up), -1.0f, 1.0f));
+    const float new_polar =
+        std::clamp(polar + dy * kRadiansPerPixel, kPoleMargin, float(M_PI) - kPoleMargin);
+    const glm::vec3 right = glm::normalize(glm::cross(offset, up));
+    offset = glm::vec3(glm::rotate(glm::mat4(1.0f), polar - new_polar, right) * glm::vec4(offset, 0.0f));
+    camera_.target = camera_.eye + offset;
+}
+
 glm::mat4 OrbitCamera::view() const { return glm::lookAt(camera_.eye, camera_.target, camera_.up); }
 
 glm::mat4 OrbitCamera::projection(float aspect) const {

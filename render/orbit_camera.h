@@ -24,6 +24,16 @@ class OrbitCamera {
     // Wheel steps: positive moves closer.
     void zoom(float steps);
 
+    // Keeps the view direction and moves the eye so the sphere around `box` fits the view of a
+    // viewport with this aspect (width / height) in both directions; the target becomes its centre.
+    void frame(const Aabb& box, float aspect);
+    // Fly mode. `move` = (right, up, forward) in units of the fly speed, over `seconds`: the speed
+    // is half the scene's diagonal per second, so every scene takes about as long to cross.
+    void fly(const glm::vec3& move, float seconds);
+    // Mouse look: turns the view direction about the eye (the target moves, the eye stays).
+    void look(float dx, float dy);
+    float fly_speed() const;  // world units per second
+
     glm::mat4 view() const;
     glm::mat4 projection(float aspect) const;
 

@@ -1,8 +1,14 @@
 #pragma once
 // One frame of the 3D view: clear, mesh, node boxes, in one place so the explorer window, headless
-// runs and tests draw exactly the same thing.
+// runs and tests draw exactly the same thing. The mesh pass is cached: it is rendered into an
+// offscreen colour + depth target only when the camera, viewport size, shading, wireframe, mesh
+// visibility, background or uploaded mesh change; other frames blit that target's colour and depth
+// into the frame and draw the boxes over it, depth-tested against the cached depth. A second
+// colour target keeps the mesh with the boxes drawn over it, reused while the box instances and the
+// mesh pass are unchanged (a still camera: one blit a frame).
 #include "render/box_overlay.h"
 #include "render/mesh_renderer.h"
+#include "render/offscreen_target.h"
 #include "render/orbit_camera.h"
 
 #include <cstdint>
@@ -12,6 +18,7 @@ namespace accelscope {
 
 struct ViewSettings {
     bool wireframe = false;
+    bool smooth = false;  // smooth (per-vertex normals) instead of flat shading
     bool show_mesh = true;
     bool show_boxes = true;
     glm::vec3 background{0.13f, 0.14f, 0.17f};
@@ -34,10 +41,45 @@ class SceneView {
     // The view-projection the last draw of a width x height frame uses (tests project boxes).
     glm::mat4 view_projection(uint32_t width, uint32_t height) const;
 
+    // The mesh cache (on by default); tests compare cached and uncached frames.
+    void set_mesh_cache(bool on) { cache_on_ = on; }
+    // How many times draw() rendered the mesh pass (cache misses, or every frame uncached).
+    uint64_t mesh_passes() const { return mesh_passes_; }
+    // How many times draw() drew the boxes (with the cache: when they or the mesh pass changed).
+    uint64_t box_passes() const { return box_passes_; }
+
   private:
+    struct CacheKey {
+        glm::mat4 view{0.0f}, proj{0.0f};
+        uint32_t width = 0, height = 0;
+        bool show_mesh = false, wireframe = false, smooth = false;
+        glm::vec3 background{-1.0f};
+        uint64_t generation = ~uint64_t(0);
+        int depth_format = 0;
+        friend bool operator==(const CacheKey&, const CacheKey&) = default;
+    };
+    void draw_mesh_pass(uint32_t width, uint32_t height, const ViewSettings& s) const;
+    bool refresh_cache(const CacheKey& key) const;  // false: no usable cache (draw directly)
+
     MeshRenderer mesh_;
     BoxOverlay boxes_;
     OrbitCamera camera_;
+    bool cache_on_ = true;
+    // Mutable: draw() is logically const, the cache is an implementation detail.
+    mutable unsigned cache_fbo_ = 0, cache_color_ = 0, cache_depth_ = 0;
+    mutable CacheKey cache_key_;
+    mutable uint64_t mesh_passes_ = 0, box_passes_ = 0;
+    // Second level: the mesh pass with the boxes over it (colour only), while neither changed.
+    mutable unsigned frame_fbo_ = 0, frame_color_ = 0;
+    mutable bool frame_valid_ = false;
+    mutable bool frame_show_boxes_ = false;
+    mutable uint64_t frame_boxes_generation_ = ~uint64_t(0);
+
+  public:
+    SceneView() = default;
+    ~SceneView();
+    SceneView(const SceneView&) = delete;
+    SceneView& operator=(const SceneView&) = delete;
 };
 
 }  // namespace accelscope

@@ -1,4 +1,5 @@
 // Boxes panel: which node boxes the overlay draws and how they are coloured, with a legend.
+#include "core/render/color_map.h"
 #include "render/box_overlay.h"
 #include "ui/imgui_include.h"
 #include "ui/panels.h"
@@ -29,6 +30,32 @@ void draw_depth_legend(const BoxSelection& s) {
     ImGui::Text("depth %u", s.depth_max);
 }
 
+// The log-scaled colour map of the SAH-cost / primitive-count modes, with its value range.
+void draw_value_legend(const BoxSelection& s, const BoxValueRange& r) {
+    constexpr int kSteps = 64;
+    const ImVec2 origin = ImGui::GetCursorScreenPos();
+    const float width = ImGui::GetContentRegionAvail().x, height = 14.0f;
+    ImDrawList* dl = ImGui::GetWindowDrawList();
+    for (int i = 0; i < kSteps; ++i) {
+        const float x0 = origin.x + width * float(i) / kSteps, x1 = origin.x + width * float(i + 1) / kSteps;
+        dl->AddRectFilled(ImVec2(x0, origin.y), ImVec2(x1, origin.y + height),
+                          to_imgui(viridis((float(i) + 0.5f) / float(kSteps))));
+    }
+    ImGui::Dummy(ImVec2(width, height));
+    const bool sah = s.mode == BoxColorMode::SahCost;
+    if (sah)
+        ImGui::Text("%.3g", r.lo);
+    else
+        ImGui::Text("%.0f", r.lo);
+    ImGui::SameLine();
+    ImGui::TextDisabled(sah ? "SAH term (log)" : "primitives (log)");
+    ImGui::SameLine(std::max(0.0f, width - 60.0f));
+    if (sah)
+        ImGui::Text("%.3g", r.hi);
+    else
+        ImGui::Text("%.0f", r.hi);
+}
+
 }  // namespace
 
 void draw_boxes_panel(ExplorerState& state) {
@@ -47,9 +74,20 @@ void draw_boxes_panel(ExplorerState& state) {
     if (ImGui::SliderInt("max depth", &hi, lo, std::max(deepest, lo), "%d", ImGuiSliderFlags_AlwaysClamp))
         s.depth_max = uint32_t(hi);
     ImGui::Checkbox("leaves only", &s.leaves_only);
-    ImGui::Checkbox("colour by depth", &s.color_by_depth);
+    // Colour by one of the values, or one colour for all boxes.
+    const char* current = s.color_by_depth ? box_color_mode_name(s.mode) : "one colour";
+    if (ImGui::BeginCombo("colour by", current)) {
+        for (BoxColorMode m : {BoxColorMode::Depth, BoxColorMode::SahCost, BoxColorMode::PrimCount})
+            if (ImGui::Selectable(box_color_mode_name(m), s.color_by_depth && s.mode == m)) {
+                s.color_by_depth = true;
+                s.mode = m;
+            }
+        if (ImGui::Selectable("one colour", !s.color_by_depth)) s.color_by_depth = false;
+        ImGui::EndCombo();
+    }
     if (!s.color_by_depth) ImGui::ColorEdit3("colour", &s.color.x);
-    if (s.color_by_depth) draw_depth_legend(s);
+    if (s.color_by_depth && s.mode == BoxColorMode::Depth) draw_depth_legend(s);
+    if (s.color_by_depth && s.mode != BoxColorMode::Depth) draw_value_legend(s, state.box_range);
     ImGui::Text("%llu boxes drawn", static_cast<unsigned long long>(state.boxes_drawn));
     ImGui::End();
 }

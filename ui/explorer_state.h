@@ -11,12 +11,25 @@
 #include "ui/message_log.h"
 #include "ui/structure_list.h"
 
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <string>
 #include <unordered_set>
+#include <vector>
 
 namespace accelscope {
+
+// Panels the View menu shows and hides (names in ui/panels.h panel_names()); the file browser is
+// the last one and starts closed.
+inline constexpr size_t kPanelCount = 9;
+inline constexpr size_t kFileBrowserPanel = kPanelCount - 1;
+constexpr std::array<bool, kPanelCount> make_panels_open() {
+    std::array<bool, kPanelCount> a{};
+    for (bool& b : a) b = true;
+    a[kFileBrowserPanel] = false;
+    return a;
+}
 
 struct ExplorerState {
     // Scene (read only for the panels).
@@ -47,8 +60,12 @@ struct ExplorerState {
     BoxSelection boxes;
     ViewSettings view;
     bool reset_camera_requested = false;
+    bool frame_all_requested = false;        // View panel: fit the scene bounds
+    bool frame_selection_requested = false;  // View panel: fit the selected node's box
+    bool fly_camera = false;                 // WASD/QE + right-drag look instead of orbit/pan
     uint32_t tree_depth = 0;   // deepest node of the current tree (slider range)
     uint64_t boxes_drawn = 0;  // instances in the overlay after the last selection
+    BoxValueRange box_range;   // the overlay's SAH-cost / primitive-count range (legend)
 
     // Inspection of the active structure: a shared copy of its tree and lookups (set by the app
     // whenever the active structure changes; the ray-traced view's job holds it while rendering),
@@ -68,6 +85,20 @@ struct ExplorerState {
 
     // Frame timing, measured by the app: the previous frame's wall time.
     double frame_ms = 0.0;
+
+    // Scenes and the menu bar: the shown scene's spec, the recent specs (newest first), the
+    // panels shown (View menu; index as panel_names() in ui/panels.h) and the requests the menu,
+    // the file browser and drag-and-drop raise for the app.
+    std::string scene_spec;            // as load_scene takes it ("" = the bundled default)
+    std::vector<std::string> scene_extensions;  // supported file extensions (file browser filter)
+    std::vector<std::string> procedural_specs;  // "procedural:NAME" entries the browser lists
+    std::vector<std::string> recent;
+    std::array<bool, kPanelCount> panel_open = make_panels_open();
+    std::string open_requested;        // a SCENE spec to load ("" = none)
+    bool loading = false;              // set by the app while a scene loads
+    std::string loading_spec;
+    bool screenshot_requested = false;  // File > Screenshot (as F12)
+    bool quit_requested = false;        // File > Quit
 };
 
 }  // namespace accelscope

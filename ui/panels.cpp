@@ -3,44 +3,45 @@
 #include "ui/imgui_include.h"
 
 #include <algorithm>
+#include <optional>
 
 namespace accelscope {
 
+const std::array<const char*, kPanelCount>& panel_names() {
+    static const std::array<const char*, kPanelCount> names = {
+        "Structure", "Boxes", "View", "Statistics", "Structures", "Messages", "Tree", "Node inspector", "Open scene"};
+    return names;
+}
+
 void draw_panels(ExplorerState& state) {
-    // Structure and boxes on the left, statistics and view on the right, placed once; the user may move the panels afterwards.
+    draw_menu_bar(state);
+    // Structure and boxes on the left, statistics and view on the right, placed once; the user
+    // may move the panels afterwards. A hidden panel (View menu) is not begun at all.
     constexpr float kWidth = 330.0f;
-    ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
-    ImGui::SetNextWindowSize(ImVec2(kWidth, 0), ImGuiCond_FirstUseEver);
-    draw_structure_panel(state);
-    ImGui::SetNextWindowPos(ImVec2(10, 290), ImGuiCond_FirstUseEver);
-    ImGui::SetNextWindowSize(ImVec2(kWidth, 0), ImGuiCond_FirstUseEver);
-    draw_boxes_panel(state);
-    ImGui::SetNextWindowPos(ImVec2(ImGui::GetIO().DisplaySize.x - 290, 10), ImGuiCond_FirstUseEver);
-    ImGui::SetNextWindowSize(ImVec2(280, 0), ImGuiCond_FirstUseEver);
-    draw_statistics_panel(state);
-    ImGui::SetNextWindowPos(ImVec2(ImGui::GetIO().DisplaySize.x - 290, 250), ImGuiCond_FirstUseEver);
-    ImGui::SetNextWindowSize(ImVec2(280, 0), ImGuiCond_FirstUseEver);
-    draw_view_panel(state);
+    const ImVec2 display = ImGui::GetIO().DisplaySize;
+    const auto place = [&](size_t panel, ImVec2 pos, ImVec2 size, std::optional<bool> collapsed = {}) {
+        if (!state.panel_open[panel]) return false;
+        ImGui::SetNextWindowPos(pos, ImGuiCond_FirstUseEver);
+        ImGui::SetNextWindowSize(size, ImGuiCond_FirstUseEver);
+        if (collapsed) ImGui::SetNextWindowCollapsed(*collapsed, ImGuiCond_FirstUseEver);
+        return true;
+    };
+    if (place(0, ImVec2(10, 30), ImVec2(kWidth, 0))) draw_structure_panel(state);
+    if (place(1, ImVec2(10, 290), ImVec2(kWidth, 0))) draw_boxes_panel(state);
+    if (place(3, ImVec2(display.x - 290, 30), ImVec2(280, 0))) draw_statistics_panel(state);
+    if (place(2, ImVec2(display.x - 290, 250), ImVec2(280, 0))) draw_view_panel(state);
     // Structures and messages along the bottom; in a small window they start collapsed there, so
     // they do not cover the 3D view.
-    const ImVec2 display = ImGui::GetIO().DisplaySize;
     const bool small = display.y < 600.0f;
     const float bottom_y = small ? display.y - 25.0f : display.y - 200.0f;
-    ImGui::SetNextWindowPos(ImVec2(10, bottom_y), ImGuiCond_FirstUseEver);
-    ImGui::SetNextWindowSize(ImVec2(660, 190), ImGuiCond_FirstUseEver);
-    ImGui::SetNextWindowCollapsed(small, ImGuiCond_FirstUseEver);
-    draw_structures_panel(state);
-    ImGui::SetNextWindowPos(ImVec2(680, bottom_y), ImGuiCond_FirstUseEver);
-    ImGui::SetNextWindowSize(ImVec2(std::max(display.x - 690.0f, 300.0f), 190), ImGuiCond_FirstUseEver);
-    ImGui::SetNextWindowCollapsed(small, ImGuiCond_FirstUseEver);
-    draw_messages_panel(state);
+    if (place(4, ImVec2(10, bottom_y), ImVec2(660, 190), small)) draw_structures_panel(state);
+    if (place(5, ImVec2(680, bottom_y), ImVec2(std::max(display.x - 690.0f, 300.0f), 190), small))
+        draw_messages_panel(state);
     // Tree view and node inspector side by side at the top, between the two columns.
-    ImGui::SetNextWindowPos(ImVec2(350, 10), ImGuiCond_FirstUseEver);
-    ImGui::SetNextWindowSize(ImVec2(290, 250), ImGuiCond_FirstUseEver);
-    draw_tree_panel(state);
-    ImGui::SetNextWindowPos(ImVec2(650, 10), ImGuiCond_FirstUseEver);
-    ImGui::SetNextWindowSize(ImVec2(330, 340), ImGuiCond_FirstUseEver);
-    draw_node_inspector_panel(state);
+    if (place(6, ImVec2(350, 30), ImVec2(290, 250))) draw_tree_panel(state);
+    if (place(7, ImVec2(650, 30), ImVec2(330, 340))) draw_node_inspector_panel(state);
+    // The file browser (File > Open...) last, over the others.
+    if (place(kFileBrowserPanel, ImVec2(350, 60), ImVec2(520, 420))) draw_file_browser_panel(state);
 }
 
 }  // namespace accelscope

@@ -13,6 +13,12 @@ void draw_messages_panel(ExplorerState& state);
 void draw_tree_panel(ExplorerState& state);  // lazily expanded tree of the active BVH
 void draw_node_inspector_panel(ExplorerState& state);  // the selected node
 
+void draw_menu_bar(ExplorerState& state);           // File (open, recent, screenshot, quit), View (panels)
+void draw_file_browser_panel(ExplorerState& state); // "Open scene": folders, supported files, procedural
+
+// The panels' window titles, as ExplorerState::panel_open indexes them (also the settings' keys).
+const std::array<const char*, kPanelCount>& panel_names();
+
 void draw_panels(ExplorerState& state);
 
 }  // namespace accelscope

@@ -57,10 +57,28 @@ void draw_view_panel(ExplorerState& state) {
     ImGui::Checkbox("mesh", &state.view.show_mesh);
     ImGui::SameLine();
     ImGui::Checkbox("wireframe", &state.view.wireframe);
+    int shading = state.view.smooth ? 1 : 0;
+    ImGui::RadioButton("flat", &shading, 0);
+    ImGui::SameLine();
+    ImGui::RadioButton("smooth", &shading, 1);
+    state.view.smooth = shading == 1;
     ImGui::EndDisabled();
     if (ImGui::Button("Reset camera")) state.reset_camera_requested = true;
-    ImGui::TextDisabled("left drag: orbit, right drag: pan");
-    ImGui::TextDisabled("wheel: zoom, F12: screenshot");
+    ImGui::SameLine();
+    if (ImGui::Button("Frame all")) state.frame_all_requested = true;
+    ImGui::SameLine();
+    ImGui::BeginDisabled(!state.tree || state.selected_node >= state.tree->nodes.size());
+    if (ImGui::Button("Frame selection")) state.frame_selection_requested = true;
+    ImGui::EndDisabled();
+    ImGui::Checkbox("fly camera", &state.fly_camera);
+    if (state.fly_camera) {
+        ImGui::TextDisabled("WASD: move, Q/E: down/up");
+        ImGui::TextDisabled("right drag: look, wheel: zoom");
+    } else {
+        ImGui::TextDisabled("left drag: orbit, right drag: pan");
+        ImGui::TextDisabled("wheel: zoom");
+    }
+    ImGui::TextDisabled("F12: screenshot");
     ImGui::End();
 }
 

@@ -25,9 +25,22 @@ inline std::filesystem::path accelscope_exe() {
 
 // Runs `accelscope ARGS` through the shell (ARGS is pasted as is: quote paths yourself).
 // `cwd`, when given, is the working directory of the run.
-inline RunResult run_accelscope(const std::string& args, const std::filesystem::path& cwd = {}) {
+// `config_home`, when given, is the run's XDG_CONFIG_HOME (the explorer's settings folder is
+// config_home/accelscope); otherwise each run gets a fresh one, removed afterwards, so tests never
+// read or write the user's settings and never see each other's.
+inline RunResult run_accelscope(const std::string& args, const std::filesystem::path& cwd = {},
+                                const std::filesystem::path& config_home = {}) {
+    static int runs = 0;
+    std::filesystem::path fresh;
+    std::filesystem::path home = config_home;
+    if (home.empty()) {
+        fresh = std::filesystem::temp_directory_path() /
+                ("accelscope_test_config_" + std::to_string(getpid()) + "_" + std::to_string(++runs));
+        home = fresh;
+    }
     std::string cmd;
     if (!cwd.empty()) cmd.append("cd '").append(cwd.string()).append("' && ");
+    cmd.append("XDG_CONFIG_HOME='").append(home.string()).append("' ");
     cmd.append("'").append(accelscope_exe().string()).append("' ").append(args).append(" 2>&1");
     RunResult r;
     FILE* pipe = popen(cmd.c_str(), "r");
@@ -37,6 +50,10 @@ inline RunResult run_accelscope(const std::string& args, const std::filesystem::
     while ((got = fread(buf, 1, sizeof buf, pipe)) > 0) r.output.append(buf, got);
     const int status = pclose(pipe);
     r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    if (!fresh.empty()) {
+        std::error_code ec;
+        std::filesystem::remove_all(fresh, ec);
+    }
     return r;
 }
 

@@ -94,7 +94,7 @@ TEST(CliView, WindowScreenshotUnderXvfb) {
     TempDir dir;
     const auto out = dir / "out.png";
     const RunResult r = run_shell(args("xvfb-run -a -s '-screen 0 1280x800x24'", exe(),
-                                       "view --frames 3 --width 640 --height 400 --screenshot",
+                                       "view --no-settings --frames 3 --width 640 --height 400 --screenshot",
                                        quoted(out)));
     expect_explorer_frame(r, out);
     EXPECT_NE(r.output.find("GLFW window"), std::string::npos) << r.output;

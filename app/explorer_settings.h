@@ -1,0 +1,33 @@
+#pragma once
+// The explorer's settings between runs, in the user's config folder ($XDG_CONFIG_HOME/accelscope,
+// else ~/.config/accelscope): imgui.ini (window layout, written by ImGui) and settings.json (the
+// recent scenes, newest first, the last scene shown, and which panels are open).
+#include <cstddef>
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace accelscope {
+
+struct ExplorerSettings {
+    static constexpr size_t kMaxRecent = 10;
+    std::vector<std::string> recent;     // SCENE specs, newest first, no duplicates, at most kMaxRecent
+    std::string last_scene;              // the spec shown when the explorer closed ("" = default)
+    std::map<std::string, bool> panels;  // panel name -> open
+
+    // Puts spec first in the recent list (moving it if already there) and drops the oldest past
+    // kMaxRecent. The bundled default (empty spec) is not a recent file.
+    void add_recent(const std::string& spec);
+};
+
+// $XDG_CONFIG_HOME/accelscope, else $HOME/.config/accelscope; empty when neither is set.
+std::filesystem::path settings_dir();
+
+// Reads dir/settings.json; a missing file gives defaults. On a malformed file sets error and
+// returns defaults.
+ExplorerSettings read_settings(const std::filesystem::path& dir, std::string& error);
+// Writes dir/settings.json (creating dir); returns an error message, or "" on success.
+std::string write_settings(const std::filesystem::path& dir, const ExplorerSettings& settings);
+
+}  // namespace accelscope
