@@ -29,19 +29,12 @@
 
 namespace accelscope {
 
-
-// Closest hit in [ray.tmin, min(ray.tmax, hit.t)]. `hit` may carry an earlier hit to beat.
-template <class Observer = NullObserver>
-bool intersect_closest_stack_axis(const Bvh& bvh, const Triangle* tris, const Ray& ray, Hit& hit,
-                                  Observer& obs) {
-    if (bvh.empty()) return false;
-    const RayBoxPrecomp rb(ray);
-    const WatertightRay wr(ray);
-    if (ray.tmax < hit.t) hit.t = ray.tmax;
-    const float hit_t_in = hit.t;
-    const uint32_t prim_in = hit.prim;
-    const BvhNode* nodes = bvh.nodes.data();
-
+namespace detail {
+// The walk shared by closest and any hit: `cull()` gives the far end of the box interval (it
+// shrinks with the closest hit), `leaf(node)` tests a leaf and returns true to stop the walk.
+template <class Observer, class Cull, class Leaf>
+inline void stack_axis_walk(const Bvh& bvh, const RayBoxPrecomp& rb, float tmin, Observer& obs,
+                            Cull&& cull, Leaf&& leaf) {
     struct Entry {
         uint32_t node;
         float t;  // the parent's entry distance, for the observer only
@@ -51,12 +44,12 @@ bool intersect_closest_stack_axis(const Bvh& bvh, const Triangle* tris, const Ra
     int sp = 0;
     uint32_t current = 0;
     VisitState state = VisitState::Root;
+    const BvhNode* nodes = bvh.nodes.data();
     for (;;) {
         obs.node_enter(current, state);
         const BvhNode& node = nodes[current];
         float t0, t1;
-        const bool h =
-            intersect_box(rb, node.bmin, node.bmax, ray.tmin, cull_distance(hit.t), t0, t1);
+        const bool h = intersect_box(rb, node.bmin, node.bmax, tmin, cull(), t0, t1);
         obs.box_test(current, t0, t1, h);
         if (h) {
             if (!node.is_leaf()) {
@@ -68,14 +61,33 @@ bool intersect_closest_stack_axis(const Bvh& bvh, const Triangle* tris, const Ra
                 continue;
             }
             obs.leaf_visit(current);
-            detail::test_leaf(bvh, tris, wr, node, ray.tmin, hit, obs);
+            if (leaf(node)) return;
         }
-        if (sp == 0) break;
+        if (sp == 0) return;
         const Entry e = stack[--sp];
         obs.stack_pop(e.node, e.t, uint32_t(sp));
         current = e.node;
         state = VisitState::FromStack;
     }
+}
+}  // namespace detail
+
+// Closest hit in [ray.tmin, min(ray.tmax, hit.t)]. `hit` may carry an earlier hit to beat.
+template <class Observer = NullObserver>
+bool intersect_closest_stack_axis(const Bvh& bvh, const Triangle* tris, const Ray& ray, Hit& hit,
+                                  Observer& obs) {
+    if (bvh.empty()) return false;
+    const RayBoxPrecomp rb(ray);
+    const WatertightRay wr(ray);
+    if (ray.tmax < hit.t) hit.t = ray.tmax;
+    const float hit_t_in = hit.t;
+    const uint32_t prim_in = hit.prim;
+    detail::stack_axis_walk(
+        bvh, rb, ray.tmin, obs, [&] { return cull_distance(hit.t); },
+        [&](const BvhNode& node) {
+            detail::test_leaf(bvh, tris, wr, node, ray.tmin, hit, obs);
+            return false;
+        });
     return hit.t != hit_t_in || hit.prim != prim_in;
 }
 
@@ -91,39 +103,14 @@ bool intersect_any_stack_axis(const Bvh& bvh, const Triangle* tris, const Ray& r
     if (bvh.empty()) return false;
     const RayBoxPrecomp rb(ray);
     const WatertightRay wr(ray);
-    const BvhNode* nodes = bvh.nodes.data();
-    struct Entry {
-        uint32_t node;
-        float t;
-    };
-    Entry stack[kBvhStackSize];
-    int sp = 0;
-    uint32_t current = 0;
-    VisitState state = VisitState::Root;
-    for (;;) {
-        obs.node_enter(current, state);
-        const BvhNode& node = nodes[current];
-        float t0, t1;
-        const bool h = intersect_box(rb, node.bmin, node.bmax, ray.tmin, ray.tmax, t0, t1);
-        obs.box_test(current, t0, t1, h);
-        if (h) {
-            if (!node.is_leaf()) {
-                const uint32_t far_c = far_child(node, rb);
-                stack[sp++] = {far_c, t0};
-                obs.stack_push(far_c, t0, uint32_t(sp));
-                current = near_child(node, rb);
-                state = VisitState::FromParent;
-                continue;
-            }
-            obs.leaf_visit(current);
-            if (detail::test_leaf_any(bvh, tris, wr, node, ray.tmin, ray.tmax, obs)) return true;
-        }
-        if (sp == 0) return false;
-        const Entry e = stack[--sp];
-        obs.stack_pop(e.node, e.t, uint32_t(sp));
-        current = e.node;
-        state = VisitState::FromStack;
-    }
+    bool found = false;
+    detail::stack_axis_walk(
+        bvh, rb, ray.tmin, obs, [&] { return ray.tmax; },
+        [&](const BvhNode& node) {
+            found = detail::test_leaf_any(bvh, tris, wr, node, ray.tmin, ray.tmax, obs);
+            return found;
+        });
+    return found;
 }
 
 }  // namespace accelscope

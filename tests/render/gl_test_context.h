@@ -10,6 +10,8 @@
 #include "render/gl_context.h"
 #include "render/gl_debug.h"
 #include "render/offscreen_target.h"
+#include "render/readback.h"
+#include "render/scene_view.h"
 
 namespace accelscope::test {
 
@@ -37,6 +39,27 @@ class GlTest : public ::testing::Test {
   private:
     std::unique_ptr<HeadlessContext> context_;
     std::unique_ptr<GlDebugCounter> debug_;
+};
+
+// A GL test with a SceneView drawing `scene` into a w x h offscreen target, camera reset to the
+// scene. Call open_view() from SetUp() after GlTest::SetUp() (and the skip check).
+class SceneViewGlTest : public GlTest {
+  protected:
+    void open_view(uint32_t w, uint32_t h, const Scene& scene) {
+        target_ = make_target(w, h);
+        view_ = std::make_unique<SceneView>();
+        ASSERT_EQ(view_->init(), "");
+        view_->mesh().upload(scene);
+        view_->camera().reset(scene.bounds);
+    }
+    void TearDown() override {
+        // GL objects go before the context does.
+        view_.reset();
+        target_.reset();
+        GlTest::TearDown();
+    }
+    std::unique_ptr<OffscreenTarget> target_;
+    std::unique_ptr<SceneView> view_;
 };
 
 }  // namespace accelscope::test

@@ -19,25 +19,15 @@ namespace {
 constexpr uint32_t kW = 200, kH = 125;
 const Rgba8 kMagenta{255, 0, 255, 255};  // the boxes' colour: grey mesh shading never makes it
 
-class SceneViewTest : public test::GlTest {
+class SceneViewTest : public test::SceneViewGlTest {
   protected:
     void SetUp() override {
         test::GlTest::SetUp();
         if (IsSkipped()) return;
-        target_ = make_target(kW, kH);
-        view_ = std::make_unique<SceneView>();
-        ASSERT_EQ(view_->init(), "");
         scene_ = make_sphere(2000);
         bvh_ = build_bvh(scene_, BvhBuildParams{});
-        view_->mesh().upload(scene_);
-        view_->camera().reset(scene_.bounds);
+        open_view(kW, kH, scene_);
         view_->boxes().set_tree(bvh_);
-    }
-    void TearDown() override {
-        // GL objects go before the context does.
-        view_.reset();
-        target_.reset();
-        test::GlTest::TearDown();
     }
     Image draw(const BoxSelection& sel, bool mesh = true, bool boxes = true) {
         view_->boxes().select(sel);
@@ -60,8 +50,6 @@ class SceneViewTest : public test::GlTest {
         return Rgba8{uint8_t(c.r), uint8_t(c.g), uint8_t(c.b), 255};
     }
 
-    std::unique_ptr<OffscreenTarget> target_;
-    std::unique_ptr<SceneView> view_;
     Scene scene_;
     Bvh bvh_;
 };

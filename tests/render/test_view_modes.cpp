@@ -16,32 +16,21 @@ namespace {
 
 constexpr uint32_t kW = 160, kH = 100;
 
-class ViewModesTest : public test::GlTest {
+class ViewModesTest : public test::SceneViewGlTest {
   protected:
     void SetUp() override {
         test::GlTest::SetUp();
         if (IsSkipped()) return;
-        target_ = make_target(kW, kH);
-        view_ = std::make_unique<SceneView>();
-        ASSERT_EQ(view_->init(), "");
         scene_ = make_sphere(2000);
         bvh_ = build_bvh(scene_, BvhBuildParams{});
-        view_->mesh().upload(scene_);
-        view_->camera().reset(scene_.bounds);
+        open_view(kW, kH, scene_);
         view_->boxes().set_tree(bvh_, cost_);
-    }
-    void TearDown() override {
-        view_.reset();
-        target_.reset();
-        test::GlTest::TearDown();
     }
     Image frame(const ViewSettings& s = {}) {
         view_->draw(kW, kH, s);
         return read_framebuffer(kW, kH);
     }
     SahCost cost_{1.0f, 1.5f};
-    std::unique_ptr<OffscreenTarget> target_;
-    std::unique_ptr<SceneView> view_;
     Scene scene_;
     Bvh bvh_;
 };

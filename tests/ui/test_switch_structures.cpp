@@ -15,23 +15,14 @@ namespace {
 
 constexpr uint32_t kW = 200, kH = 125;
 
-class SwitchStructuresTest : public test::GlTest {
+class SwitchStructuresTest : public test::SceneViewGlTest {
   protected:
     void SetUp() override {
         test::GlTest::SetUp();
         if (IsSkipped()) return;
-        target_ = make_target(kW, kH);
-        view_ = std::make_unique<SceneView>();
-        ASSERT_EQ(view_->init(), "");
-        view_->mesh().upload(scene_);
-        view_->camera().reset(scene_.bounds);
+        open_view(kW, kH, scene_);
         selection_.leaves_only = true;
         selection_.depth_max = 64;
-    }
-    void TearDown() override {
-        view_.reset();
-        target_.reset();
-        test::GlTest::TearDown();
     }
     // What the explorer does when the controller reports a change of the active structure.
     Image draw_active() {
@@ -44,8 +35,6 @@ class SwitchStructuresTest : public test::GlTest {
     Scene scene_ = make_sphere(3000);
     ExplorerState state_;
     BoxSelection selection_;
-    std::unique_ptr<OffscreenTarget> target_;
-    std::unique_ptr<SceneView> view_;
 };
 
 TEST_F(SwitchStructuresTest, SwitchingActiveChangesOverlayAndStatistics) {
