@@ -7,7 +7,6 @@
 // the statistics are seen to agree. --pixel takes the ray of the benchmark camera through that
 // pixel (the ray `render` and `bench` trace there); --ray takes origin and direction as given
 // (not normalised: t is measured in units of the direction's length), t in [0, inf).
-#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -19,6 +18,7 @@
 
 #include "app/cli_common.h"
 #include "app/commands.h"
+#include "app/parse_list.h"
 #include "core/bvh/traversal_kind.h"
 #include "core/observer/event_names.h"
 #include "core/observer/event_recorder.h"
@@ -39,28 +39,6 @@ struct TraceOptions {
     bool any_hit = false;
     std::string json_out;
 };
-
-// Splits "a,b,c" at commas and parses each part completely with `parse`; nullopt when the count
-// differs or a part is not a whole number of the type.
-template <class T>
-std::optional<std::vector<T>> parse_list(std::string_view text, size_t count) {
-    std::vector<T> out;
-    size_t pos = 0;
-    for (;;) {
-        const size_t comma = text.find(',', pos);
-        const std::string_view part = text.substr(
-            pos, comma == std::string_view::npos ? std::string_view::npos : comma - pos);
-        T v{};
-        const auto [end, ec] = std::from_chars(part.data(), part.data() + part.size(), v);
-        if (part.empty() || ec != std::errc() || end != part.data() + part.size())
-            return std::nullopt;
-        out.push_back(v);
-        if (comma == std::string_view::npos) break;
-        pos = comma + 1;
-    }
-    if (out.size() != count) return std::nullopt;
-    return out;
-}
 
 struct ChosenRay {
     Ray ray;

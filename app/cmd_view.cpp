@@ -1,11 +1,13 @@
 // `accelscope view [SCENE] [build options] [--build B1,B2,...] [--frames N --screenshot OUT.png]
 //  [--depth-min A --depth-max B] [--leaves-only] [--wireframe] [--select-node N] [--raytrace MODE]
-//  [--width W --height H] [--headless] [--no-settings]`:
+//  [--stepper-pixel X,Y [--stepper-traversal T] [--stepper-compare T] [--stepper-position N|end]
+//   [--stepper-any-hit]] [--width W --height H] [--headless] [--no-settings]`:
 // (with no SCENE, the last scene of the saved settings, when it still loads)
 // the explorer window (or, with --headless, the same frames rendered offscreen through EGL).
 #include "app/cli_common.h"
 #include "app/commands.h"
 #include "app/explorer.h"
+#include "app/parse_list.h"
 
 #include <cstdlib>
 #include <iostream>
@@ -25,7 +27,40 @@ struct ViewCommandOptions {
     unsigned threads = 0;
     ExplorerOptions explorer;
     std::string raytrace;  // --raytrace MODE
+    std::string stepper_pixel, stepper_traversal = traversal_name(BvhTraversal::Stackless), stepper_compare;
+    std::string stepper_position;  // a number or "end"
 };
+
+// The --stepper-* options into e.stepper; prints the problem and returns false when one is bad.
+bool resolve_stepper_options(const ViewCommandOptions& o, ExplorerOptions& e) {
+    if (o.stepper_pixel.empty()) return true;
+    const auto xy = parse_list<uint32_t>(o.stepper_pixel, 2);
+    if (!xy) {
+        std::cerr << "--stepper-pixel: '" << o.stepper_pixel << "' is not X,Y (two non-negative integers)\n";
+        return false;
+    }
+    if ((*xy)[0] >= e.width || (*xy)[1] >= e.height) {
+        std::cerr << "--stepper-pixel: " << (*xy)[0] << "," << (*xy)[1] << " lies outside the " << e.width << " x "
+                  << e.height << " view (x in 0.." << e.width - 1 << ", y in 0.." << e.height - 1 << ")\n";
+        return false;
+    }
+    e.stepper.enabled = true;
+    e.stepper.x = (*xy)[0];
+    e.stepper.y = (*xy)[1];
+    // CLI11 checked the traversal names while parsing.
+    e.stepper.traversal = parse_traversal(o.stepper_traversal).value_or(BvhTraversal::Stackless);
+    if (!o.stepper_compare.empty()) e.stepper.compare = parse_traversal(o.stepper_compare);
+    if (!o.stepper_position.empty() && o.stepper_position != "end") {
+        const auto n = parse_list<size_t>(o.stepper_position, 1);
+        if (!n) {
+            std::cerr << "--stepper-position: '" << o.stepper_position
+                      << "' is neither a non-negative integer nor 'end'\n";
+            return false;
+        }
+        e.stepper.position = (*n)[0];
+    }
+    return true;
+}
 
 constexpr uint32_t kMaxViewSize = 16384;
 
@@ -57,6 +92,31 @@ void add_view_command(CLI::App& app, CommandResult& result) {
                     "select this node of the active structure (tree view, inspector, highlighted boxes)");
     cmd->add_option("--raytrace", opts->raytrace,
                     "show the CPU ray tracer's image in this mode (" + render_mode_names() + ")");
+    CLI::Option* stepper_pixel = cmd->add_option(
+        "--stepper-pixel", opts->stepper_pixel,
+        "X,Y: open the traversal stepper on the primary ray through this pixel of the view (y = 0 at the top)");
+    std::vector<std::string> traversals;
+    for (BvhTraversal t : bvh_traversals()) traversals.emplace_back(traversal_name(t));
+    cmd->add_option("--stepper-traversal", opts->stepper_traversal,
+                    "stepper: the traversal stepped through (" + traversal_names() + ")")
+        ->check(CLI::IsMember(traversals))
+        ->needs(stepper_pixel)
+        ->capture_default_str();
+    cmd->add_option("--stepper-compare", opts->stepper_compare,
+                    "stepper: a second traversal side by side, in lockstep on the box and primitive tests (" +
+                        traversal_names() + ")")
+        ->check(CLI::IsMember(traversals))
+        ->needs(stepper_pixel);
+    cmd->add_option("--stepper-position", opts->stepper_position,
+                    "stepper: events applied (side by side: tests), or 'end' (the default)")
+        ->needs(stepper_pixel);
+    cmd->add_option("--stepper-orbit", e.stepper.orbit_degrees,
+                    "stepper: after choosing the ray, turn the camera this many degrees about its target "
+                    "(a primary ray seen from its own camera is a point)")
+        ->check(CLI::Range(-360.0f, 360.0f))
+        ->needs(stepper_pixel);
+    cmd->add_flag("--stepper-any-hit", e.stepper.any_hit, "stepper: an any-hit (occlusion) query")
+        ->needs(stepper_pixel);
     cmd->add_option("--width", e.width, "window / image width in pixels")
         ->check(CLI::Range(1u, kMaxViewSize))
         ->capture_default_str();
@@ -103,6 +163,10 @@ void add_view_command(CLI::App& app, CommandResult& result) {
                 result.exit_code = kExitUsage;
                 return;
             }
+        }
+        if (!resolve_stepper_options(*opts, e)) {
+            result.exit_code = kExitUsage;
+            return;
         }
         const ThreadLimit limit(opts->threads);
         e.scene = opts->scene;

@@ -3,6 +3,7 @@
 #include "app/cli_common.h"
 #include "app/explorer_inspection.h"
 #include "app/explorer_settings.h"
+#include "app/explorer_stepper.h"
 #include "app/scene_loader.h"
 #include "assets/load_scene.h"
 #include "assets/procedural.h"
@@ -28,6 +29,7 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <string_view>
 
 namespace accelscope {
 
@@ -44,9 +46,11 @@ struct Gpu {
     std::unique_ptr<SceneView> view;
     std::unique_ptr<ImguiLayer> imgui;
     std::unique_ptr<ExplorerInspection> inspection;
+    std::unique_ptr<ExplorerStepper> stepper;
 
     ~Gpu() {
         // Reverse order of creation; the context goes last.
+        stepper.reset();
         inspection.reset();
         imgui.reset();
         view.reset();
@@ -228,6 +232,23 @@ int run_explorer(const ExplorerOptions& o) {
         std::cerr << "accelscope view: " << error << "\n";
         return kExitFailure;
     }
+    gpu.stepper = std::make_unique<ExplorerStepper>(*scene);
+    if (error = gpu.stepper->init(); !error.empty()) {
+        std::cerr << "accelscope view: " << error << "\n";
+        return kExitFailure;
+    }
+    bool stepper_pending = o.stepper.enabled;  // picked once the first frame has the active tree
+    if (o.stepper.enabled) {
+        // Stepping: the stepper takes the right column, the 3D view keeps the middle.
+        for (const char* name : {"Statistics", "View", "Tree", "Node inspector"})
+            for (size_t i = 0; i < kPanelCount; ++i)
+                if (std::string_view(panel_names()[i]) == name) state.panel_open[i] = false;
+        state.panel_open[kStepperPanel] = true;
+        state.stepper.traversal = o.stepper.traversal;
+        state.stepper.side_by_side = o.stepper.compare.has_value();
+        if (o.stepper.compare) state.stepper.traversal_b = *o.stepper.compare;
+        state.stepper.any_hit = o.stepper.any_hit;
+    }
     if (o.raytrace) {
         state.raytrace = true;
         state.raytrace_mode = *o.raytrace;
@@ -255,8 +276,15 @@ int run_explorer(const ExplorerOptions& o) {
         bool f12 = false;
         if (gpu.window) {
             handle_camera_input(view, h, state.fly_camera);
-            gpu.inspection->handle_click(state, view, w, h);
-            f12 = !ImGui::GetIO().WantCaptureKeyboard && ImGui::IsKeyPressed(GLFW_KEY_F12, false);
+            if (!gpu.stepper->handle_click(state, view, w, h)) gpu.inspection->handle_click(state, view, w, h);
+            const bool keys = !ImGui::GetIO().WantCaptureKeyboard;
+            f12 = keys && ImGui::IsKeyPressed(GLFW_KEY_F12, false);
+            // Stepper keys: left / right step back / forward, space plays / pauses.
+            if (keys && state.panel_open[kStepperPanel] && state.stepper.has_trace()) {
+                if (ImGui::IsKeyPressed(GLFW_KEY_RIGHT)) stepper_move(state.stepper, StepperMove::Forward);
+                if (ImGui::IsKeyPressed(GLFW_KEY_LEFT)) stepper_move(state.stepper, StepperMove::Back);
+                if (ImGui::IsKeyPressed(GLFW_KEY_SPACE, false)) state.stepper.playing = !state.stepper.playing;
+            }
         }
         draw_panels(state);
         if (state.quit_requested && gpu.window) glfwSetWindowShouldClose(gpu.window->window(), 1);
@@ -280,12 +308,16 @@ int run_explorer(const ExplorerOptions& o) {
         if (std::optional<LoadResult> loaded = loader.take()) {
             state.loading = false;
             if (std::unique_ptr<Scene> next = apply_load(state, loader.spec(), std::move(*loaded))) {
+                gpu.stepper.reset();
                 gpu.inspection.reset();
                 builds.reset();
                 scene = std::move(next);
                 builds = std::make_unique<BuildController>(*scene);
                 gpu.inspection = std::make_unique<ExplorerInspection>(*scene, kInvalidId);
-                if (error = gpu.inspection->init(); !error.empty()) {
+                gpu.stepper = std::make_unique<ExplorerStepper>(*scene);
+                state.stepper = StepperState{};  // its ray and recordings belong to the old scene
+                if (error = gpu.inspection->init(); error.empty()) error = gpu.stepper->init();
+                if (!error.empty()) {
                     std::cerr << "accelscope view: " << error << "\n";
                     return kExitFailure;
                 }
@@ -327,7 +359,15 @@ int run_explorer(const ExplorerOptions& o) {
 
         // Headless frames wait for the ray-traced image, so a screenshot shows it.
         gpu.inspection->update(state, view, w, h, o.headless);
+        if (stepper_pending && state.tree) {
+            stepper_pending = false;
+            gpu.stepper->pick_pixel(state, view, o.stepper.x, o.stepper.y, w, h);
+            state.stepper.position = std::min(o.stepper.position, state.stepper.end_position());
+            view.camera().orbit_radians(glm::radians(o.stepper.orbit_degrees), 0.0f);
+        }
+        gpu.stepper->update(state, ImGui::GetIO().DeltaTime);
         gpu.inspection->draw(state, view, w, h);
+        gpu.stepper->draw(state, view, w, h);
         gpu.imgui->end_frame();
         // The frame is complete when the GL has executed it, not when the calls were queued.
         glFinish();
@@ -370,6 +410,7 @@ int run_explorer(const ExplorerOptions& o) {
         std::printf("frame time %.2f ms mean, %.2f min, %.2f max (frames 2..%u)\n", sum_ms / timed,
                     min_ms, max_ms, drawn);
     gpu.inspection->report(state);
+    gpu.stepper->report(state);
     std::printf("gl errors  %llu\n", static_cast<unsigned long long>(gpu.debug->errors()));
     for (const std::string& m : gpu.debug->messages()) std::fprintf(stderr, "gl error: %s\n", m.c_str());
     if (!settings_folder.empty()) {

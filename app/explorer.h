@@ -2,6 +2,7 @@
 // The explorer: loads a scene, builds its BVH, and runs the frame loop of the 3D view and the UI
 // panels, in a GLFW window or headless (EGL surfaceless into an offscreen framebuffer).
 #include "core/bvh/build_params.h"
+#include "core/bvh/traversal_kind.h"
 #include "core/render/render_modes.h"
 #include "render/box_overlay.h"
 #include "render/scene_view.h"
@@ -12,6 +13,18 @@
 #include <vector>
 
 namespace accelscope {
+
+// The traversal stepper at start (`view --stepper-pixel` etc.): opens the Stepper panel and traces
+// the primary ray through a pixel of the view.
+struct StepperStart {
+    bool enabled = false;
+    uint32_t x = 0, y = 0;
+    BvhTraversal traversal = BvhTraversal::Stackless;
+    std::optional<BvhTraversal> compare;  // side by side with this one
+    bool any_hit = false;
+    size_t position = ~size_t(0);  // events (side by side: tests) applied; ~0 = the end
+    float orbit_degrees = 0.0f;    // then turn the camera about its target, to see the ray from the side
+};
 
 struct ExplorerOptions {
     std::string scene;  // a SCENE spec as load_scene takes it
@@ -26,6 +39,7 @@ struct ExplorerOptions {
     std::string screenshot;  // PNG of the final frame, when set
     uint32_t select_node = kInvalidId;     // node selected in the first structure (tree, inspector)
     std::optional<RenderMode> raytrace;    // start in the ray-traced view, in this mode
+    StepperStart stepper;
     bool headless = false;
     // Settings (ui layout, recent scenes, last scene, open panels) are read from and written to
     // the user's config folder (app/explorer_settings.h) unless this is set.

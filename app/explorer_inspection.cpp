@@ -1,16 +1,12 @@
 #include "app/explorer_inspection.h"
 
+#include "app/view_click.h"
 #include "render/picking.h"
-#include "ui/imgui_include.h"
 
 #include <cstdio>
 #include <memory>
 
 namespace accelscope {
-
-namespace {
-constexpr float kClickSlopPixels = 4.0f;  // a press moved further than this is an orbit, not a click
-}  // namespace
 
 std::string ExplorerInspection::init() { return image_.init(); }
 
@@ -80,23 +76,19 @@ uint32_t ExplorerInspection::pick(ExplorerState& state, const SceneView& view, u
 
 void ExplorerInspection::handle_click(ExplorerState& state, const SceneView& view, uint32_t width,
                                       uint32_t height) const {
-    const ImGuiIO& io = ImGui::GetIO();
-    if (io.WantCaptureMouse || !ImGui::IsMouseReleased(ImGuiMouseButton_Left)) return;
-    if (io.MouseDragMaxDistanceSqr[ImGuiMouseButton_Left] > kClickSlopPixels * kClickSlopPixels) return;
-    // Mouse positions are in window coordinates; the view is drawn in framebuffer pixels.
-    const float px = io.MousePos.x * io.DisplayFramebufferScale.x;
-    const float py = io.MousePos.y * io.DisplayFramebufferScale.y;
-    if (px < 0.0f || py < 0.0f || px >= float(width) || py >= float(height)) return;
-    pick(state, view, uint32_t(px), uint32_t(py), width, height);
+    uint32_t x, y;
+    if (view_clicked(width, height, x, y)) pick(state, view, x, y, width, height);
 }
 
 void ExplorerInspection::draw(const ExplorerState& state, const SceneView& view, uint32_t width,
                               uint32_t height) const {
+    ViewSettings settings = state.view;
+    if (stepper_shown(state) && state.stepper.hide_structure_boxes) settings.show_boxes = false;
     if (state.raytrace && have_image_) {
         image_.draw(width, height);
-        view.draw_boxes_over(width, height, state.view);
+        view.draw_boxes_over(width, height, settings);
     } else {
-        view.draw(width, height, state.view);
+        view.draw(width, height, settings);
     }
 }
 

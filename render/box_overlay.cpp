@@ -3,26 +3,14 @@
 #include "core/render/color_map.h"
 #include "render/gl.h"
 #include "render/node_queries.h"
-#include "render/shaders/box_frag.glsl.h"
-#include "render/shaders/box_vert.glsl.h"
 
 #include <algorithm>
 #include <cmath>
-#include <glm/gtc/type_ptr.hpp>
 
 namespace accelscope {
 
 namespace {
 
-// The per-instance attributes, as the vertex shader reads them (locations 0, 1, 2).
-struct BoxInstance {
-    glm::vec3 bmin;
-    glm::vec3 bmax;
-    Rgba8 color;
-};
-static_assert(sizeof(BoxInstance) == 28);
-
-constexpr GLsizei kVerticesPerBox = 24;  // 12 edges
 constexpr Rgba8 kHighlightColor{255, 255, 255, 255};  // the selected node's own box
 constexpr float kDim = 0.3f;                           // colour scale outside the highlighted subtree
 
@@ -83,29 +71,7 @@ double BoxOverlay::node_value(uint32_t n, BoxColorMode mode) const {
     return 0.0;
 }
 
-BoxOverlay::~BoxOverlay() {
-    if (vbo_) glDeleteBuffers(1, &vbo_);
-    if (vao_) glDeleteVertexArrays(1, &vao_);
-}
-
-std::string BoxOverlay::init() {
-    if (std::string err = program_.build("box", shaders::k_box_vert, shaders::k_box_frag); !err.empty())
-        return err;
-    glCreateVertexArrays(1, &vao_);
-    glCreateBuffers(1, &vbo_);
-    glVertexArrayVertexBuffer(vao_, 0, vbo_, 0, sizeof(BoxInstance));
-    glVertexArrayBindingDivisor(vao_, 0, 1);  // every attribute advances once per box
-    const GLuint offsets[] = {offsetof(BoxInstance, bmin), offsetof(BoxInstance, bmax)};
-    for (GLuint a = 0; a < 2; ++a) {
-        glEnableVertexArrayAttrib(vao_, a);
-        glVertexArrayAttribFormat(vao_, a, 3, GL_FLOAT, GL_FALSE, offsets[a]);
-        glVertexArrayAttribBinding(vao_, a, 0);
-    }
-    glEnableVertexArrayAttrib(vao_, 2);
-    glVertexArrayAttribFormat(vao_, 2, 4, GL_UNSIGNED_BYTE, GL_TRUE, offsetof(BoxInstance, color));
-    glVertexArrayAttribBinding(vao_, 2, 0);
-    return {};
-}
+std::string BoxOverlay::init() { return batch_.init(); }
 
 void BoxOverlay::set_tree(const Bvh& bvh, const SahCost& cost) {
     const BvhIndex index = index_bvh(bvh, 0);
@@ -183,20 +149,9 @@ void BoxOverlay::upload_instances() {
     }
     instances_ = boxes.size();
     ++generation_;
-    glNamedBufferData(vbo_, GLsizeiptr(boxes.size() * sizeof(BoxInstance)),
-                      boxes.empty() ? nullptr : boxes.data(), GL_STATIC_DRAW);
+    batch_.upload(boxes);
 }
 
-void BoxOverlay::draw(const glm::mat4& view_projection) const {
-    if (instances_ == 0) return;
-    program_.use();
-    glUniformMatrix4fv(program_.uniform("u_view_proj"), 1, GL_FALSE, glm::value_ptr(view_projection));
-    glBindVertexArray(vao_);
-    // Lines exactly on a mesh face should show, not flicker: LEQUAL against the mesh depth.
-    glDepthFunc(GL_LEQUAL);
-    glDrawArraysInstanced(GL_LINES, 0, kVerticesPerBox, GLsizei(instances_));
-    glDepthFunc(GL_LESS);
-    glBindVertexArray(0);
-}
+void BoxOverlay::draw(const glm::mat4& view_projection) const { batch_.draw(view_projection); }
 
 }  // namespace accelscope

@@ -6,7 +6,7 @@
 #include "core/bvh/build_params.h"
 #include "core/bvh/bvh.h"
 #include "core/render/image.h"
-#include "render/shader_program.h"
+#include "render/box_batch.h"
 
 #include <cstdint>
 #include <glm/glm.hpp>
@@ -50,7 +50,6 @@ Rgba8 box_value_color(double value, const BoxValueRange& range);
 class BoxOverlay {
   public:
     BoxOverlay() = default;
-    ~BoxOverlay();
     BoxOverlay(const BoxOverlay&) = delete;
     BoxOverlay& operator=(const BoxOverlay&) = delete;
 
@@ -90,8 +89,7 @@ class BoxOverlay {
     };
     void upload_instances();
 
-    ShaderProgram program_;
-    unsigned vao_ = 0, vbo_ = 0;
+    BoxBatch batch_;
     std::vector<Node> nodes_;
     BoxSelection selection_;
     std::vector<Rgba8> colors_;

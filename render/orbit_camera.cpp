@@ -19,18 +19,19 @@ void OrbitCamera::reset(const Aabb& scene_bounds) {
     camera_ = Camera::benchmark(bounds_);
 }
 
-void OrbitCamera::orbit(float dx, float dy) {
+void OrbitCamera::orbit(float dx, float dy) { orbit_radians(-dx * kRadiansPerPixel, dy * kRadiansPerPixel); }
+
+void OrbitCamera::orbit_radians(float yaw, float pitch) {
     const glm::vec3 up = glm::normalize(camera_.up);
     glm::vec3 offset = camera_.eye - camera_.target;
     const float dist = glm::length(offset);
     if (dist <= 0.0f) return;
     // Yaw about the world up axis through the target.
-    const float yaw = -dx * kRadiansPerPixel;
     offset = glm::vec3(glm::rotate(glm::mat4(1.0f), yaw, up) * glm::vec4(offset, 0.0f));
     // Pitch about the camera's right axis, clamped short of the poles.
     const float polar = std::acos(std::clamp(glm::dot(offset / dist, up), -1.0f, 1.0f));
     const float new_polar =
-        std::clamp(polar - dy * kRadiansPerPixel, kPoleMargin, float(M_PI) - kPoleMargin);
+        std::clamp(polar - pitch, kPoleMargin, float(M_PI) - kPoleMargin);
     const glm::vec3 right = glm::normalize(glm::cross(-offset, up));
     offset = glm::vec3(glm::rotate(glm::mat4(1.0f), polar - new_polar, right) * glm::vec4(offset, 0.0f));
     camera_.eye = camera_.target + offset;

@@ -20,6 +20,8 @@ class OrbitCamera {
 
     // Mouse motion in pixels over a viewport `height` pixels tall.
     void orbit(float dx, float dy);
+    // The same turn in radians: yaw about the world up axis, pitch about the camera's right axis.
+    void orbit_radians(float yaw, float pitch);
     void pan(float dx, float dy, float viewport_height);
     // Wheel steps: positive moves closer.
     void zoom(float steps);

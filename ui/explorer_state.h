@@ -9,6 +9,7 @@
 #include "render/node_queries.h"
 #include "render/scene_view.h"
 #include "ui/message_log.h"
+#include "ui/stepper_state.h"
 #include "ui/structure_list.h"
 
 #include <array>
@@ -20,13 +21,15 @@
 
 namespace accelscope {
 
-// Panels the View menu shows and hides (names in ui/panels.h panel_names()); the file browser is
-// the last one and starts closed.
-inline constexpr size_t kPanelCount = 9;
+// Panels the View menu shows and hides (names in ui/panels.h panel_names()); the stepper and the
+// file browser are the last two and start closed.
+inline constexpr size_t kPanelCount = 10;
+inline constexpr size_t kStepperPanel = kPanelCount - 2;
 inline constexpr size_t kFileBrowserPanel = kPanelCount - 1;
 constexpr std::array<bool, kPanelCount> make_panels_open() {
     std::array<bool, kPanelCount> a{};
     for (bool& b : a) b = true;
+    a[kStepperPanel] = false;
     a[kFileBrowserPanel] = false;
     return a;
 }
@@ -83,6 +86,9 @@ struct ExplorerState {
     double raytrace_progress = 0.0;    // 0..1 of the running render
     uint32_t raytrace_scale = 0;       // heatmap modes: the count at the top of the shown image's colour bar
 
+    // Traversal stepper (panel "Stepper").
+    StepperState stepper;
+
     // Frame timing, measured by the app: the previous frame's wall time.
     double frame_ms = 0.0;
 
@@ -100,5 +106,8 @@ struct ExplorerState {
     bool screenshot_requested = false;  // File > Screenshot (as F12)
     bool quit_requested = false;        // File > Quit
 };
+
+// The stepper's overlay is shown: its panel is open and it has a traced ray.
+inline bool stepper_shown(const ExplorerState& s) { return s.panel_open[kStepperPanel] && s.stepper.has_trace(); }
 
 }  // namespace accelscope

@@ -9,7 +9,7 @@ namespace accelscope {
 
 const std::array<const char*, kPanelCount>& panel_names() {
     static const std::array<const char*, kPanelCount> names = {
-        "Structure", "Boxes", "View", "Statistics", "Structures", "Messages", "Tree", "Node inspector", "Open scene"};
+        "Structure", "Boxes", "View", "Statistics", "Structures", "Messages", "Tree", "Node inspector", "Stepper", "Open scene"};
     return names;
 }
 
@@ -40,6 +40,9 @@ void draw_panels(ExplorerState& state) {
     // Tree view and node inspector side by side at the top, between the two columns.
     if (place(6, ImVec2(350, 30), ImVec2(290, 250))) draw_tree_panel(state);
     if (place(7, ImVec2(650, 30), ImVec2(330, 340))) draw_node_inspector_panel(state);
+    // The stepper (closed at first: View > Stepper, or `view --stepper-pixel`) over the right column.
+    if (place(kStepperPanel, ImVec2(std::max(350.0f, display.x - 490.0f), 30), ImVec2(480, std::max(300.0f, display.y - 40.0f))))
+        draw_stepper_panel(state);
     // The file browser (File > Open...) last, over the others.
     if (place(kFileBrowserPanel, ImVec2(350, 60), ImVec2(520, 420))) draw_file_browser_panel(state);
 }

@@ -40,6 +40,24 @@ glm::vec3 cosine_direction(const glm::vec3& n, float u1, float u2) {
 
 }  // namespace
 
+Ray bounce_ray(const Scene& scene, const Ray& incoming, const Hit& hit, Bounce kind, uint32_t seed,
+               uint32_t index) {
+    glm::vec3 n = glm::normalize(scene.triangles[hit.prim].geometric_normal());
+    if (glm::dot(n, incoming.dir) > 0.0f) n = -n;
+    const float offset = 1e-5f * glm::length(scene.bounds.extent());
+    Ray r;
+    r.origin = incoming.origin + hit.t * incoming.dir + offset * n;
+    r.tmin = 0.0f;
+    if (kind == Bounce::Mirror) {
+        r.dir = glm::normalize(glm::reflect(incoming.dir, n));
+        return r;
+    }
+    const uint32_t r1 = hash_u32(seed ^ hash_u32(index));
+    const uint32_t r2 = hash_u32(r1);
+    r.dir = cosine_direction(n, to_unit_float(r1), to_unit_float(r2));
+    return r;
+}
+
 std::vector<Ray> make_diffuse_rays(const Scene& scene, const Bvh& bvh,
                                    const std::vector<Ray>& primary, uint32_t seed) {
     std::vector<Hit> hits(primary.size());
@@ -50,21 +68,10 @@ std::vector<Ray> make_diffuse_rays(const Scene& scene, const Bvh& bvh,
     for (uint32_t i = 0; i < hits.size(); ++i)
         if (hits[i].valid()) hit_rays.push_back(i);
     if (hit_rays.empty()) return {};
-    const float offset = 1e-5f * glm::length(scene.bounds.extent());
     std::vector<Ray> rays(primary.size());
     tbb::parallel_for(size_t(0), rays.size(), [&](size_t i) {
         const uint32_t src = hit_rays[i % hit_rays.size()];
-        const Ray& p = primary[src];
-        const Hit& h = hits[src];
-        glm::vec3 n = glm::normalize(scene.triangles[h.prim].geometric_normal());
-        if (glm::dot(n, p.dir) > 0.0f) n = -n;
-        const uint32_t r1 = hash_u32(seed ^ hash_u32(uint32_t(i)));
-        const uint32_t r2 = hash_u32(r1);
-        Ray r;
-        r.origin = p.origin + h.t * p.dir + offset * n;
-        r.dir = cosine_direction(n, to_unit_float(r1), to_unit_float(r2));
-        r.tmin = 0.0f;
-        rays[i] = r;
+        rays[i] = bounce_ray(scene, primary[src], hits[src], Bounce::Diffuse, seed, uint32_t(i));
     });
     return rays;
 }

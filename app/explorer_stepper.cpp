@@ -1,0 +1,194 @@
+#include "app/explorer_stepper.h"
+
+#include "app/view_click.h"
+#include "core/observer/event_names.h"
+#include "core/observer/event_recorder.h"
+#include "core/render/camera.h"
+#include "ui/stepper_colors.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+
+namespace accelscope {
+
+namespace {
+
+constexpr uint32_t kBounceSeed = 1234;  // as make_diffuse_rays' default: the bench's diffuse rays
+
+std::shared_ptr<const TraceRecording> record_traversal(const Scene& scene, const Bvh& bvh, BvhTraversal t,
+                                                       const Ray& ray, bool any_hit) {
+    auto rec = std::make_shared<TraceRecording>();
+    rec->traversal = traversal_name(t);
+    EventRecorder recorder;
+    const Triangle* tris = scene.triangles.data();
+    if (any_hit) {
+        // The primitive that stopped the traversal is the last one tested (and it hit).
+        if (intersect_any(t, bvh, tris, ray, recorder) && !recorder.events.empty()) {
+            rec->hit.prim = recorder.events.back().node;
+            rec->hit.t = recorder.events.back().a;
+        }
+    } else {
+        intersect_closest(t, bvh, tris, ray, rec->hit, recorder);
+    }
+    rec->events = std::move(recorder.events);
+    return rec;
+}
+
+// Where the ray leaves the scene box (the far end drawn for an unbounded interval).
+float far_end(const Ray& ray, const Aabb& bounds) {
+    const RayBoxPrecomp rb(ray);
+    float t0, t1;
+    if (intersect_box(rb, bounds.min, bounds.max, ray.tmin, ray.tmax, t0, t1)) return t1;
+    return std::max(ray.tmin, 0.0f) + glm::length(bounds.extent()) / std::max(glm::length(ray.dir), 1e-30f);
+}
+
+}  // namespace
+
+std::string ExplorerStepper::init() {
+    if (std::string err = boxes_.init(); !err.empty()) return err;
+    return lines_.init();
+}
+
+bool ExplorerStepper::handle_click(ExplorerState& state, const SceneView& view, uint32_t width, uint32_t height) {
+    if (!state.stepper.pick_armed) return false;
+    uint32_t x, y;
+    if (!view_clicked(width, height, x, y)) return false;
+    pick_pixel(state, view, x, y, width, height);
+    return true;
+}
+
+void ExplorerStepper::pick_pixel(ExplorerState& state, const SceneView& view, uint32_t x, uint32_t y,
+                                 uint32_t width, uint32_t height) {
+    StepperState& s = state.stepper;
+    s.pick_armed = false;
+    s.source = StepperRaySource::Pixel;
+    s.pixel_x = x;
+    s.pixel_y = y;
+    // The ray the CPU renderer traces through that pixel (and picking uses).
+    s.ray = CameraRays(view.camera().camera(), width, height)(x, y);
+    s.position = 0;
+    record(state);
+}
+
+void ExplorerStepper::record(ExplorerState& state) {
+    StepperState& s = state.stepper;
+    const BuiltStructure* active = state.structures.active();
+    serial_ = state.structures.active_serial();
+    if (!state.tree || state.tree->empty() || !active || s.source == StepperRaySource::None) {
+        s.a.reset();
+        s.b.reset();
+        s.position = 0;
+        return;
+    }
+    s.structure_name = active->name;
+    s.a = record_traversal(scene_, *state.tree, s.traversal, s.ray, s.any_hit);
+    s.b = s.side_by_side ? record_traversal(scene_, *state.tree, s.traversal_b, s.ray, s.any_hit) : nullptr;
+    s.comparison = s.b ? compare_test_sequences(s.a->events, s.b->events) : SequenceComparison{};
+    s.position = std::min(s.position, s.end_position());
+    s.play_clock = 0.0;
+    shown_rec_ = nullptr;  // the overlay shows another recording now
+}
+
+void ExplorerStepper::update(ExplorerState& state, double dt) {
+    StepperState& s = state.stepper;
+    if (s.typed_requested) {
+        s.typed_requested = false;
+        s.source = StepperRaySource::Typed;
+        s.ray = Ray{};
+        s.ray.origin = s.typed_origin;
+        s.ray.dir = s.typed_dir;
+        s.position = 0;
+        record(state);
+    }
+    if (s.secondary_requested) {
+        s.secondary_requested = false;
+        if (s.a && s.a->hit.valid()) {
+            s.ray = bounce_ray(scene_, s.ray, s.a->hit, s.bounce, kBounceSeed, s.bounce_index);
+            s.source = StepperRaySource::Secondary;
+            s.position = 0;
+            record(state);
+        }
+    }
+    // A traversal choice changed, or the active structure was switched or rebuilt.
+    if (s.retrace_requested || (s.source != StepperRaySource::None && state.structures.active_serial() != serial_)) {
+        s.retrace_requested = false;
+        record(state);
+    }
+    if (!s.a) return;
+    if (s.playing) {
+        s.play_clock += dt * double(s.speed);
+        const auto advance = size_t(s.play_clock);
+        s.play_clock -= double(advance);
+        s.position = std::min(s.end_position(), s.position + advance);
+        if (s.position == s.end_position()) s.playing = false;
+    }
+    // Replayed from the start whenever the position moves: a state is a function of the prefix.
+    const size_t ea = stepper_events_a(s), eb = stepper_events_b(s);
+    if (ea != shown_a_ || eb != shown_b_ || shown_rec_ != s.a.get()) {
+        shown_a_ = ea;
+        shown_b_ = eb;
+        shown_rec_ = s.a.get();
+        s.state_a = replay_trace(s.a->events, ea, s.ray);
+        s.state_b = s.b ? replay_trace(s.b->events, eb, s.ray) : TraceState{};
+        rebuild_overlay(state);
+    }
+}
+
+void ExplorerStepper::rebuild_overlay(const ExplorerState& state) {
+    using namespace stepper_colors;
+    const StepperState& s = state.stepper;
+    const Bvh& bvh = *state.tree;
+    std::vector<BoxInstance> boxes;
+    const auto add = [&](uint32_t node, Rgba8 c) {
+        if (node < bvh.nodes.size()) boxes.push_back({bvh.nodes[node].bmin, bvh.nodes[node].bmax, c});
+    };
+    const TraceState& st = s.state_a;
+    for (uint32_t n : st.visited) add(n, kVisited);
+    for (uint32_t n : st.culled) add(n, kCulled);
+    for (const StackEntry& e : st.stack) add(e.node, kStacked);
+    if (s.b && s.state_b.current != st.current) add(s.state_b.current, kOther);
+    add(st.current, kCurrent);
+    boxes_.upload(boxes);
+
+    lines_.clear();
+    const Ray& r = s.ray;
+    const float t_end = s.a->hit.valid() ? s.a->hit.t : far_end(r, scene_.bounds);
+    const float t0 = std::max(r.tmin, 0.0f);
+    lines_.add(r.origin + t0 * r.dir, r.origin + t_end * r.dir, kRay);
+    const float seg_hi = std::isfinite(st.t_max) ? st.t_max : far_end(r, scene_.bounds);
+    const float seg_lo = std::max(st.t_min, 0.0f);
+    if (seg_hi > seg_lo) lines_.add(r.origin + seg_lo * r.dir, r.origin + seg_hi * r.dir, kSegment);
+    if (st.hit_prim != kInvalidId)
+        lines_.add_cross(r.origin + st.hit_t * r.dir, 0.01f * glm::length(scene_.bounds.extent()), kHit);
+    lines_.upload();
+}
+
+void ExplorerStepper::draw(const ExplorerState& state, const SceneView& view, uint32_t width, uint32_t height) const {
+    if (!stepper_shown(state)) return;
+    const glm::mat4 vp = view.view_projection(width, height);
+    boxes_.draw(vp, false);
+    lines_.draw(vp);
+}
+
+void ExplorerStepper::report(const ExplorerState& state) const {
+    const StepperState& s = state.stepper;
+    if (!s.a) return;
+    const TraceState& st = s.state_a;
+    std::printf("stepper    %s, event %zu of %zu: node %u (%s), %llu steps, %llu box tests, %llu prim tests",
+                s.a->traversal.c_str(), st.applied, s.a->events.size(), st.current,
+                st.current == kInvalidId ? "-" : visit_state_name(st.state),
+                static_cast<unsigned long long>(st.steps), static_cast<unsigned long long>(st.box_tests),
+                static_cast<unsigned long long>(st.prim_tests));
+    if (st.hit_prim != kInvalidId) std::printf(", hit prim %u t %.6g", st.hit_prim, double(st.hit_t));
+    std::printf("\n");
+    if (s.b)
+        std::printf("compare    %s vs %s: test sequences %s (%zu / %zu tests), steps %llu vs %llu\n",
+                    s.a->traversal.c_str(), s.b->traversal.c_str(),
+                    s.comparison.identical ? "identical" : "differ", s.comparison.tests_a, s.comparison.tests_b,
+                    static_cast<unsigned long long>(s.comparison.steps_a),
+                    static_cast<unsigned long long>(s.comparison.steps_b));
+}
+
+}  // namespace accelscope

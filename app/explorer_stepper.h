@@ -1,0 +1,49 @@
+#pragma once
+// The explorer's traversal stepper, between the Stepper panel (ui/stepper_state.h) and the 3D
+// view: picks the ray (a click while the panel has picking armed, a secondary ray from the hit,
+// the typed ray), records the chosen traversals of it on the active structure with EventRecorder,
+// replays the events up to the panel's position (core/stepper/trace_replay.h), advances auto-play,
+// and draws the ray, its current [t_min, t_max] segment, the closest hit and the boxes of the
+// current, visited, culled and stacked nodes over the frame.
+#include "core/scene/scene.h"
+#include "render/box_batch.h"
+#include "render/line_batch.h"
+#include "render/scene_view.h"
+#include "ui/explorer_state.h"
+
+#include <cstdint>
+#include <string>
+
+namespace accelscope {
+
+class ExplorerStepper {
+  public:
+    explicit ExplorerStepper(const Scene& scene) : scene_(scene) {}
+    std::string init();  // GL objects: needs a current context
+
+    // A click on the view while picking is armed (not over a panel): returns true when it was
+    // taken (the inspection's leaf picking then ignores it).
+    bool handle_click(ExplorerState& state, const SceneView& view, uint32_t width, uint32_t height);
+    // Chooses the primary ray of the view's camera through pixel (x, y), y = 0 at the top.
+    void pick_pixel(ExplorerState& state, const SceneView& view, uint32_t x, uint32_t y, uint32_t width,
+                    uint32_t height);
+    // Once a frame after the panels: requests, recording, auto-play (dt seconds), replay, overlay.
+    void update(ExplorerState& state, double dt);
+    void draw(const ExplorerState& state, const SceneView& view, uint32_t width, uint32_t height) const;
+
+    // A summary line of a run (headless runs print it).
+    void report(const ExplorerState& state) const;
+
+  private:
+    void record(ExplorerState& state);
+    void rebuild_overlay(const ExplorerState& state);
+
+    const Scene& scene_;
+    uint32_t serial_ = 0;  // the structure the recordings were made on
+    BoxBatch boxes_;
+    LineBatch lines_;
+    size_t shown_a_ = ~size_t(0), shown_b_ = ~size_t(0);  // replayed positions the overlay shows
+    const void* shown_rec_ = nullptr;
+};
+
+}  // namespace accelscope

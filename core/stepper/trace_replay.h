@@ -1,0 +1,52 @@
+#pragma once
+// Replay of one ray's recorded traversal events (ALGORITHMS.md section 9) for the traversal
+// stepper: the state after the first k events, for any k, so the stepper can step forward and
+// back, scrub, and run to the next leaf, hit or the end. A state is a pure function of the event
+// prefix (it is recomputed by replaying from the start, never patched), so stepping back and
+// forward returns to identical states by construction. Works for every traversal that reports
+// through the shared observer: BVH stack / stack-axis / stack-less, kd-tree and grid traversals.
+#include "core/geometry/ray.h"
+#include "core/observer/events.h"
+
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+namespace accelscope {
+
+struct StackEntry {
+    uint32_t node = kInvalidId;
+    float t = 0.0f;  // the entry distance the traversal pushed with it
+    friend bool operator==(const StackEntry&, const StackEntry&) = default;
+};
+
+// Where the traversal stands after `applied` events.
+struct TraceState {
+    size_t applied = 0;               // events replayed (0 = before the first)
+    uint32_t current = kInvalidId;    // the node (or kd node, grid cell) last entered
+    VisitState state = VisitState::Root;
+    bool has_case = false;            // kd TA_B^rec: the entry/exit case of the last inner node
+    KdCase kd_case = KdCase::Z;
+    std::vector<StackEntry> stack;    // stack traversals: contents, bottom first
+    float t_min = 0.0f, t_max = 0.0f; // the ray interval still searched
+    uint32_t hit_prim = kInvalidId;   // closest hit so far (kInvalidId: none)
+    float hit_t = 0.0f;
+    uint64_t box_tests = 0, prim_tests = 0, steps = 0, leaves = 0;
+    // Nodes whose box test hit (visited) and missed (culled), in first-seen order, without repeats.
+    std::vector<uint32_t> visited, culled;
+    uint32_t last_leaf = kInvalidId;  // the leaf (or cell) whose primitives were tested last
+    friend bool operator==(const TraceState&, const TraceState&) = default;
+};
+
+// The state after the first `count` events (clamped to the stream's length) of a traversal of
+// `ray` (its [tmin, tmax] is the starting interval).
+TraceState replay_trace(std::span<const Event> events, size_t count, const Ray& ray);
+
+// Event-stream positions the stepper jumps to. Each returns the count of events to apply so that
+// the wanted event is the last one applied; events.size() when there is none after `from`.
+size_t next_leaf_position(std::span<const Event> events, size_t from);  // next LeafVisit
+size_t next_hit_position(std::span<const Event> events, size_t from);   // next PrimTest that hit
+size_t next_step_position(std::span<const Event> events, size_t from);  // next NodeEnter
+
+}  // namespace accelscope

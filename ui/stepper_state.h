@@ -1,0 +1,84 @@
+#pragma once
+// What the traversal stepper panel (ui/stepper_panel.cpp) edits and shows (ALGORITHMS.md sections
+// 7 and 9). The panel chooses the ray and the traversals and moves the position; the app
+// (app/explorer_stepper.h) records the traversals of the ray on the active structure, replays
+// the events up to the position, advances auto-play and draws the 3D overlay.
+#include "core/bvh/traversal_kind.h"
+#include "core/geometry/ray.h"
+#include "core/observer/events.h"
+#include "core/render/ray_gen.h"
+#include "core/stepper/test_sequence.h"
+#include "core/stepper/trace_replay.h"
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace accelscope {
+
+// One recorded traversal of the stepper's ray.
+struct TraceRecording {
+    std::string traversal;  // its name, as traversal_name() gives it
+    std::vector<Event> events;
+    Hit hit;  // the traversal's result (prim kInvalidId: no hit)
+};
+
+enum class StepperRaySource : uint8_t { None, Pixel, Secondary, Typed };
+
+struct StepperState {
+    // The ray: picked by clicking the view (pick_armed: the next click picks instead of selecting
+    // a leaf), a secondary ray from the current ray's hit, or typed in.
+    StepperRaySource source = StepperRaySource::None;
+    Ray ray;
+    uint32_t pixel_x = 0, pixel_y = 0;  // source == Pixel
+    bool pick_armed = false;
+    glm::vec3 typed_origin{0.0f}, typed_dir{0.0f, 0.0f, 1.0f};
+    Bounce bounce = Bounce::Mirror;
+    uint32_t bounce_index = 0;  // the diffuse sample number
+
+    // Requests the panel raises; the app clears them.
+    bool typed_requested = false;      // trace the typed ray
+    bool secondary_requested = false;  // trace the bounce of the current ray's hit
+    bool retrace_requested = false;    // traversals or any-hit changed: record again
+
+    BvhTraversal traversal = BvhTraversal::Stackless;
+    bool side_by_side = false;  // a second traversal in lockstep on the box / primitive tests
+    BvhTraversal traversal_b = BvhTraversal::StackAxis;
+    bool any_hit = false;
+    bool hide_structure_boxes = true;  // while a ray is shown, only the stepper's boxes are drawn
+
+    // Recordings (set by the app; empty when there is no ray or no structure).
+    std::shared_ptr<const TraceRecording> a, b;
+    std::string structure_name;  // the structure they were recorded on
+
+    // Position: events of `a` applied; side by side: tests applied by both (lockstep).
+    size_t position = 0;
+    bool playing = false;
+    float speed = 8.0f;  // auto-play: positions per second
+    double play_clock = 0.0;  // seconds of auto-play not yet turned into positions (app)
+
+    // The replayed states at the position and the comparison of the two test sequences (app).
+    TraceState state_a, state_b;
+    SequenceComparison comparison;
+
+    static constexpr float kMinSpeed = 0.5f, kMaxSpeed = 500.0f;
+
+    bool has_trace() const { return a != nullptr; }
+    // The end of the scrubber: events of a, or, side by side, the larger test count.
+    size_t end_position() const;
+};
+
+}  // namespace accelscope
+
+namespace accelscope {
+
+// Moves of the stepper's position (buttons, keys and auto-play all go through this).
+enum class StepperMove : uint8_t { Start, Back, Forward, NextLeaf, NextHit, End };
+void stepper_move(StepperState& s, StepperMove move);
+
+// Events of each recording applied at the current position (side by side: the lockstep position).
+size_t stepper_events_a(const StepperState& s);
+size_t stepper_events_b(const StepperState& s);
+
+}  // namespace accelscope
