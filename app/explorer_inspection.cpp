@@ -56,10 +56,12 @@ void ExplorerInspection::update(ExplorerState& state, SceneView& view, uint32_t 
     settings.legend = false;  // the View panel draws the colour bar: panels would hide one in the image
     job_.request(scene_, state.tree, settings);
     if (wait_for_image) job_.wait();
-    if (std::optional<RenderResult> done = job_.take()) {
-        image_.upload(done->image);
+    // Progressive passes replace each other as they finish; headless runs wait for the full one.
+    if (std::optional<RaytracePass> done = job_.take()) {
+        image_.upload(done->result.image);
         have_image_ = true;
-        state.raytrace_scale = done->heatmap_scale;
+        state.raytrace_scale = done->result.heatmap_scale;
+        state.raytrace_pass_scale = done->scale;
     }
     state.raytrace_running = job_.running();
     state.raytrace_progress = job_.progress();

@@ -1,6 +1,7 @@
 #include "render/mesh_renderer.h"
 
 #include "render/gl.h"
+#include "render/mesh_lod.h"
 #include "render/shaders/mesh_frag.glsl.h"
 #include "render/shaders/mesh_vert.glsl.h"
 
@@ -14,17 +15,17 @@ namespace accelscope {
 
 static_assert(sizeof(Triangle) == 9 * sizeof(float), "triangles are uploaded as they lie in memory");
 
-std::vector<glm::vec3> smooth_normals(const Scene& scene) {
-    const size_t corners = scene.size() * 3;
+std::vector<glm::vec3> smooth_normals(std::span<const Triangle> tris) {
+    const size_t corners = tris.size() * 3;
     // Corners sorted by their position's bits: equal positions become runs.
     struct Key {
         std::array<uint32_t, 3> bits;
         uint32_t corner;
     };
     std::vector<Key> keys(corners);
-    std::vector<glm::vec3> face(scene.size());
-    for (size_t t = 0; t < scene.size(); ++t) {
-        const Triangle& tri = scene.triangles[t];
+    std::vector<glm::vec3> face(tris.size());
+    for (size_t t = 0; t < tris.size(); ++t) {
+        const Triangle& tri = tris[t];
         face[t] = glm::cross(tri.v1 - tri.v0, tri.v2 - tri.v0);  // length = 2 x area: area weighting
         const glm::vec3* v = &tri.v0;
         for (size_t k = 0; k < 3; ++k) {
@@ -53,41 +54,59 @@ std::vector<glm::vec3> smooth_normals(const Scene& scene) {
 }
 
 MeshRenderer::~MeshRenderer() {
-    if (normal_vbo_) glDeleteBuffers(1, &normal_vbo_);
-    if (vbo_) glDeleteBuffers(1, &vbo_);
-    if (vao_) glDeleteVertexArrays(1, &vao_);
+    destroy(full_);
+    destroy(lod_);
+}
+
+void MeshRenderer::destroy(Buffers& b) {
+    if (b.normal_vbo) glDeleteBuffers(1, &b.normal_vbo);
+    if (b.vbo) glDeleteBuffers(1, &b.vbo);
+    if (b.vao) glDeleteVertexArrays(1, &b.vao);
+    b = Buffers{};
+}
+
+void MeshRenderer::create(Buffers& b) const {
+    glCreateVertexArrays(1, &b.vao);
+    glCreateBuffers(1, &b.vbo);
+    glVertexArrayVertexBuffer(b.vao, 0, b.vbo, 0, sizeof(glm::vec3));
+    glEnableVertexArrayAttrib(b.vao, 0);
+    glVertexArrayAttribFormat(b.vao, 0, 3, GL_FLOAT, GL_FALSE, 0);
+    glVertexArrayAttribBinding(b.vao, 0, 0);
+    glCreateBuffers(1, &b.normal_vbo);
+    glVertexArrayVertexBuffer(b.vao, 1, b.normal_vbo, 0, sizeof(glm::vec3));
+    glEnableVertexArrayAttrib(b.vao, 1);
+    glVertexArrayAttribFormat(b.vao, 1, 3, GL_FLOAT, GL_FALSE, 0);
+    glVertexArrayAttribBinding(b.vao, 1, 1);
+}
+
+void MeshRenderer::fill(Buffers& b, std::span<const Triangle> tris) {
+    b.triangles = tris.size();
+    // glNamedBufferData rather than immutable storage: a new scene re-specifies the same buffer.
+    glNamedBufferData(b.vbo, GLsizeiptr(tris.size_bytes()), tris.empty() ? nullptr : tris.data(), GL_STATIC_DRAW);
+    const std::vector<glm::vec3> normals = smooth_normals(tris);
+    glNamedBufferData(b.normal_vbo, GLsizeiptr(normals.size() * sizeof(glm::vec3)),
+                      normals.empty() ? nullptr : normals.data(), GL_STATIC_DRAW);
 }
 
 std::string MeshRenderer::init() {
     if (std::string err = program_.build("mesh", shaders::k_mesh_vert, shaders::k_mesh_frag); !err.empty())
         return err;
-    glCreateVertexArrays(1, &vao_);
-    glCreateBuffers(1, &vbo_);
-    glVertexArrayVertexBuffer(vao_, 0, vbo_, 0, sizeof(glm::vec3));
-    glEnableVertexArrayAttrib(vao_, 0);
-    glVertexArrayAttribFormat(vao_, 0, 3, GL_FLOAT, GL_FALSE, 0);
-    glVertexArrayAttribBinding(vao_, 0, 0);
-    glCreateBuffers(1, &normal_vbo_);
-    glVertexArrayVertexBuffer(vao_, 1, normal_vbo_, 0, sizeof(glm::vec3));
-    glEnableVertexArrayAttrib(vao_, 1);
-    glVertexArrayAttribFormat(vao_, 1, 3, GL_FLOAT, GL_FALSE, 0);
-    glVertexArrayAttribBinding(vao_, 1, 1);
+    create(full_);
+    create(lod_);
     return {};
 }
 
 void MeshRenderer::upload(const Scene& scene) {
-    triangles_ = scene.size();
-    // glNamedBufferData rather than immutable storage: a new scene re-specifies the same buffer.
-    glNamedBufferData(vbo_, GLsizeiptr(triangles_ * sizeof(Triangle)),
-                      triangles_ ? scene.triangles.data() : nullptr, GL_STATIC_DRAW);
-    const std::vector<glm::vec3> normals = smooth_normals(scene);
-    glNamedBufferData(normal_vbo_, GLsizeiptr(normals.size() * sizeof(glm::vec3)),
-                      normals.empty() ? nullptr : normals.data(), GL_STATIC_DRAW);
+    fill(full_, scene.triangles);
+    fill(lod_, scene.size() > kLodThreshold ? simplify_to(scene.triangles, scene.bounds, kLodTriangles)
+                                            : std::vector<Triangle>{});
     ++generation_;
 }
 
-void MeshRenderer::draw(const glm::mat4& view, const glm::mat4& projection, bool wireframe, bool smooth) const {
-    if (triangles_ == 0) return;
+void MeshRenderer::draw(const glm::mat4& view, const glm::mat4& projection, bool wireframe, bool smooth,
+                        bool lod) const {
+    const Buffers& b = lod && has_lod() ? lod_ : full_;
+    if (b.triangles == 0) return;
     program_.use();
     glUniformMatrix4fv(program_.uniform("u_view"), 1, GL_FALSE, glm::value_ptr(view));
     glUniformMatrix4fv(program_.uniform("u_proj"), 1, GL_FALSE, glm::value_ptr(projection));
@@ -95,17 +114,17 @@ void MeshRenderer::draw(const glm::mat4& view, const glm::mat4& projection, bool
     glUniform3f(program_.uniform("u_wire_color"), 0.10f, 0.10f, 0.12f);
     glUniform1i(program_.uniform("u_wire"), 0);
     glUniform1i(program_.uniform("u_smooth"), smooth ? 1 : 0);
-    glBindVertexArray(vao_);
+    glBindVertexArray(b.vao);
     if (wireframe) {
         glEnable(GL_POLYGON_OFFSET_FILL);
         glPolygonOffset(1.0f, 1.0f);
     }
-    glDrawArrays(GL_TRIANGLES, 0, GLsizei(triangles_ * 3));
+    glDrawArrays(GL_TRIANGLES, 0, GLsizei(b.triangles * 3));
     if (wireframe) {
         glDisable(GL_POLYGON_OFFSET_FILL);
         glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
         glUniform1i(program_.uniform("u_wire"), 1);
-        glDrawArrays(GL_TRIANGLES, 0, GLsizei(triangles_ * 3));
+        glDrawArrays(GL_TRIANGLES, 0, GLsizei(b.triangles * 3));
         glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
     }
     glBindVertexArray(0);

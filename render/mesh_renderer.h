@@ -7,6 +7,7 @@
 
 #include <glm/glm.hpp>
 #include <cstdint>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -15,7 +16,8 @@ namespace accelscope {
 // One normal per triangle corner (3 per triangle, in triangle order): the area-weighted average of
 // the face normals of all triangles with a corner at the same position (bit-exact), normalised; a
 // corner whose average vanishes gets its own face's normal.
-std::vector<glm::vec3> smooth_normals(const Scene& scene);
+std::vector<glm::vec3> smooth_normals(std::span<const Triangle> tris);
+inline std::vector<glm::vec3> smooth_normals(const Scene& scene) { return smooth_normals(scene.triangles); }
 
 class MeshRenderer {
   public:
@@ -26,17 +28,34 @@ class MeshRenderer {
 
     // Compiles the shaders; returns an empty string or the compile log.
     std::string init();
-    // Uploads the triangles (36 bytes per triangle) and their smooth normals (36 more).
+    // Uploads the triangles (36 bytes per triangle) and their smooth normals (36 more). A mesh of
+    // more than kLodThreshold triangles also gets its level of detail (mesh_lod.h: at most
+    // kLodTriangles), which the view draws while the camera moves.
     void upload(const Scene& scene);
-    void draw(const glm::mat4& view, const glm::mat4& projection, bool wireframe, bool smooth = false) const;
-    size_t triangle_count() const { return triangles_; }
+    // `lod`: draw the level of detail instead (when there is one).
+    void draw(const glm::mat4& view, const glm::mat4& projection, bool wireframe, bool smooth = false,
+              bool lod = false) const;
+    size_t triangle_count() const { return full_.triangles; }
+    bool has_lod() const { return lod_.triangles > 0; }
+    size_t lod_triangle_count() const { return lod_.triangles; }
+
+    static constexpr size_t kLodThreshold = 300000;
+    static constexpr size_t kLodTriangles = 120000;
     // Counts uploads: a cached image of the mesh is stale once it changes.
     uint64_t generation() const { return generation_; }
 
   private:
+    // One drawable triangle soup: positions and smooth normals, 3 vertices per triangle.
+    struct Buffers {
+        unsigned vao = 0, vbo = 0, normal_vbo = 0;
+        size_t triangles = 0;
+    };
+    void create(Buffers& b) const;
+    static void fill(Buffers& b, std::span<const Triangle> tris);
+    static void destroy(Buffers& b);
+
     ShaderProgram program_;
-    unsigned vao_ = 0, vbo_ = 0, normal_vbo_ = 0;
-    size_t triangles_ = 0;
+    Buffers full_, lod_;
     uint64_t generation_ = 0;
 };
 

@@ -2,6 +2,9 @@
 
 #include "core/render/renderer.h"
 
+#include <algorithm>
+#include <vector>
+
 namespace accelscope {
 
 namespace {
@@ -24,15 +27,34 @@ bool RaytraceJob::request(const Scene& scene, std::shared_ptr<const Bvh> bvh, co
     last_ = settings;
     last_bvh_ = bvh.get();
     progress_ = 0.0;
+    passes_done_ = 0;
     running_ = true;
-    worker_ = std::jthread([this, &scene, bvh = std::move(bvh), settings](std::stop_token stop) {
-        JobControl job;
-        job.stop = stop;
-        job.progress = [this](double f) { progress_ = f; };
-        RenderResult result = render(scene, *bvh, settings, job);
-        if (result.complete) {
-            const std::lock_guard lock(mutex_);
-            done_ = std::move(result);
+    std::vector<uint32_t> scales;
+    for (uint32_t scale : kPassScales)
+        if (scale == 1 || (progressive_ && settings.width >= scale && settings.height >= scale))
+            scales.push_back(scale);
+    worker_ = std::jthread([this, &scene, bvh = std::move(bvh), settings, scales](std::stop_token stop) {
+        // Progress over all passes, weighted by their ray counts.
+        double total = 0.0, before = 0.0;
+        for (uint32_t s : scales) total += 1.0 / double(s * s);
+        for (uint32_t scale : scales) {
+            RenderSettings pass = settings;
+            pass.width = std::max(1u, settings.width / scale);
+            pass.height = std::max(1u, settings.height / scale);
+            const double weight = 1.0 / double(scale * scale);
+            JobControl job;
+            job.stop = stop;
+            job.progress = [this, before, weight, total](double f) { progress_ = (before + f * weight) / total; };
+            RenderResult result = render(scene, *bvh, pass, job);
+            if (!result.complete) break;
+            before += weight;
+            RaytracePass finished{std::move(result), scale};
+            if (on_pass_) on_pass_(finished);
+            {
+                const std::lock_guard lock(mutex_);
+                done_ = std::move(finished);
+            }
+            ++passes_done_;
         }
         running_ = false;
     });
@@ -55,9 +77,9 @@ void RaytraceJob::wait() {
     if (worker_.joinable()) worker_.join();
 }
 
-std::optional<RenderResult> RaytraceJob::take() {
+std::optional<RaytracePass> RaytraceJob::take() {
     const std::lock_guard lock(mutex_);
-    std::optional<RenderResult> r = std::move(done_);
+    std::optional<RaytracePass> r = std::move(done_);
     done_.reset();
     return r;
 }

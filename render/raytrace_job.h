@@ -2,17 +2,30 @@
 // The explorer's ray-traced view as a background job: core render() on a std::jthread whose
 // stop_token is the render's JobControl, so the UI thread only asks, polls and takes the image.
 // A new request with other settings (camera, mode, size, tree) stops the running render first.
+//
+// Progressive: a request renders in passes of growing resolution, 1/8, then 1/2, then the full
+// size (1/64 + 1/4 + 1 of the rays: 27% more work in all), and each finished pass is handed out
+// as soon as it is done, so a moved camera shows a coarse image after a few milliseconds instead
+// of a stale one until the full image is ready. The viewport draws any pass stretched over it.
 #include "core/bvh/bvh.h"
 #include "core/render/render_settings.h"
 #include "core/scene/scene.h"
 
 #include <atomic>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <optional>
 #include <thread>
 
 namespace accelscope {
+
+// One finished pass: the image at 1/scale of the requested size (scale 1: the full image).
+struct RaytracePass {
+    RenderResult result;
+    uint32_t scale = 1;
+    bool final() const { return scale == 1; }
+};
 
 class RaytraceJob {
   public:
@@ -29,15 +42,29 @@ class RaytraceJob {
     // Blocks until the running render has finished (headless screenshots and tests).
     void wait();
 
-    // The finished image not yet taken; each render's result is handed out once.
-    std::optional<RenderResult> take();
+    // The newest finished pass not yet taken (an older one not taken is dropped); each is handed
+    // out once.
+    std::optional<RaytracePass> take();
+    // Passes at 1/8 and 1/2 resolution before the full one (on by default); off: the full image only.
+    void set_progressive(bool on) { progressive_ = on; }
+    // Called on the worker thread with every finished pass, before it can be taken (tests, logs).
+    void set_pass_callback(std::function<void(const RaytracePass&)> fn) { on_pass_ = std::move(fn); }
+    // Passes the running / last request has finished.
+    uint32_t passes_done() const { return passes_done_.load(); }
+
+    // The resolution divisors of a progressive request, coarse to full (a pass smaller than one
+    // pixel across is skipped).
+    static constexpr uint32_t kPassScales[] = {8, 2, 1};
     bool running() const { return running_.load(); }
     double progress() const { return progress_.load(); }
 
   private:
     std::jthread worker_;
     std::mutex mutex_;
-    std::optional<RenderResult> done_;  // guarded by mutex_
+    std::optional<RaytracePass> done_;  // guarded by mutex_
+    bool progressive_ = true;
+    std::function<void(const RaytracePass&)> on_pass_;
+    std::atomic<uint32_t> passes_done_{0};
     std::atomic<bool> running_{false};
     std::atomic<double> progress_{0.0};
     std::optional<RenderSettings> last_;  // what the running / last render was asked

@@ -23,7 +23,7 @@ SceneView::~SceneView() {
 }
 
 // Clear and mesh into the bound framebuffer.
-void SceneView::draw_mesh_pass(uint32_t width, uint32_t height, const ViewSettings& s) const {
+void SceneView::draw_mesh_pass(uint32_t width, uint32_t height, const ViewSettings& s, bool lod) const {
     glViewport(0, 0, GLsizei(width), GLsizei(height));
     glClearColor(s.background.r, s.background.g, s.background.b, 1.0f);
     glClearDepth(1.0);
@@ -34,8 +34,10 @@ void SceneView::draw_mesh_pass(uint32_t width, uint32_t height, const ViewSettin
     glDisable(GL_CULL_FACE);  // the scenes are not consistently wound: shade both sides
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
-    if (s.show_mesh) mesh_.draw(camera_.view(), camera_.projection(float(width) / float(height)), s.wireframe, s.smooth);
+    if (s.show_mesh)
+        mesh_.draw(camera_.view(), camera_.projection(float(width) / float(height)), s.wireframe, s.smooth, lod);
     ++mesh_passes_;
+    lod_passes_ += lod;
 }
 
 bool SceneView::refresh_cache(const CacheKey& key) const {
@@ -101,16 +103,21 @@ void SceneView::draw(uint32_t width, uint32_t height, const ViewSettings& s) con
     const float aspect = float(width) / float(height);
     const glm::mat4 view = camera_.view();
     const glm::mat4 proj = camera_.projection(aspect);
+    // A camera that moved since the last frame: the level of detail keeps the frame rate.
+    const bool moving = view != last_view_ || proj != last_proj_;
+    last_view_ = view;
+    last_proj_ = proj;
+    const bool lod = s.lod_while_moving && moving && mesh_.has_lod();
     bool drawn = false;
     if (cache_on_) {
-        CacheKey key{view, proj, width, height, s.show_mesh, s.wireframe, s.smooth, s.background,
+        CacheKey key{view, proj, width, height, s.show_mesh, s.wireframe, s.smooth, lod, s.background,
                      mesh_.generation(), draw_framebuffer_depth_format()};
         GLint target = 0;
         glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &target);
         if (refresh_cache(key)) {
             if (!(key == cache_key_)) {
                 glBindFramebuffer(GL_DRAW_FRAMEBUFFER, cache_fbo_);
-                draw_mesh_pass(width, height, s);
+                draw_mesh_pass(width, height, s, lod);
                 cache_key_ = key;
                 frame_valid_ = false;
                 glBindFramebuffer(GL_DRAW_FRAMEBUFFER, GLuint(target));
@@ -131,7 +138,7 @@ void SceneView::draw(uint32_t width, uint32_t height, const ViewSettings& s) con
             drawn = true;
         }
     }
-    if (!drawn) draw_mesh_pass(width, height, s);
+    if (!drawn) draw_mesh_pass(width, height, s, lod);
     glViewport(0, 0, GLsizei(width), GLsizei(height));
     glDisable(GL_BLEND);
     glDisable(GL_SCISSOR_TEST);

@@ -22,6 +22,10 @@ struct ViewSettings {
     bool show_mesh = true;
     bool show_boxes = true;
     glm::vec3 background{0.13f, 0.14f, 0.17f};
+    // A big mesh (MeshRenderer::has_lod) is drawn as its level of detail in frames whose camera
+    // differs from the previous frame's; the first frame of a still camera draws the full mesh
+    // again, and the cache keeps it.
+    bool lod_while_moving = true;
 };
 
 class SceneView {
@@ -47,18 +51,20 @@ class SceneView {
     uint64_t mesh_passes() const { return mesh_passes_; }
     // How many times draw() drew the boxes (with the cache: when they or the mesh pass changed).
     uint64_t box_passes() const { return box_passes_; }
+    // How many of the mesh passes drew the level of detail (a moving camera).
+    uint64_t lod_passes() const { return lod_passes_; }
 
   private:
     struct CacheKey {
         glm::mat4 view{0.0f}, proj{0.0f};
         uint32_t width = 0, height = 0;
-        bool show_mesh = false, wireframe = false, smooth = false;
+        bool show_mesh = false, wireframe = false, smooth = false, lod = false;
         glm::vec3 background{-1.0f};
         uint64_t generation = ~uint64_t(0);
         int depth_format = 0;
         friend bool operator==(const CacheKey&, const CacheKey&) = default;
     };
-    void draw_mesh_pass(uint32_t width, uint32_t height, const ViewSettings& s) const;
+    void draw_mesh_pass(uint32_t width, uint32_t height, const ViewSettings& s, bool lod) const;
     bool refresh_cache(const CacheKey& key) const;  // false: no usable cache (draw directly)
 
     MeshRenderer mesh_;
@@ -68,7 +74,8 @@ class SceneView {
     // Mutable: draw() is logically const, the cache is an implementation detail.
     mutable unsigned cache_fbo_ = 0, cache_color_ = 0, cache_depth_ = 0;
     mutable CacheKey cache_key_;
-    mutable uint64_t mesh_passes_ = 0, box_passes_ = 0;
+    mutable uint64_t mesh_passes_ = 0, box_passes_ = 0, lod_passes_ = 0;
+    mutable glm::mat4 last_view_{0.0f}, last_proj_{0.0f};  // the previous draw's camera
     // Second level: the mesh pass with the boxes over it (colour only), while neither changed.
     mutable unsigned frame_fbo_ = 0, frame_color_ = 0;
     mutable bool frame_valid_ = false;

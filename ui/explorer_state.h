@@ -85,6 +85,7 @@ struct ExplorerState {
     bool raytrace_running = false;     // set by the app each frame
     double raytrace_progress = 0.0;    // 0..1 of the running render
     uint32_t raytrace_scale = 0;       // heatmap modes: the count at the top of the shown image's colour bar
+    uint32_t raytrace_pass_scale = 1;  // the shown image is at 1/scale of the view's resolution (progressive)
 
     // Traversal stepper (panel "Stepper").
     StepperState stepper;

@@ -3,6 +3,7 @@
 #include "core/render/color_map.h"
 #include "core/render/render_modes.h"
 #include "ui/imgui_include.h"
+#include "render/mesh_renderer.h"
 #include "ui/panels.h"
 
 #include <algorithm>
@@ -50,6 +51,7 @@ void draw_view_panel(ExplorerState& state) {
             ImGui::ProgressBar(float(state.raytrace_progress), ImVec2(-1, 0), "tracing");
         else
             ImGui::TextDisabled("traced");
+        if (state.raytrace_pass_scale > 1) ImGui::TextDisabled("showing the 1/%u resolution pass", state.raytrace_pass_scale);
         if (is_heatmap(state.raytrace_mode)) draw_heatmap_bar(heatmap_label(state.raytrace_mode), state.raytrace_scale);
     }
     // The raster mesh options; the ray tracer draws the mesh itself.
@@ -62,6 +64,11 @@ void draw_view_panel(ExplorerState& state) {
     ImGui::SameLine();
     ImGui::RadioButton("smooth", &shading, 1);
     state.view.smooth = shading == 1;
+    ImGui::Checkbox("simplified mesh while moving", &state.view.lod_while_moving);
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("meshes over %zu triangles are drawn as a clustered stand-in of at most %zu triangles\n"
+                          "while the camera moves, and in full as soon as it stops",
+                          MeshRenderer::kLodThreshold, MeshRenderer::kLodTriangles);
     ImGui::EndDisabled();
     if (ImGui::Button("Reset camera")) state.reset_camera_requested = true;
     ImGui::SameLine();

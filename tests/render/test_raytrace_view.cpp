@@ -42,11 +42,12 @@ TEST(RaytraceJob, ImageEqualsCoreRenderInEveryMode) {
         EXPECT_TRUE(job.request(f.scene, f.bvh, s));
         EXPECT_FALSE(job.request(f.scene, f.bvh, s)) << "the same request does not restart";
         job.wait();
-        const std::optional<RenderResult> got = job.take();
+        const std::optional<RaytracePass> got = job.take();
         ASSERT_TRUE(got) << render_mode_name(mode);
+        EXPECT_TRUE(got->final()) << "after wait() the newest pass is the full image";
         EXPECT_FALSE(job.take()) << "a result is handed out once";
         const RenderResult expected = render(f.scene, *f.bvh, s);
-        EXPECT_EQ(got->image.pixels, expected.image.pixels) << render_mode_name(mode);
+        EXPECT_EQ(got->result.image.pixels, expected.image.pixels) << render_mode_name(mode);
     }
 }
 
@@ -59,10 +60,41 @@ TEST(RaytraceJob, NewerRequestReplacesTheRunningOne) {
     job.request(f.scene, f.bvh, a);
     job.request(f.scene, f.bvh, b);  // stops a first
     job.wait();
-    const std::optional<RenderResult> got = job.take();
+    const std::optional<RaytracePass> got = job.take();
     ASSERT_TRUE(got);
-    EXPECT_EQ(got->image.pixels, render(f.scene, *f.bvh, b).image.pixels);
+    EXPECT_EQ(got->result.image.pixels, render(f.scene, *f.bvh, b).image.pixels);
     EXPECT_FALSE(job.running());
+}
+
+TEST(RaytraceJob, ProgressivePassesGrowToTheFullImage) {
+    const Fixture f;
+    RaytraceJob job;
+    std::vector<RaytracePass> passes;  // appended on the worker thread, read after wait()
+    job.set_pass_callback([&](const RaytracePass& p) { passes.push_back(p); });
+    const RenderSettings s = f.settings(RenderMode::Shaded);
+    job.request(f.scene, f.bvh, s);
+    job.wait();
+    ASSERT_EQ(passes.size(), 3u);
+    EXPECT_EQ(job.passes_done(), 3u);
+    for (size_t i = 0; i < passes.size(); ++i) {
+        const uint32_t scale = RaytraceJob::kPassScales[i];
+        EXPECT_EQ(passes[i].scale, scale);
+        RenderSettings small = s;
+        small.width = kW / scale;
+        small.height = kH / scale;
+        ASSERT_EQ(passes[i].result.image.width, small.width);
+        ASSERT_EQ(passes[i].result.image.height, small.height);
+        // Each pass is core render() of the same camera at that size.
+        EXPECT_EQ(passes[i].result.image.pixels, render(f.scene, *f.bvh, small).image.pixels) << "pass " << i;
+    }
+    EXPECT_TRUE(passes.back().final());
+    // Not progressive: the full image only.
+    passes.clear();
+    job.set_progressive(false);
+    job.request(f.scene, f.bvh, f.settings(RenderMode::Depth));
+    job.wait();
+    ASSERT_EQ(passes.size(), 1u);
+    EXPECT_TRUE(passes[0].final());
 }
 
 class ImageQuadTest : public test::GlTest {};
