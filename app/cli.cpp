@@ -27,6 +27,8 @@ int parse_and_run(int argc, char** argv, bool& ran_subcommand) {
     add_bench_command(app, result);
     add_trace_command(app, result);
     add_view_command(app, result);
+    add_calibrate_command(app, result);
+    add_choose_command(app, result);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

@@ -1,8 +1,8 @@
-// `accelscope bench [SCENE] [build options] [--traversal stack|stack-axis|stackless]
+// `accelscope bench [SCENE] [build options] [--structure bvh|kdtree|grid] [--traversal NAME]
 //  [--rays primary|diffuse] [--width W --height H] [--threads N] [--repeat R] [--reference embree] [--packets] [--json OUT]`
 //
 // Traces one batch of rays (the benchmark camera's primary rays, or one diffuse bounce from their
-// hits) through our BVH and optionally through Embree, under the same scheduling: a warm-up pass,
+// hits) through the chosen structure and optionally through Embree, under the same scheduling: a warm-up pass,
 // then the best of R timed passes. Before anything is compared the two are checked against each
 // other ray by ray (agreement), as tinybvh's speed test does.
 #include <tbb/combinable.h>
@@ -19,7 +19,7 @@
 #include "app/commands.h"
 #include "app/embree_reference.h"
 #include "app/ray_chunks.h"
-#include "core/bvh/traversal_kind.h"
+#include "app/cli_structure.h"
 #include "core/render/camera.h"
 #include "core/render/ray_gen.h"
 
@@ -30,7 +30,7 @@ namespace {
 struct BenchOptions {
     std::string scene;
     BuildOptions build;
-    std::string traversal = traversal_name(BvhTraversal::Stack);
+    StructureOptions structure;
     std::string rays_kind = "primary";
     uint32_t width = 1280, height = 800;
     unsigned threads = 0;
@@ -70,19 +70,19 @@ TraceSummary time_trace(const std::function<void(std::vector<Hit>&)>& trace, siz
     return s;
 }
 
-void trace_ours(BvhTraversal traversal, const Bvh& bvh, const Scene& scene,
+void trace_ours(Traversal traversal, const Accel& accel, const Scene& scene,
                 const std::vector<Ray>& rays, std::vector<Hit>& hits) {
     hits.assign(rays.size(), Hit{});
     const Triangle* tris = scene.triangles.data();
     for_each_ray_chunk(rays.size(), [&](size_t begin, size_t end) {
         for (size_t i = begin; i < end; ++i)
-            intersect_closest(traversal, bvh, tris, rays[i], hits[i]);
+            intersect_closest(accel, traversal, tris, rays[i], hits[i]);
     });
 }
 
 // The extra, untimed pass with CountingObserver, through the same traversal as the timed passes:
 // per-ray work the timing alone cannot show.
-CountingObserver count_work(BvhTraversal traversal, const Bvh& bvh, const Scene& scene,
+CountingObserver count_work(Traversal traversal, const Accel& accel, const Scene& scene,
                             const std::vector<Ray>& rays) {
     tbb::combinable<CountingObserver> per_thread;
     const Triangle* tris = scene.triangles.data();
@@ -90,7 +90,7 @@ CountingObserver count_work(BvhTraversal traversal, const Bvh& bvh, const Scene&
         CountingObserver& obs = per_thread.local();
         for (size_t i = begin; i < end; ++i) {
             Hit h;
-            intersect_closest(traversal, bvh, tris, rays[i], h, obs);
+            intersect_closest(accel, traversal, tris, rays[i], h, obs);
         }
     });
     CountingObserver total;
@@ -130,13 +130,14 @@ void print_row(const char* name, const TraceSummary& s, double build_seconds) {
 
 int run_bench(const BenchOptions& o) {
     BenchOptions opts = o;
+    AccelBuildParams params;
+    Traversal traversal = Traversal::Stack;
     if (const int rc = resolve_build_options(opts.build)) return rc;
+    if (const int rc = resolve_structure_options(opts.structure, opts.build, params, &traversal)) return rc;
     if (!opts.reference.empty() && !embree_available()) {
         std::cerr << "Embree reference is not available in this build\n";
         return kExitUsage;
     }
-    // CLI11 has checked the name against traversal_names() while parsing.
-    const BvhTraversal traversal = parse_traversal(opts.traversal).value_or(BvhTraversal::Stack);
     const ThreadLimit limit(opts.threads);
     const auto scene = load_scene_or_report(opts.scene);
     if (!scene) return kExitFailure;
@@ -146,12 +147,13 @@ int run_bench(const BenchOptions& o) {
         return kExitFailure;
     }
     const BvhBuildParams& p = opts.build.params;
-    const TimedBvh built = build_bvh_with_progress(*scene, p);
+    const TimedAccel built = build_accel_with_progress(*scene, params);
+    const AccelStats stats = compute_accel_stats(built.accel, params.cost());
 
     std::vector<Ray> rays =
         make_primary_rays(Camera::benchmark(scene->bounds), opts.width, opts.height);
     if (opts.rays_kind == "diffuse") {
-        rays = make_diffuse_rays(*scene, built.bvh, rays);
+        rays = make_diffuse_rays(*scene, built.accel, rays);
         if (rays.empty())
             std::cerr << "warning: no primary ray hits the scene, so there are no diffuse rays\n";
     }
@@ -159,17 +161,21 @@ int run_bench(const BenchOptions& o) {
 
     std::vector<Hit> ours_hits;
     const TraceSummary ours =
-        time_trace([&](std::vector<Hit>& h) { trace_ours(traversal, built.bvh, *scene, rays, h); }, n,
+        time_trace([&](std::vector<Hit>& h) { trace_ours(traversal, built.accel, *scene, rays, h); }, n,
                    opts.repeat, ours_hits);
-    const CountingObserver work = count_work(traversal, built.bvh, *scene, rays);
+    const CountingObserver work = count_work(traversal, built.accel, *scene, rays);
     const double per_ray = n ? 1.0 / double(n) : 0.0;
 
     std::printf("scene              %s\n", scene_display_name(opts.scene).c_str());
     std::printf("triangles          %zu\n", scene->size());
-    std::printf(
-        "builder            %s  (kt %g, ki %g, max-leaf %u, min-leaf %u, bins %u, "
-        "max-depth %u)\n",
-        builder_name(p.builder), p.cost.kt, p.cost.ki, p.max_leaf, p.min_leaf, p.bins, p.max_depth);
+    std::printf("structure          %s\n", structure_label(params, built.accel).c_str());
+    if (params.kind == StructureKind::Bvh)
+        std::printf(
+            "builder            %s  (kt %g, ki %g, max-leaf %u, min-leaf %u, bins %u, "
+            "max-depth %u)\n",
+            builder_name(p.builder), p.cost.kt, p.cost.ki, p.max_leaf, p.min_leaf, p.bins, p.max_depth);
+    std::printf("structure cost     %.4f, %llu nodes, %.2f MiB\n", stats.cost,
+                static_cast<unsigned long long>(stats.nodes), double(stats.memory_bytes) / (1024.0 * 1024.0));
     std::printf("traversal          %s\n", traversal_name(traversal));
     std::printf("rays               %zu %s (%ux%u)\n", n, opts.rays_kind.c_str(), opts.width,
                 opts.height);
@@ -185,8 +191,10 @@ int run_bench(const BenchOptions& o) {
     nlohmann::json j = {
         {"scene", scene_display_name(opts.scene)},
         {"triangles", scene->size()},
-        {"builder", builder_name(p.builder)},
-        {"params", params_to_json(p)},
+        {"structure", structure_name(params.kind)},
+        {"builder", params.kind == StructureKind::Bvh ? nlohmann::json(builder_name(p.builder)) : nlohmann::json()},
+        {"params", accel_params_to_json(params)},
+        {"stats", accel_stats_to_json(stats)},
         {"traversal", traversal_name(traversal)},
         {"rays_kind", opts.rays_kind},
         {"rays", n},
@@ -253,7 +261,7 @@ void add_bench_command(CLI::App& app, CommandResult& result) {
         "bench", "time closest-hit tracing of a ray batch (optionally against Embree)");
     add_scene_argument(*cmd, opts->scene);
     add_build_options(*cmd, opts->build);
-    add_traversal_option(*cmd, opts->traversal, "BVH traversal to time and count");
+    add_structure_options(*cmd, opts->structure, true);
     cmd->add_option("--rays", opts->rays_kind,
                     "primary: the benchmark camera's rays; diffuse: one cosine bounce from their "
                     "hits")

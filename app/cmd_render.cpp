@@ -1,10 +1,10 @@
 // `accelscope render [SCENE] [--mode M] [--width W --height H] [build options]
-//  [--traversal stack|stack-axis|stackless] [--threads N] --out PNG`: builds a BVH, renders the scene from the benchmark camera on the CPU (core
+//  [--structure bvh|kdtree|grid] [--traversal NAME] [--threads N] --out PNG`: builds the structure, renders the scene from the benchmark camera on the CPU (core
 // render(), the same renderer the GUI's CPU view uses) and writes a PNG.
 #include "app/cli_common.h"
+#include "app/cli_structure.h"
 #include "app/commands.h"
 #include "app/write_png.h"
-#include "core/bvh/traversal_kind.h"
 #include "core/render/renderer.h"
 
 #include <cstdio>
@@ -20,19 +20,18 @@ struct RenderCommandOptions {
     BuildOptions build;
     unsigned threads = 0;
     std::string mode = render_mode_name(RenderMode::Shaded);
-    std::string traversal = traversal_name(BvhTraversal::Stack);
+    StructureOptions structure;
     RenderSettings settings;
     bool no_legend = false;
     std::string out;
 };
 
 void print_render_report(const RenderCommandOptions& o, const Scene& scene, const RenderResult& r,
-                         double build_seconds) {
+                         const std::string& structure, double build_seconds) {
     const RenderSettings& s = o.settings;
     std::printf("scene      %s (%zu triangles)\n", scene_display_name(o.scene).c_str(),
                 scene.size());
-    std::printf("bvh        %s, built in %.4f s\n", builder_name(o.build.params.builder),
-                build_seconds);
+    std::printf("structure  %s, built in %.4f s\n", structure.c_str(), build_seconds);
     std::printf("render     %s %u x %u, %s traversal, %u threads\n", render_mode_name(s.mode),
                 s.width, s.height, traversal_name(s.traversal), effective_threads());
     std::printf("time       %.4f s, %llu rays (%.1f%% hit), %.2f Mrays/s\n", r.seconds,
@@ -77,15 +76,18 @@ void add_render_command(CLI::App& app, CommandResult& result) {
                   "heatmap modes: leave the colour bar and its scale out of the image");
     cmd->add_option("--out", opts->out, "PNG file to write")->required();
     add_build_options(*cmd, opts->build);
-    add_traversal_option(*cmd, opts->traversal, "BVH traversal that traces the rays (same image; the heatmaps show its costs)");
+    add_structure_options(*cmd, opts->structure, true);
     add_threads_option(*cmd, opts->threads);
 
     cmd->callback([opts, &result] {
-        if (const int rc = resolve_build_options(opts->build)) {
+        AccelBuildParams params;
+        RenderSettings& settings = opts->settings;
+        int rc = resolve_build_options(opts->build);
+        if (rc == kExitOk) rc = resolve_structure_options(opts->structure, opts->build, params, &settings.traversal);
+        if (rc != kExitOk) {
             result.exit_code = rc;
             return;
         }
-        RenderSettings& settings = opts->settings;
         const auto mode = parse_render_mode(opts->mode);
         if (!mode) {
             std::cerr << "mode = " << opts->mode
@@ -94,8 +96,6 @@ void add_render_command(CLI::App& app, CommandResult& result) {
             return;
         }
         settings.mode = *mode;
-        // CLI11 has checked the name against traversal_names() while parsing.
-        settings.traversal = parse_traversal(opts->traversal).value_or(BvhTraversal::Stack);
         settings.legend = !opts->no_legend;
         // The camera is set from the scene below; validate the rest before loading anything.
         settings.camera = Camera::benchmark(Aabb{glm::vec3(0.0f), glm::vec3(1.0f)});
@@ -117,18 +117,18 @@ void add_render_command(CLI::App& app, CommandResult& result) {
             return;
         }
         settings.camera = Camera::benchmark(scene->bounds);
-        const TimedBvh built = build_bvh_with_progress(*scene, opts->build.params);
+        const TimedAccel built = build_accel_with_progress(*scene, params);
         RenderResult rendered;
         {
             ProgressBar bar("render");
-            rendered = render(*scene, built.bvh, settings, bar.job());
+            rendered = render(*scene, built.accel, settings, bar.job());
         }
         if (const std::string err = write_png(opts->out, rendered.image); !err.empty()) {
             std::cerr << err << "\n";
             result.exit_code = kExitFailure;
             return;
         }
-        print_render_report(*opts, *scene, rendered, built.seconds);
+        print_render_report(*opts, *scene, rendered, structure_label(params, built.accel), built.seconds);
         result.exit_code = kExitOk;
     });
 }

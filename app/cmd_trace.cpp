@@ -1,7 +1,7 @@
 // `accelscope trace [SCENE] (--pixel X,Y [--width W --height H] | --ray ox,oy,oz,dx,dy,dz)
-//  [build options] [--traversal stack|stack-axis|stackless] [--any-hit] [--json OUT]`
+//  [build options] [--structure bvh|kdtree|grid] [--traversal NAME] [--any-hit] [--json OUT]`
 //
-// Traces one ray through the BVH and prints every step event the traversal reports
+// Traces one ray through the structure and prints every step event the traversal reports
 // (ALGORITHMS.md section 9), one per line, then a summary. The events come from EventRecorder and
 // the summary counters from a second pass with CountingObserver, so the listing, the heatmaps and
 // the statistics are seen to agree. --pixel takes the ray of the benchmark camera through that
@@ -17,11 +17,12 @@
 #include <vector>
 
 #include "app/cli_common.h"
+#include "app/cli_structure.h"
 #include "app/commands.h"
 #include "app/parse_list.h"
-#include "core/bvh/traversal_kind.h"
 #include "core/observer/event_names.h"
 #include "core/observer/event_recorder.h"
+#include "core/stepper/step_explanation.h"
 #include "core/render/camera.h"
 #include "core/render/render_settings.h"
 
@@ -32,7 +33,7 @@ namespace {
 struct TraceOptions {
     std::string scene;
     BuildOptions build;
-    std::string traversal = traversal_name(BvhTraversal::Stack);
+    StructureOptions structure;
     std::string pixel;  // "X,Y"
     uint32_t width = RenderSettings{}.width, height = RenderSettings{}.height;
     std::string ray;  // "ox,oy,oz,dx,dy,dz"
@@ -132,9 +133,13 @@ nlohmann::json event_to_json(const Event& e, size_t index, uint64_t step) {
             j["t_min"] = t_json(e.a);
             j["t_max"] = t_json(e.b);
             break;
+        case EventType::KdCaseTaken:
+            j["node"] = e.node;
+            j["case"] = kd_case_name(static_cast<KdCase>(e.state));
+            break;
         default:
             j["node"] = e.node;
-            break;  // not emitted by BVH traversals
+            break;  // not emitted by traversals
     }
     return j;
 }
@@ -159,6 +164,9 @@ void print_event(const Event& e, size_t index, uint64_t step) {
             node = "-";
             details = "t [" + t_text(e.a) + ", " + t_text(e.b) + "]";
             break;
+        case EventType::KdCaseTaken:
+            details = std::string("case ") + kd_case_name(static_cast<KdCase>(e.state));
+            break;
         default:
             break;
     }
@@ -169,9 +177,10 @@ void print_event(const Event& e, size_t index, uint64_t step) {
 
 int run_trace(const TraceOptions& o) {
     TraceOptions opts = o;
+    AccelBuildParams params;
+    Traversal traversal = Traversal::Stack;
     if (const int rc = resolve_build_options(opts.build)) return rc;
-    // CLI11 has checked the name against traversal_names() while parsing.
-    const BvhTraversal traversal = parse_traversal(opts.traversal).value_or(BvhTraversal::Stack);
+    if (const int rc = resolve_structure_options(opts.structure, opts.build, params, &traversal)) return rc;
     ChosenRay chosen;
     if (!parse_ray_options(opts, chosen)) return kExitUsage;
 
@@ -188,7 +197,8 @@ int run_trace(const TraceOptions& o) {
             chosen.x, chosen.y);
     }
     const Ray& ray = chosen.ray;
-    const TimedBvh built = build_bvh_with_progress(*scene, opts.build.params);
+    const TimedAccel built = build_accel_with_progress(*scene, params);
+    const AccelStats stats = compute_accel_stats(built.accel, params.cost());
     const Triangle* tris = scene->triangles.data();
 
     // The recorded pass and the counting pass run the same traversal on the same ray.
@@ -197,17 +207,17 @@ int run_trace(const TraceOptions& o) {
     Hit hit;
     bool any = false;
     if (opts.any_hit) {
-        any = intersect_any(traversal, built.bvh, tris, ray, rec);
-        intersect_any(traversal, built.bvh, tris, ray, count);
+        any = intersect_any(built.accel, traversal, tris, ray, rec);
+        intersect_any(built.accel, traversal, tris, ray, count);
         // The primitive that stopped the traversal is the last one tested (and it hit).
         if (any && !rec.events.empty() && rec.events.back().type == EventType::PrimTest) {
             hit.prim = rec.events.back().node;
             hit.t = rec.events.back().a;
         }
     } else {
-        any = intersect_closest(traversal, built.bvh, tris, ray, hit, rec);
+        any = intersect_closest(built.accel, traversal, tris, ray, hit, rec);
         Hit again;
-        intersect_closest(traversal, built.bvh, tris, ray, again, count);
+        intersect_closest(built.accel, traversal, tris, ray, again, count);
     }
     uint64_t pushes = 0, pops = 0;
     for (const Event& e : rec.events) {
@@ -217,8 +227,8 @@ int run_trace(const TraceOptions& o) {
 
     std::printf("scene      %s (%zu triangles)\n", scene_display_name(opts.scene).c_str(),
                 scene->size());
-    std::printf("bvh        %s, %zu nodes, built in %.4f s\n",
-                builder_name(opts.build.params.builder), built.bvh.nodes.size(), built.seconds);
+    std::printf("structure  %s, %llu nodes, built in %.4f s\n", structure_label(params, built.accel).c_str(),
+                static_cast<unsigned long long>(stats.nodes), built.seconds);
     if (chosen.from_pixel)
         std::printf("ray        pixel %u,%u of %u x %u (benchmark camera)\n", chosen.x, chosen.y,
                     opts.width, opts.height);
@@ -266,9 +276,10 @@ int run_trace(const TraceOptions& o) {
     nlohmann::json j = {
         {"scene", scene_display_name(opts.scene)},
         {"triangles", scene->size()},
-        {"builder", builder_name(opts.build.params.builder)},
-        {"params", params_to_json(opts.build.params)},
-        {"nodes", built.bvh.nodes.size()},
+        {"structure", structure_name(params.kind)},
+        {"builder", params.kind == StructureKind::Bvh ? nlohmann::json(builder_name(params.bvh.builder)) : nlohmann::json()},
+        {"params", accel_params_to_json(params)},
+        {"nodes", stats.nodes},
         {"traversal", traversal_name(traversal)},
         {"any_hit", opts.any_hit},
         {"ray",
@@ -308,7 +319,7 @@ void add_trace_command(CLI::App& app, CommandResult& result) {
                     "ox,oy,oz,dx,dy,dz: origin and (non-zero) direction, t in [0, inf)")
         ->excludes(pixel);
     add_build_options(*cmd, opts->build);
-    add_traversal_option(*cmd, opts->traversal, "BVH traversal");
+    add_structure_options(*cmd, opts->structure, true);
     cmd->add_flag("--any-hit", opts->any_hit,
                   "any-hit (occlusion) query: stop at the first primitive hit");
     cmd->add_option("--json", opts->json_out, "also write the events and summary as JSON here");

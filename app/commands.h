@@ -16,5 +16,7 @@ void add_render_command(CLI::App& app, CommandResult& result);
 void add_bench_command(CLI::App& app, CommandResult& result);
 void add_trace_command(CLI::App& app, CommandResult& result);
 void add_view_command(CLI::App& app, CommandResult& result);
+void add_calibrate_command(CLI::App& app, CommandResult& result);
+void add_choose_command(CLI::App& app, CommandResult& result);
 
 }  // namespace accelscope

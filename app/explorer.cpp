@@ -213,6 +213,8 @@ int run_explorer(const ExplorerOptions& o) {
     state.params = o.params;
     state.boxes = o.boxes;
     state.view = o.view;
+    if (settings.box_color) state.boxes.color = *settings.box_color;
+    if (settings.background) state.view.background = *settings.background;
     view.boxes().select(state.boxes);
     // The structures asked for up front are built before the first frame (a headless run's
     // screenshot shows them); later builds run on the controller's background job.
@@ -417,6 +419,8 @@ int run_explorer(const ExplorerOptions& o) {
         settings.recent = state.recent;
         settings.last_scene = remembered_spec(state.scene_spec);
         for (size_t i = 0; i < kPanelCount; ++i) settings.panels[panel_names()[i]] = state.panel_open[i];
+        settings.box_color = state.boxes.color;
+        settings.background = state.view.background;
         if (const std::string err = write_settings(settings_folder, settings); !err.empty())
             std::cerr << "accelscope view: settings not saved: " << err << "\n";
         else

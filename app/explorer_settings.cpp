@@ -24,6 +24,23 @@ fs::path settings_dir() {
     return {};
 }
 
+namespace {
+
+// [r, g, b] with each in [0, 1]; anything else is not a colour (the default stays).
+std::optional<glm::vec3> read_color(const nlohmann::json& j, const char* key) {
+    if (!j.contains(key) || !j[key].is_array() || j[key].size() != 3) return std::nullopt;
+    glm::vec3 c(0.0f);
+    for (int i = 0; i < 3; ++i) {
+        const auto& v = j[key][size_t(i)];
+        if (!v.is_number()) return std::nullopt;
+        c[i] = v.get<float>();
+        if (!(c[i] >= 0.0f && c[i] <= 1.0f)) return std::nullopt;
+    }
+    return c;
+}
+
+}  // namespace
+
 ExplorerSettings read_settings(const fs::path& dir, std::string& error) {
     ExplorerSettings s;
     const fs::path file = dir / "settings.json";
@@ -42,6 +59,10 @@ ExplorerSettings read_settings(const fs::path& dir, std::string& error) {
         if (j.contains("panels") && j["panels"].is_object())
             for (const auto& [name, open] : j["panels"].items())
                 if (open.is_boolean()) s.panels[name] = open.get<bool>();
+        if (j.contains("colors") && j["colors"].is_object()) {
+            s.box_color = read_color(j["colors"], "boxes");
+            s.background = read_color(j["colors"], "background");
+        }
     } catch (const std::exception& e) {
         error = file.string() + ": " + e.what();
         return ExplorerSettings{};
@@ -58,6 +79,9 @@ std::string write_settings(const fs::path& dir, const ExplorerSettings& s) {
     j["last_scene"] = s.last_scene;
     j["panels"] = nlohmann::json::object();
     for (const auto& [name, open] : s.panels) j["panels"][name] = open;
+    j["colors"] = nlohmann::json::object();
+    if (s.box_color) j["colors"]["boxes"] = {s.box_color->r, s.box_color->g, s.box_color->b};
+    if (s.background) j["colors"]["background"] = {s.background->r, s.background->g, s.background->b};
     const fs::path file = dir / "settings.json";
     const fs::path tmp = dir / "settings.json.tmp";
     {

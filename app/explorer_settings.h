@@ -1,10 +1,13 @@
 #pragma once
 // The explorer's settings between runs, in the user's config folder ($XDG_CONFIG_HOME/accelscope,
 // else ~/.config/accelscope): imgui.ini (window layout, written by ImGui) and settings.json (the
-// recent scenes, newest first, the last scene shown, and which panels are open).
+// recent scenes, newest first, the last scene shown, which panels are open, and the colours: the
+// boxes' single colour and the view's background).
 #include <cstddef>
 #include <filesystem>
+#include <glm/vec3.hpp>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -15,6 +18,8 @@ struct ExplorerSettings {
     std::vector<std::string> recent;     // SCENE specs, newest first, no duplicates, at most kMaxRecent
     std::string last_scene;              // the spec shown when the explorer closed ("" = default)
     std::map<std::string, bool> panels;  // panel name -> open
+    // RGB in [0, 1]; absent: the built-in defaults.
+    std::optional<glm::vec3> box_color, background;
 
     // Puts spec first in the recent list (moving it if already there) and drops the oldest past
     // kMaxRecent. The bundled default (empty spec) is not a recent file.

@@ -64,6 +64,7 @@ void draw_view_panel(ExplorerState& state) {
     ImGui::SameLine();
     ImGui::RadioButton("smooth", &shading, 1);
     state.view.smooth = shading == 1;
+    ImGui::ColorEdit3("background", &state.view.background.x, ImGuiColorEditFlags_NoInputs);
     ImGui::Checkbox("simplified mesh while moving", &state.view.lod_while_moving);
     if (ImGui::IsItemHovered())
         ImGui::SetTooltip("meshes over %zu triangles are drawn as a clustered stand-in of at most %zu triangles\n"

@@ -1,6 +1,5 @@
 #include "core/render/ray_gen.h"
 
-#include "core/bvh/traverse_stack.h"
 
 #include <glm/gtc/constants.hpp>
 #include <tbb/parallel_for.h>
@@ -58,11 +57,12 @@ Ray bounce_ray(const Scene& scene, const Ray& incoming, const Hit& hit, Bounce k
     return r;
 }
 
-std::vector<Ray> make_diffuse_rays(const Scene& scene, const Bvh& bvh,
-                                   const std::vector<Ray>& primary, uint32_t seed) {
+std::vector<Ray> make_diffuse_rays(const Scene& scene, const Accel& accel, const std::vector<Ray>& primary,
+                                   uint32_t seed) {
     std::vector<Hit> hits(primary.size());
+    const Traversal t = default_traversal(accel.kind);
     tbb::parallel_for(size_t(0), primary.size(), [&](size_t i) {
-        intersect_closest(bvh, scene.triangles.data(), primary[i], hits[i]);
+        intersect_closest(accel, t, scene.triangles.data(), primary[i], hits[i]);
     });
     std::vector<uint32_t> hit_rays;
     for (uint32_t i = 0; i < hits.size(); ++i)

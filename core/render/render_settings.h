@@ -1,7 +1,7 @@
 #pragma once
 // What a CPU render is asked to do and what it reports. Plain structs: the GUI edits them, the CLI
 // parses them, JSON reports echo them.
-#include "core/bvh/traversal_kind.h"
+#include "core/accel/traversal.h"
 #include "core/render/camera.h"
 #include "core/render/image.h"
 #include "core/render/render_modes.h"
@@ -21,8 +21,9 @@ struct RenderSettings {
     // value makes images of different structures or builders comparable colour for colour.
     uint32_t heatmap_max = 0;
     bool legend = true;  // heatmap modes: draw the colour bar and its scale into the image
-    // Which BVH traversal traces the rays; all give the same hits, the heatmaps show their costs.
-    BvhTraversal traversal = BvhTraversal::Stack;
+    // Which traversal traces the rays (one of the structure's: core/accel/traversal.h); all give
+    // the same hits, the heatmaps show their costs.
+    Traversal traversal = Traversal::Stack;
 
     static constexpr uint32_t kMaxSize = 16384;  // per side
     static constexpr uint32_t kMaxTile = 1024;

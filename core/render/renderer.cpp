@@ -1,6 +1,5 @@
 #include "core/render/renderer.h"
 
-#include "core/bvh/traversal_kind.h"
 #include "core/render/pixel_shading.h"
 #include "core/render/tile_loop.h"
 
@@ -14,7 +13,7 @@ namespace {
 // The null observer for the picture modes keeps their hot loop free of counting; the heatmap
 // modes count per pixel with a fresh CountingObserver each.
 template <class Observer>
-TileLoopResult trace_primary(const Scene& scene, const Bvh& bvh, const RenderSettings& s,
+TileLoopResult trace_primary(const Scene& scene, const Accel& accel, const RenderSettings& s,
                              const JobControl& job, std::vector<PixelSample>& samples) {
     const Triangle* tris = scene.triangles.data();
     const CameraRays pixel_ray(s.camera, s.width, s.height);
@@ -22,7 +21,7 @@ TileLoopResult trace_primary(const Scene& scene, const Bvh& bvh, const RenderSet
         const Ray ray = pixel_ray(x, y);
         Hit hit;
         Observer obs;
-        intersect_closest(s.traversal, bvh, tris, ray, hit, obs);
+        intersect_closest(accel, s.traversal, tris, ray, hit, obs);
         PixelSample& out = samples[size_t(y) * s.width + x];
         out.t = hit.t;
         out.prim = hit.prim;
@@ -35,14 +34,14 @@ TileLoopResult trace_primary(const Scene& scene, const Bvh& bvh, const RenderSet
 
 }  // namespace
 
-RenderResult render(const Scene& scene, const Bvh& bvh, const RenderSettings& settings,
+RenderResult render(const Scene& scene, const Accel& accel, const RenderSettings& settings,
                     const JobControl& job) {
     const auto start = std::chrono::steady_clock::now();
     std::vector<PixelSample> samples(size_t(settings.width) * settings.height);
     const TileLoopResult traced =
         is_heatmap(settings.mode)
-            ? trace_primary<CountingObserver>(scene, bvh, settings, job, samples)
-            : trace_primary<NullObserver>(scene, bvh, settings, job, samples);
+            ? trace_primary<CountingObserver>(scene, accel, settings, job, samples)
+            : trace_primary<NullObserver>(scene, accel, settings, job, samples);
     RenderResult result;
     resolve_image(scene, settings, samples, result);
     result.rays = traced.pixels_done;

@@ -1,8 +1,8 @@
 #pragma once
-// The CPU renderer over a BVH: primary rays of the settings' camera, traced tile by tile with
+// The CPU renderer over any structure (core/accel/accel.h): primary rays of the settings' camera, traced tile by tile with
 // oneTBB (tile_loop.h), shaded in the selected mode (pixel_shading.h). The GUI's CPU view,
 // `accelscope render` and the tests all call render().
-#include "core/bvh/bvh.h"
+#include "core/accel/accel.h"
 #include "core/job.h"
 #include "core/render/render_settings.h"
 #include "core/scene/scene.h"
@@ -13,7 +13,12 @@ namespace accelscope {
 // (tbb::task_arena or tbb::global_control). Progress is reported per finished tile; on a stop
 // request the remaining tiles are skipped and the result has complete == false (its image shows
 // the traced tiles, the rest as background). settings must be valid (see validate()).
-RenderResult render(const Scene& scene, const Bvh& bvh, const RenderSettings& settings,
+// settings.traversal must be one of accel's kind (another kind's falls back to its default).
+RenderResult render(const Scene& scene, const Accel& accel, const RenderSettings& settings,
                     const JobControl& job = {});
+inline RenderResult render(const Scene& scene, const Bvh& bvh, const RenderSettings& settings,
+                           const JobControl& job = {}) {
+    return render(scene, Accel::borrow(bvh), settings, job);
+}
 
 }  // namespace accelscope

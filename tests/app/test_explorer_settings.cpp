@@ -70,6 +70,8 @@ TEST(ExplorerSettings, RoundTripRecentCappedAndDeduplicated) {
     s.last_scene = "procedural:sphere";
     s.panels["Tree"] = false;
     s.panels["Messages"] = true;
+    s.box_color = glm::vec3(0.25f, 0.5f, 1.0f);
+    s.background = glm::vec3(1.0f, 1.0f, 0.0f);
     ASSERT_EQ(write_settings(settings_dir(), s), "");
     ASSERT_TRUE(fs::exists(dir.path() / "accelscope" / "settings.json"));
 
@@ -79,6 +81,32 @@ TEST(ExplorerSettings, RoundTripRecentCappedAndDeduplicated) {
     EXPECT_EQ(back.recent, s.recent);
     EXPECT_EQ(back.last_scene, "procedural:sphere");
     EXPECT_EQ(back.panels, s.panels);
+    EXPECT_EQ(back.box_color, s.box_color);
+    EXPECT_EQ(back.background, s.background);
+}
+
+TEST(ExplorerSettings, ColoursOutOfRangeOrMalformedAreIgnored) {
+    TempDir dir;
+    fs::create_directories(dir.path());
+    std::ofstream(dir / "settings.json") << R"({"colors": {"boxes": [0.1, 2.0, 0.3], "background": [0.5, 0.5]}})";
+    std::string error;
+    const ExplorerSettings s = read_settings(dir.path(), error);
+    EXPECT_EQ(error, "");
+    EXPECT_FALSE(s.box_color);
+    EXPECT_FALSE(s.background);
+}
+
+TEST(CliViewSettings, ColoursPersistThroughARun) {
+    TempDir dir;
+    const fs::path home = dir.path() / "config";
+    fs::create_directories(home / "accelscope");
+    std::ofstream(home / "accelscope" / "settings.json")
+        << R"({"colors": {"boxes": [0.25, 0.5, 1.0], "background": [0.75, 0.0, 0.25]}})";
+    const RunResult r = run_accelscope("view --headless --frames 2 --width 320 --height 200 procedural:sphere:300", {}, home);
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const nlohmann::json j = read_json(home / "accelscope" / "settings.json");
+    EXPECT_EQ(j["colors"]["boxes"], nlohmann::json::array({0.25, 0.5, 1.0}));
+    EXPECT_EQ(j["colors"]["background"], nlohmann::json::array({0.75, 0.0, 0.25}));
 }
 
 TEST(ExplorerSettings, HandEditedFileIsCappedAndDeduplicated) {

@@ -367,7 +367,7 @@ TEST(TraversalKind, RendererImagesAreIdenticalAcrossTraversals) {
     const RenderResult ref = render(scene, bvh, s);
     for (BvhTraversal t : bvh_traversals()) {
         SCOPED_TRACE(traversal_name(t));
-        s.traversal = t;
+        s.traversal = to_traversal(t);
         s.mode = RenderMode::Shaded;
         EXPECT_EQ(render(scene, bvh, s).image.pixels, ref.image.pixels);
         s.mode = RenderMode::BoxTests;

@@ -1,0 +1,23 @@
+#pragma once
+// Kd-push-down (Foley & Sugerman 2005, section 4.2; ALGORITHMS.md section 3): kd-restart
+// (kd_traverse_restart.h, which holds the shared walk) that restarts not at the root but at the
+// deepest node met so far whose subtree contains the whole remaining ray segment: the descent
+// moves the restart node down while it has not yet taken a near child whose plane cuts the
+// segment.
+#include "core/kdtree/kd_traverse_restart.h"
+
+namespace accelscope {
+
+template <class Observer = NullObserver>
+bool intersect_closest_kd_pushdown(const KdTree& tree, const Triangle* tris, const Ray& ray,
+                                   Hit& hit, Observer& obs) {
+    return kd_detail::restart_closest<true>(tree, tris, ray, hit, obs);
+}
+
+inline bool intersect_closest_kd_pushdown(const KdTree& tree, const Triangle* tris,
+                                          const Ray& ray, Hit& hit) {
+    NullObserver obs;
+    return intersect_closest_kd_pushdown(tree, tris, ray, hit, obs);
+}
+
+}  // namespace accelscope

@@ -1,0 +1,43 @@
+#pragma once
+// Sequential kd-tree traversal (Kaplan 1985; ALGORITHMS.md section 3): no stack. For every leaf
+// the point location starts again at the root, tracking the voxel box on the way down; the leaf's
+// exit distance comes from its voxel (the nearest far face), and the next point location is for
+// the ray just past that distance. "Just past" is expressed in the ray parameter (t >= t_split
+// selects the far side, kd_traverse_common.h) instead of nudging a point in space by an epsilon,
+// so a leaf is never skipped however thin it is, and the walk always progresses.
+#include "core/kdtree/kd_traverse_common.h"
+
+namespace accelscope {
+
+template <class Observer = NullObserver>
+bool intersect_closest_kd_sequential(const KdTree& tree, const Triangle* tris, const Ray& ray,
+                                     Hit& hit, Observer& obs) {
+    using namespace kd_detail;
+    float t0, t1;
+    const Hit in = hit;
+    if (!clip_root(tree, ray, hit, t0, t1, obs)) return false;
+    const KdRay r(ray);
+    const WatertightRay wr(ray);
+    for_each_z_pass([&](ZPass& z) {
+        walk_leaves(tree, tris, wr, r, ray.tmin, t0, t1, hit, obs,
+                    [&](float t, bool first, const KdLeafStep*) {
+                        KdLeafStep s;
+                        s.box = tree.bounds;
+                        float unused = t1;
+                        s.leaf = locate_leaf(tree, 0, VisitState::Root, r, t, first, z, unused,
+                                             &s.box, t1, nullptr, nullptr, obs);
+                        s.t_exit = box_exit(r, s.box, s.exit_face);
+                        return s;
+                    });
+        return false;
+    });
+    return hit.t != in.t || hit.prim != in.prim;
+}
+
+inline bool intersect_closest_kd_sequential(const KdTree& tree, const Triangle* tris,
+                                            const Ray& ray, Hit& hit) {
+    NullObserver obs;
+    return intersect_closest_kd_sequential(tree, tris, ray, hit, obs);
+}
+
+}  // namespace accelscope
