@@ -85,6 +85,70 @@ void add_build_options(CLI::App& cmd, BuildOptions& opts) {
         ->group(group);
     cmd.add_flag("--no-parallel", opts.no_parallel, "build on one thread (no oneTBB tasks)")
         ->group(group);
+
+    const std::string ins = "BVH insertion (insertion-opt, incremental)";
+    InsertionOptParams& ip = p.insertion;
+    IncrementalParams& inc = p.incremental;
+    cmd.add_option("--from", opts.from,
+                   "insertion-opt: builder of the initial tree: " + insertion_from_names())
+        ->capture_default_str()
+        ->group(ins);
+    cmd.add_option("--measure", opts.measure,
+                   "insertion-opt / incremental updates: node selection: " + measure_names())
+        ->capture_default_str()
+        ->group(ins);
+    cmd.add_option("--batch", ip.batch_fraction,
+                   "fraction of the inner nodes updated per pass (0..1]")
+        ->capture_default_str()
+        ->group(ins);
+    cmd.add_option("--batch-count", ip.batch_count,
+                   "nodes updated per pass (> 0 overrides --batch)")
+        ->capture_default_str()
+        ->group(ins);
+    cmd.add_option("--passes", ip.max_passes,
+                   "most optimisation passes (0.." +
+                       std::to_string(InsertionOptParams::kMaxPasses) + ")")
+        ->capture_default_str()
+        ->group(ins);
+    cmd.add_option("--min-improvement", ip.min_improvement,
+                   "stop when the cost fell by no more than this fraction over --window passes")
+        ->capture_default_str()
+        ->group(ins);
+    cmd.add_option("--window", ip.window, "passes of the termination rule (1.." +
+                                              std::to_string(InsertionOptParams::kMaxWindow) + ")")
+        ->capture_default_str()
+        ->group(ins);
+    cmd.add_option("--time-budget", ip.time_budget_seconds,
+                   "seconds after which no new pass starts (0 = no limit)")
+        ->capture_default_str()
+        ->group(ins);
+    cmd.add_option("--seed", ip.seed, "seed of the random measure and the random order")
+        ->capture_default_str()
+        ->group(ins);
+    cmd.add_flag("--plain-bhh13", opts.plain_bhh13,
+                 "keep every update, also those that raise the cost (the paper's rule; by "
+                 "default such an update is rolled back)")
+        ->group(ins);
+    cmd.add_option("--order", opts.order, "incremental: insertion order: " + order_names())
+        ->capture_default_str()
+        ->group(ins);
+    cmd.add_option("--update-growth", inc.update_growth,
+                   "incremental: global update whenever the inserted count grew by this factor "
+                   "(0 = only at the end)")
+        ->capture_default_str()
+        ->group(ins);
+    cmd.add_option("--update-passes", inc.update_passes,
+                   "incremental: passes of an intermediate global update")
+        ->capture_default_str()
+        ->group(ins);
+    cmd.add_flag("--parallel", inc.parallel,
+                 "incremental: search the positions of a batch of primitives concurrently")
+        ->group(ins);
+    cmd.add_option("--parallel-batch", inc.parallel_batch,
+                   "incremental --parallel: primitives searched concurrently (1.." +
+                       std::to_string(IncrementalParams::kMaxBatch) + ")")
+        ->capture_default_str()
+        ->group(ins);
 }
 
 int resolve_build_options(BuildOptions& opts) {
@@ -96,6 +160,29 @@ int resolve_build_options(BuildOptions& opts) {
     }
     opts.params.builder = *b;
     opts.params.parallel = !opts.no_parallel;
+    const auto from = parse_builder(opts.from);
+    if (!from || *from == BvhBuilder::InsertionOpt) {
+        std::cerr << "from = " << opts.from
+                  << " is not a valid initial builder; valid: " << insertion_from_names() << "\n";
+        return kExitUsage;
+    }
+    opts.params.insertion_from = *from;
+    const auto measure = parse_measure(opts.measure);
+    if (!measure) {
+        std::cerr << "measure = " << opts.measure
+                  << " is not a known measure; valid measures: " << measure_names() << "\n";
+        return kExitUsage;
+    }
+    opts.params.insertion.measure = *measure;
+    const auto order = parse_order(opts.order);
+    if (!order) {
+        std::cerr << "order = " << opts.order
+                  << " is not a known order; valid orders: " << order_names() << "\n";
+        return kExitUsage;
+    }
+    opts.params.incremental.order = *order;
+    opts.params.incremental.seed = opts.params.insertion.seed;
+    opts.params.insertion.reject_worse = !opts.plain_bhh13;
     if (const std::string err = validate(opts.params); !err.empty()) {
         std::cerr << err << "\n";
         return kExitUsage;
@@ -104,14 +191,40 @@ int resolve_build_options(BuildOptions& opts) {
 }
 
 nlohmann::json params_to_json(const BvhBuildParams& p) {
-    return {{"builder", builder_name(p.builder)},
-            {"kt", p.cost.kt},
-            {"ki", p.cost.ki},
-            {"max_leaf", p.max_leaf},
-            {"min_leaf", p.min_leaf},
-            {"bins", p.bins},
-            {"max_depth", p.max_depth},
-            {"parallel", p.parallel}};
+    nlohmann::json j = {{"builder", builder_name(p.builder)},
+                        {"kt", p.cost.kt},
+                        {"ki", p.cost.ki},
+                        {"max_leaf", p.max_leaf},
+                        {"min_leaf", p.min_leaf},
+                        {"bins", p.bins},
+                        {"max_depth", p.max_depth},
+                        {"parallel", p.parallel}};
+    const bool opt = p.builder == BvhBuilder::InsertionOpt;
+    const bool inc = p.builder == BvhBuilder::Incremental ||
+                     (opt && p.insertion_from == BvhBuilder::Incremental);
+    if (opt || inc) {
+        const InsertionOptParams& ip = p.insertion;
+        j["insertion"] = {{"measure", measure_name(ip.measure)},
+                          {"batch", ip.batch_fraction},
+                          {"batch_count", ip.batch_count},
+                          {"passes", ip.max_passes},
+                          {"min_improvement", ip.min_improvement},
+                          {"window", ip.window},
+                          {"time_budget", ip.time_budget_seconds},
+                          {"seed", ip.seed},
+                          {"reject_worse", ip.reject_worse}};
+        if (opt) j["insertion"]["from"] = builder_name(p.insertion_from);
+    }
+    if (inc) {
+        const IncrementalParams& ic = p.incremental;
+        j["incremental"] = {{"order", order_name(ic.order)},
+                            {"seed", ic.seed},
+                            {"update_growth", ic.update_growth},
+                            {"update_passes", ic.update_passes},
+                            {"parallel", ic.parallel},
+                            {"parallel_batch", ic.parallel_batch}};
+    }
+    return j;
 }
 
 TimedBvh build_bvh_with_progress(const Scene& scene, const BvhBuildParams& params) {

@@ -67,10 +67,18 @@ struct BuildOptions {
     BvhBuildParams params;  // filled by the options below; builder set by resolve_build_options()
     std::string builder = builder_name(BvhBuildParams{}.builder);
     bool no_parallel = false;
+    // insertion-opt / incremental (BHH13 / BHH15), resolved into params by resolve_build_options.
+    std::string from = builder_name(BvhBuildParams{}.insertion_from);
+    std::string measure = measure_name(InsertionOptParams{}.measure);
+    std::string order = order_name(IncrementalParams{}.order);
+    bool plain_bhh13 = false;  // --plain-bhh13: keep updates that raise the cost (reject_worse off)
 };
 
 // Adds --builder (valid names in the help), --kt, --ki, --max-leaf, --min-leaf, --bins,
-// --max-depth and --no-parallel, all defaulting to BvhBuildParams' documented defaults.
+// --max-depth and --no-parallel, all defaulting to BvhBuildParams' documented defaults; and for
+// insertion-opt / incremental: --from, --measure, --batch, --batch-count, --passes,
+// --min-improvement, --window, --time-budget, --seed, --plain-bhh13, --order, --update-growth, --update-passes,
+// --parallel (the parallel incremental variant) and --parallel-batch.
 void add_build_options(CLI::App& cmd, BuildOptions& opts);
 
 // Call first in the callback: resolves the builder name and runs core validate(). Returns kExitOk,
@@ -79,7 +87,10 @@ void add_build_options(CLI::App& cmd, BuildOptions& opts);
 int resolve_build_options(BuildOptions& opts);
 
 // The parameters as reports echo them: builder, kt, ki, max_leaf, min_leaf, bins, max_depth,
-// parallel.
+// parallel; for insertion-opt and incremental also "insertion" {from (insertion-opt only),
+// measure, batch, batch_count, passes, min_improvement, window, time_budget, seed}; for
+// incremental (or insertion-opt from incremental) "incremental" {order, seed, update_growth,
+// update_passes, parallel, parallel_batch}.
 nlohmann::json params_to_json(const BvhBuildParams& p);
 
 // Builds the BVH with a progress bar labelled "build" and times it (wall clock, seconds).

@@ -1,10 +1,15 @@
-// `accelscope build [SCENE] [build options] [--threads N] [--json OUT]`: builds one BVH and
-// prints its statistics (core compute_stats, the same numbers the GUI's statistics panel shows).
+// `accelscope build [SCENE] [build options] [--structure bvh|kdtree|grid] [--threads N]
+// [--json OUT]`: builds one structure and prints its statistics (core compute_stats for a BVH, the
+// same numbers the GUI's statistics panel shows; compute_accel_stats for the others, with the same
+// JSON keys plus the kind's own figures).
+#include <chrono>
 #include <cstdio>
 #include <memory>
 
 #include "app/cli_common.h"
+#include "app/cli_structure.h"
 #include "app/commands.h"
+#include "core/bvh/build.h"
 #include "core/bvh/bvh_stats.h"
 
 namespace accelscope {
@@ -14,9 +19,48 @@ namespace {
 struct BuildCommandOptions {
     std::string scene;
     BuildOptions build;
+    StructureOptions structure;
     unsigned threads = 0;
     std::string json_out;
 };
+
+// A kd-tree or grid: the figures every kind has, then the kind's own.
+int build_other_structure(const BuildCommandOptions& o, const Scene& scene, const AccelBuildParams& p) {
+    const TimedAccel built = build_accel_with_progress(scene, p);
+    const AccelStats s = compute_accel_stats(built.accel, p.cost());
+    std::printf("scene              %s\n", scene_display_name(o.scene).c_str());
+    std::printf("triangles          %zu\n", scene.size());
+    std::printf("structure          %s\n", structure_label(p, built.accel).c_str());
+    std::printf("threads            %u\n", effective_threads());
+    std::printf("build time         %.4f s\n", built.seconds);
+    std::printf("%-18s %llu  (%llu %s)\n", p.kind == StructureKind::Grid ? "cells" : "nodes",
+                static_cast<unsigned long long>(s.nodes), static_cast<unsigned long long>(s.leaves),
+                p.kind == StructureKind::Grid ? "non-empty" : "leaves");
+    if (s.kd) {
+        std::printf("depth              max %u, mean leaf depth %.2f\n", s.depth_max, s.kd->depth_avg);
+        std::printf("empty leaves       %llu\n", static_cast<unsigned long long>(s.kd->empty_leaves));
+        std::printf("references         %llu (%llu duplicated)\n", static_cast<unsigned long long>(s.kd->references),
+                    static_cast<unsigned long long>(s.kd->duplicated_refs));
+        std::printf("ropes              %llu bytes\n", static_cast<unsigned long long>(s.kd->ropes_bytes));
+    }
+    if (s.grid)
+        std::printf("references         %llu (%.2f per triangle, at most %u in a cell)\n",
+                    static_cast<unsigned long long>(s.grid->references), s.grid->refs_per_triangle,
+                    s.grid->max_refs);
+    std::printf("%-18s %.4f\n", p.kind == StructureKind::Grid ? "expected cost" : "SAH cost", s.cost);
+    std::printf("memory             %llu bytes\n", static_cast<unsigned long long>(s.memory_bytes));
+    std::printf("peak RSS           %.1f MiB\n", double(peak_rss_bytes()) / (1024.0 * 1024.0));
+    if (o.json_out.empty()) return kExitOk;
+    nlohmann::json j = accel_stats_to_json(s);
+    j["scene"] = scene_display_name(o.scene);
+    j["triangles"] = scene.size();
+    j["structure"] = structure_name(p.kind);
+    j["params"] = accel_params_to_json(p);
+    j["threads"] = effective_threads();
+    j["build_seconds"] = built.seconds;
+    j["peak_rss_bytes"] = peak_rss_bytes();
+    return write_json_file(o.json_out, j) ? kExitOk : kExitFailure;
+}
 
 double bytes_per_triangle(const BvhStats& s, size_t triangles) {
     return triangles ? double(s.memory_bytes) / double(triangles) : 0.0;
@@ -49,18 +93,59 @@ void print_build_report(const std::string& spec, const Scene& scene, const BvhBu
     std::printf("peak RSS           %.1f MiB\n", double(peak_rss_bytes()) / (1024.0 * 1024.0));
 }
 
+void print_insertion_report(const BvhBuildParams& p, const BvhBuildLog& log) {
+    if (p.builder == BvhBuilder::Incremental) {
+        std::printf("insertions         %llu in %.4f s (%.0f triangles/s), %llu conflicts\n",
+                    static_cast<unsigned long long>(log.insertions), log.initial_seconds,
+                    log.initial_seconds > 0 ? double(log.insertions) / log.initial_seconds : 0.0,
+                    static_cast<unsigned long long>(log.conflicts));
+        std::printf("global updates     %u in %.4f s\n", log.updates, log.optimise_seconds);
+    } else {
+        std::printf("initial build      %s, %.4f s, cost %.4f (one triangle per leaf)\n",
+                    builder_name(p.insertion_from), log.initial_seconds, log.initial_cost);
+        std::printf("optimisation       %.4f s%s\n", log.optimise_seconds,
+                    log.reverted ? " (reverted: ended above the start)" : "");
+    }
+    if (!log.passes.empty())
+        std::printf("passes             %zu, cost %.4f -> %.4f (one triangle per leaf)\n",
+                    log.passes.size(), log.passes.front().cost_before,
+                    log.passes.back().cost_after);
+}
+
+nlohmann::json insertion_log_json(const BvhBuildLog& log) {
+    nlohmann::json passes = nlohmann::json::array();
+    for (const InsertionPassLog& pl : log.passes)
+        passes.push_back({{"pass", pl.pass},
+                          {"cost_before", pl.cost_before},
+                          {"cost_after", pl.cost_after},
+                          {"nodes_updated", pl.nodes_updated},
+                          {"seconds", pl.seconds}});
+    return {{"initial_seconds", log.initial_seconds},
+            {"initial_cost", log.initial_cost},
+            {"optimise_seconds", log.optimise_seconds},
+            {"insertions", log.insertions},
+            {"conflicts", log.conflicts},
+            {"updates", log.updates},
+            {"reverted", log.reverted},
+            {"passes", passes}};
+}
+
 }  // namespace
 
 void add_build_command(CLI::App& app, CommandResult& result) {
     auto opts = std::make_shared<BuildCommandOptions>();
     CLI::App* cmd =
-        app.add_subcommand("build", "build a BVH over a scene and print its statistics");
+        app.add_subcommand("build", "build a BVH, kd-tree or grid over a scene and print its statistics");
     add_scene_argument(*cmd, opts->scene);
     add_build_options(*cmd, opts->build);
+    add_structure_options(*cmd, opts->structure, false);
     add_threads_option(*cmd, opts->threads);
     cmd->add_option("--json", opts->json_out, "also write the statistics as JSON to this file");
     cmd->callback([opts, &result] {
-        if (const int rc = resolve_build_options(opts->build)) {
+        AccelBuildParams accel;
+        int rc = resolve_build_options(opts->build);
+        if (rc == kExitOk) rc = resolve_structure_options(opts->structure, opts->build, accel);
+        if (rc != kExitOk) {
             result.exit_code = rc;
             return;
         }
@@ -70,12 +155,26 @@ void add_build_command(CLI::App& app, CommandResult& result) {
             result.exit_code = kExitFailure;
             return;
         }
+        if (accel.kind != StructureKind::Bvh) {
+            result.exit_code = build_other_structure(*opts, *scene, accel);
+            return;
+        }
         const BvhBuildParams& p = opts->build.params;
-        const TimedBvh built = build_bvh_with_progress(*scene, p);
+        TimedBvh built;
+        BvhBuildLog log;
+        {
+            ProgressBar bar("build");
+            const auto t0 = std::chrono::steady_clock::now();
+            built.bvh = build_bvh(*scene, p, bar.job(), &log);
+            built.seconds = seconds_since(t0);
+        }
         const BvhStats s = compute_stats(built.bvh, p.cost);
         print_build_report(opts->scene, *scene, p, s, built.seconds);
+        const bool insertion =
+            p.builder == BvhBuilder::InsertionOpt || p.builder == BvhBuilder::Incremental;
+        if (insertion) print_insertion_report(p, log);
         if (!opts->json_out.empty()) {
-            const nlohmann::json j = {
+            nlohmann::json j = {
                 {"scene", scene_display_name(opts->scene)},
                 {"triangles", scene->size()},
                 {"builder", builder_name(p.builder)},
@@ -94,6 +193,7 @@ void add_build_command(CLI::App& app, CommandResult& result) {
                 // ru_maxrss covers the whole process: scene loading and the build together.
                 {"peak_rss_bytes", peak_rss_bytes()},
             };
+            if (insertion) j["insertion_log"] = insertion_log_json(log);
             if (!write_json_file(opts->json_out, j)) {
                 result.exit_code = kExitFailure;
                 return;

@@ -1,4 +1,5 @@
-// Structure panel: the builder and every BvhBuildParams field, each limited to the range core
+// Structure panel: the builder (the four top-down ones, BHH13 insertion-opt, BHH15 incremental)
+// and every BvhBuildParams field, each limited to the range core
 // validate() accepts, the Build button, the running build's progress bar and Cancel button, and
 // the auto-rebuild option.
 #include "core/bvh/build_params.h"
@@ -11,8 +12,11 @@ namespace accelscope {
 
 namespace {
 
-constexpr BvhBuilder kBuilders[] = {BvhBuilder::MedianSpatial, BvhBuilder::MedianObject,
-                                    BvhBuilder::SweepSah, BvhBuilder::BinnedSah};
+constexpr BvhBuilder kBuilders[] = {BvhBuilder::MedianSpatial, BvhBuilder::MedianObject, BvhBuilder::SweepSah,
+                                    BvhBuilder::BinnedSah,     BvhBuilder::InsertionOpt, BvhBuilder::Incremental};
+constexpr InsertionMeasure kMeasures[] = {InsertionMeasure::Comb, InsertionMeasure::Sum, InsertionMeasure::Min,
+                                          InsertionMeasure::Area, InsertionMeasure::Random};
+constexpr InsertionOrder kOrders[] = {InsertionOrder::Input, InsertionOrder::Random, InsertionOrder::Morton};
 
 // An unsigned field edited as an int, clamped to [lo, hi] (InputInt itself does not clamp).
 void input_uint(const char* label, uint32_t& value, uint32_t lo, uint32_t hi, const char* help) {
@@ -20,6 +24,47 @@ void input_uint(const char* label, uint32_t& value, uint32_t lo, uint32_t hi, co
     if (ImGui::InputInt(label, &v)) value = uint32_t(std::clamp<int64_t>(v, lo, hi));
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s (%u..%u)", help, lo, hi);
 }
+
+template <class T, size_t N, class Name>
+void enum_combo(const char* label, T& value, const T (&options)[N], Name&& name) {
+    if (ImGui::BeginCombo(label, name(value))) {
+        for (T o : options)
+            if (ImGui::Selectable(name(o), o == value)) value = o;
+        ImGui::EndCombo();
+    }
+}
+
+// The BHH13 / BHH15 parameters (ALGORITHMS.md sections 5 and 6) of the two insertion builders.
+void insertion_parameters(BvhBuildParams& p) {
+    if (p.builder == BvhBuilder::InsertionOpt) {
+        if (ImGui::BeginCombo("from", builder_name(p.insertion_from))) {
+            for (BvhBuilder b : kBuilders)
+                if (b != BvhBuilder::InsertionOpt && ImGui::Selectable(builder_name(b), b == p.insertion_from))
+                    p.insertion_from = b;
+            ImGui::EndCombo();
+        }
+        if (ImGui::IsItemHovered()) ImGui::SetTooltip("the builder of the tree the optimisation starts from");
+    }
+    if (p.builder == BvhBuilder::Incremental) {
+        enum_combo("order", p.incremental.order, kOrders, order_name);
+        float growth = float(p.incremental.update_growth);
+        if (ImGui::DragFloat("update growth", &growth, 0.05f, 0.0f, float(IncrementalParams::kMaxGrowth), "%.2f",
+                             ImGuiSliderFlags_AlwaysClamp))
+            p.incremental.update_growth = growth;
+        if (ImGui::IsItemHovered())
+            ImGui::SetTooltip("a global update (BHH13 passes) whenever the inserted count grew by this factor; "
+                              "0 = only at the end");
+        ImGui::Checkbox("parallel insertion", &p.incremental.parallel);
+    }
+    enum_combo("measure", p.insertion.measure, kMeasures, measure_name);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("inefficiency measure that picks the nodes to re-insert");
+    float batch = float(p.insertion.batch_fraction * 100.0);
+    if (ImGui::DragFloat("batch %", &batch, 0.05f, 0.001f, 100.0f, "%.3f", ImGuiSliderFlags_AlwaysClamp))
+        p.insertion.batch_fraction = batch / 100.0;
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("inner nodes re-inserted per pass, in percent");
+    input_uint("max passes", p.insertion.max_passes, 0, InsertionOptParams::kMaxPasses, "pass budget");
+}
+
 
 }  // namespace
 
@@ -48,6 +93,7 @@ void draw_structure_panel(ExplorerState& state) {
     ImGui::EndDisabled();
     input_uint("max depth", p.max_depth, 1, BvhBuildParams::kMaxDepth, "deeper nodes become leaves");
     ImGui::Checkbox("parallel", &p.parallel);
+    if (p.builder == BvhBuilder::InsertionOpt || p.builder == BvhBuilder::Incremental) insertion_parameters(p);
 
     const std::string err = validate(p);
     ImGui::BeginDisabled(!err.empty() || state.build_running);

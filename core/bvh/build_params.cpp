@@ -15,6 +15,8 @@ constexpr BuilderEntry kBuilders[] = {
     {BvhBuilder::MedianObject, "median-object"},
     {BvhBuilder::SweepSah, "sweep-sah"},
     {BvhBuilder::BinnedSah, "binned-sah"},
+    {BvhBuilder::InsertionOpt, "insertion-opt"},
+    {BvhBuilder::Incremental, "incremental"},
 };
 }  // namespace
 
@@ -39,6 +41,16 @@ std::string builder_names() {
     return s;
 }
 
+std::string insertion_from_names() {
+    std::string s;
+    for (const auto& e : kBuilders) {
+        if (e.builder == BvhBuilder::InsertionOpt) continue;
+        if (!s.empty()) s += ", ";
+        s += e.name;
+    }
+    return s;
+}
+
 std::string validate(const BvhBuildParams& p) {
     std::ostringstream err;
     err.precision(10);  // integers up to 2^20 print as integers, not in exponent form
@@ -52,7 +64,12 @@ std::string validate(const BvhBuildParams& p) {
     check_range("min-leaf", p.min_leaf, 1, p.max_leaf);
     check_range("bins", p.bins, 2, BvhBuildParams::kMaxBins);
     check_range("max-depth", p.max_depth, 1, BvhBuildParams::kMaxDepth);
-    return err.str();
+    if (err.tellp() == 0 && p.insertion_from == BvhBuilder::InsertionOpt)
+        err << "from = " << builder_name(p.insertion_from)
+            << " is not a valid initial builder; valid: " << insertion_from_names();
+    if (err.tellp() != 0) return err.str();
+    if (std::string e = validate(p.insertion); !e.empty()) return e;
+    return validate(p.incremental);
 }
 
 }  // namespace accelscope

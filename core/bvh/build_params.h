@@ -1,6 +1,8 @@
 #pragma once
 // Parameters of every BVH builder (ALGORITHMS.md sections 1 and 4), with documented defaults.
 // The UI edits this struct, the CLI parses it, JSON reports echo it.
+#include "core/bvh/insertion_params.h"
+
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -19,6 +21,8 @@ enum class BvhBuilder {
     MedianObject,   // split the centroid-sorted list in half on the longest axis
     SweepSah,       // full sweep over all centroid-sorted positions on all three axes
     BinnedSah,      // Wald 2007 binning, parallel top levels (the default)
+    InsertionOpt,   // BHH13: the tree of `insertion_from`, optimised by re-insertions
+    Incremental,    // BHH15: primitives inserted one by one, with global BHH13 updates
 };
 
 struct BvhBuildParams {
@@ -29,6 +33,10 @@ struct BvhBuildParams {
     uint32_t bins = 16;       // binned SAH: bins per axis (range 2..kMaxBins)
     uint32_t max_depth = 64;  // inner-node depth limit; deeper nodes become leaves (range 1..kMaxDepth)
     bool parallel = true;     // oneTBB tasks for the top levels (and parallel binning of big nodes)
+    // insertion-opt: the builder of the initial tree (any top-down builder or incremental).
+    BvhBuilder insertion_from = BvhBuilder::BinnedSah;
+    InsertionOptParams insertion;  // insertion-opt passes; incremental: its global updates
+    IncrementalParams incremental;  // incremental: order, update schedule, parallel variant
 
     static constexpr uint32_t kMaxLeafLimit = 1u << 20;
     static constexpr uint32_t kMaxBins = 1024;
@@ -39,6 +47,8 @@ const char* builder_name(BvhBuilder b);
 std::optional<BvhBuilder> parse_builder(std::string_view name);
 // All builder names, comma-separated, for help texts and error messages.
 std::string builder_names();
+// The builders insertion-opt can start from (all but insertion-opt itself), comma-separated.
+std::string insertion_from_names();
 
 // Empty when valid; otherwise a message naming the parameter, its value and the valid range.
 std::string validate(const BvhBuildParams& p);

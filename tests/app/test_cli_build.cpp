@@ -47,7 +47,8 @@ TEST(CliBuild, EveryBuilderMatchesTheLibrary) {
     const auto loaded = load_scene(kScene);
     ASSERT_TRUE(loaded.scene) << loaded.error;
     TempDir dir;
-    for (const char* name : {"median-spatial", "median-object", "sweep-sah", "binned-sah"}) {
+    for (const char* name : {"median-spatial", "median-object", "sweep-sah", "binned-sah",
+                             "insertion-opt", "incremental"}) {
         SCOPED_TRACE(name);
         const auto out = dir / args(name).append(".json");
         const auto r =
@@ -101,4 +102,104 @@ TEST(CliBuild, PrintsStatisticsWithoutJson) {
         EXPECT_NE(r.output.find(word), std::string::npos) << word << "\n" << r.output;
     // stderr is a pipe here, so no progress bar may appear.
     EXPECT_EQ(r.output.find('\r'), std::string::npos);
+}
+
+namespace {
+
+void expect_pass_log(const nlohmann::json& j) {
+    ASSERT_TRUE(j.contains("insertion_log"));
+    const auto& log = j["insertion_log"];
+    for (const char* key : {"initial_seconds", "optimise_seconds", "insertions", "conflicts",
+                            "updates", "reverted", "passes"})
+        EXPECT_TRUE(log.contains(key)) << key;
+    ASSERT_TRUE(log["passes"].is_array());
+    ASSERT_FALSE(log["passes"].empty());
+    for (const auto& pass : log["passes"]) {
+        for (const char* key : {"pass", "cost_before", "cost_after", "nodes_updated", "seconds"})
+            ASSERT_TRUE(pass.contains(key)) << key;
+        EXPECT_GE(pass["seconds"].get<double>(), 0.0);
+        EXPECT_LE(pass["cost_after"].get<double>(), pass["cost_before"].get<double>() * 1.0000001);
+    }
+}
+
+}  // namespace
+
+TEST(CliBuild, InsertionOptReportsPassesAndEchoesParameters) {
+    TempDir dir;
+    const auto r = run_accelscope(
+        args("build", kScene,
+             "--builder insertion-opt --from median-spatial --measure sum --batch 0.02 "
+             "--passes 4 --threads 1 --json",
+             quoted(dir / "o.json")));
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    for (const char* word : {"insertion-opt", "initial build", "median-spatial", "passes"})
+        EXPECT_NE(r.output.find(word), std::string::npos) << word << "\n" << r.output;
+    const auto j = read_json(dir / "o.json");
+    expect_consistent(j);
+    expect_pass_log(j);
+    const auto& ins = j["params"]["insertion"];
+    EXPECT_EQ(ins["from"], "median-spatial");
+    EXPECT_EQ(ins["measure"], "sum");
+    EXPECT_DOUBLE_EQ(ins["batch"].get<double>(), 0.02);
+    EXPECT_EQ(ins["passes"].get<int>(), 4);
+    EXPECT_EQ(ins["reject_worse"].get<bool>(), true);
+    EXPECT_LE(j["insertion_log"]["passes"].size(), 4u);
+    // The optimised tree is cheaper than the median tree it started from.
+    const auto r2 = run_accelscope(args("build", kScene, "--builder median-spatial --json",
+                                        quoted(dir / "m.json")));
+    ASSERT_EQ(r2.exit_code, 0) << r2.output;
+    EXPECT_LT(j["sah_cost"].get<double>(), read_json(dir / "m.json")["sah_cost"].get<double>());
+}
+
+TEST(CliBuild, IncrementalReportsPassesAndEchoesParameters) {
+    TempDir dir;
+    for (const char* extra : {"", " --parallel --parallel-batch 64", " --plain-bhh13"}) {
+        SCOPED_TRACE(extra);
+        const auto r = run_accelscope(args("build", kScene,
+                                           std::string("--builder incremental --order morton "
+                                                       "--update-growth 3 --json ") +
+                                               quoted(dir / "i.json") + extra));
+        ASSERT_EQ(r.exit_code, 0) << r.output;
+        EXPECT_NE(r.output.find("insertions"), std::string::npos) << r.output;
+        const auto j = read_json(dir / "i.json");
+        expect_consistent(j);
+        expect_pass_log(j);
+        const auto& inc = j["params"]["incremental"];
+        EXPECT_EQ(inc["order"], "morton");
+        EXPECT_DOUBLE_EQ(inc["update_growth"].get<double>(), 3.0);
+        const std::string e = extra;
+        EXPECT_EQ(inc["parallel"].get<bool>(), e.find("--parallel ") != std::string::npos);
+        EXPECT_EQ(j["params"]["insertion"]["reject_worse"].get<bool>(),
+                  e.find("plain") == std::string::npos);
+        EXPECT_EQ(j["insertion_log"]["insertions"].get<uint64_t>(),
+                  j["triangles"].get<uint64_t>());
+        EXPECT_GE(j["insertion_log"]["updates"].get<int>(), 2);
+    }
+}
+
+TEST(CliBuild, InvalidInsertionOptionsNameOptionValueAndRange) {
+    struct Case {
+        const char* args;
+        std::vector<const char*> words;  // all must appear in the message
+    };
+    const Case cases[] = {
+        {"--builder insertion-opt --from fancy", {"from", "fancy", "binned-sah", "incremental"}},
+        {"--builder insertion-opt --from insertion-opt", {"from", "insertion-opt", "valid"}},
+        {"--builder insertion-opt --measure best", {"measure", "best", "comb", "random"}},
+        {"--builder insertion-opt --batch 0", {"batch", "0", "range"}},
+        {"--builder insertion-opt --batch 1.5", {"batch", "1.5", "range"}},
+        {"--builder insertion-opt --min-improvement 2", {"min-improvement", "2", "range"}},
+        {"--builder insertion-opt --window 0", {"window", "0", "range"}},
+        {"--builder insertion-opt --time-budget -1", {"time-budget", "-1", "range"}},
+        {"--builder incremental --order zigzag", {"order", "zigzag", "morton"}},
+        {"--builder incremental --update-growth 0.5", {"update-growth", "0.5", "range", "0"}},
+        {"--builder incremental --parallel-batch 0", {"parallel-batch", "0", "range"}},
+    };
+    for (const Case& c : cases) {
+        SCOPED_TRACE(c.args);
+        const auto r = run_accelscope(args("build", kScene, c.args));
+        EXPECT_EQ(r.exit_code, 2) << r.output;
+        for (const char* w : c.words)
+            EXPECT_NE(r.output.find(w), std::string::npos) << w << "\n" << r.output;
+    }
 }

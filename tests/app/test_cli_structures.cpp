@@ -94,3 +94,30 @@ TEST(CliStructures, TraversalOfAnotherStructureIsAUsageError) {
     const RunResult unknown = run_accelscope("bench --structure octree");
     EXPECT_EQ(unknown.exit_code, 2) << unknown.output;
 }
+
+TEST(CliStructures, BuildReportsEveryKindWithTheSameKeys) {
+    TempDir dir;
+    for (const char* kind : {"bvh", "kdtree", "grid"}) {
+        SCOPED_TRACE(kind);
+        const auto out = dir / (std::string(kind) + ".json");
+        const RunResult r = run_accelscope(std::string("build procedural:sphere:2000 --structure ") + kind +
+                                           " --json " + quoted(out));
+        ASSERT_EQ(r.exit_code, 0) << r.output;
+        const nlohmann::json j = read_json(out);
+        for (const char* key : {"nodes", "leaves", "depth_max", "sah_cost", "memory_bytes", "build_seconds"})
+            EXPECT_TRUE(j.contains(key)) << key;
+        EXPECT_GT(j["sah_cost"].get<double>(), 0.0);
+        if (std::string(kind) != "bvh") {
+            EXPECT_EQ(j["structure"], kind);
+        }
+    }
+    const nlohmann::json kd = read_json(dir / "kdtree.json");
+    const uint64_t tris = kd["triangles"].get<uint64_t>();
+    EXPECT_GE(kd["references"].get<uint64_t>(), tris);
+    EXPECT_EQ(kd["duplicated_refs"].get<uint64_t>() + tris, kd["references"].get<uint64_t>());
+    const nlohmann::json grid = read_json(dir / "grid.json");
+    EXPECT_EQ(grid["cells"].get<uint64_t>(), grid["nodes"].get<uint64_t>());
+    const RunResult bad = run_accelscope("build procedural:sphere:200 --structure kdtree --empty-bonus 1");
+    EXPECT_EQ(bad.exit_code, 2) << bad.output;
+    EXPECT_NE(bad.output.find("empty"), std::string::npos) << bad.output;
+}

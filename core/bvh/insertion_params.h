@@ -1,0 +1,72 @@
+#pragma once
+// Parameters of insertion-based BVH optimisation (BHH13, ALGORITHMS.md section 5) and of
+// incremental construction (BHH15, section 6), with documented defaults. Plain structs: the UI
+// edits them, the CLI parses them, JSON reports echo them.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+
+namespace accelscope {
+
+// Which inner nodes a BHH13 pass removes and re-inserts (section 5 step 1). For an inner node N
+// with children L, R:  M_sum = SA(N) / ((SA(L) + SA(R)) / 2),  M_min = SA(N) / min(SA(L), SA(R)),
+// M_area = SA(N),  M_comb = M_sum * M_min * M_area (the default). Random: a uniform sample.
+enum class InsertionMeasure : uint8_t { Comb, Sum, Min, Area, Random };
+
+// The order in which BHH15 inserts the primitives (section 6).
+enum class InsertionOrder : uint8_t { Input, Random, Morton };
+
+struct InsertionOptParams {
+    InsertionMeasure measure = InsertionMeasure::Comb;
+    double batch_fraction = 0.01;  // nodes updated per pass, as a fraction of the inner nodes
+    uint32_t batch_count = 0;      // > 0: exactly this many nodes per pass (overrides the fraction)
+    uint32_t max_passes = 1000;    // pass budget (range 0..kMaxPasses; 0 = no optimisation)
+    // Stop when the cost has not decreased by more than min_improvement (relative) over the last
+    // `window` passes (the paper: 1% over 3 passes).
+    double min_improvement = 0.01;
+    uint32_t window = 3;
+    double time_budget_seconds = 0.0;  // stop starting new passes after this long (0 = no limit)
+    uint64_t seed = 1;                 // random measure
+    // Roll back an update (removal + two re-insertions) that does not lower the cost, so every
+    // kept update lowers it. Not in the paper's description (there a pass may raise the cost);
+    // false: plain BHH13, and an optimisation ending above its start restores the initial tree.
+    bool reject_worse = true;
+
+    static constexpr uint32_t kMaxPasses = 1000000;
+    static constexpr uint32_t kMaxWindow = 1000;
+};
+
+struct IncrementalParams {
+    InsertionOrder order = InsertionOrder::Random;  // measured: better trees than Morton on scans
+    uint64_t seed = 1;                              // random order
+    // Global updates (BHH13 passes over the tree built so far) whenever the number of inserted
+    // primitives has grown by this factor since the last update, and always once at the end.
+    // 0 = only at the end. Otherwise range [kMinGrowth, kMaxGrowth].
+    double update_growth = 2.0;
+    // Passes of an intermediate update (the final update runs to the termination rule of
+    // InsertionOptParams).
+    uint32_t update_passes = 2;
+    // Parallel variant: the positions of a batch of primitives are searched concurrently on the
+    // current tree, then committed; conflicting ones are searched again.
+    bool parallel = false;
+    uint32_t parallel_batch = 1024;  // primitives searched concurrently (range 1..kMaxBatch)
+
+    static constexpr double kMinGrowth = 1.01;
+    static constexpr double kMaxGrowth = 1e6;
+    static constexpr uint32_t kMaxBatch = 1u << 20;
+};
+
+const char* measure_name(InsertionMeasure m);
+std::optional<InsertionMeasure> parse_measure(std::string_view name);
+std::string measure_names();  // comma-separated, for help texts and errors
+
+const char* order_name(InsertionOrder o);
+std::optional<InsertionOrder> parse_order(std::string_view name);
+std::string order_names();
+
+// Empty when valid; otherwise a message naming the parameter, its value and the valid range.
+std::string validate(const InsertionOptParams& p);
+std::string validate(const IncrementalParams& p);
+
+}  // namespace accelscope

@@ -1,0 +1,76 @@
+#include "core/bvh/optimize_insertion.h"
+
+#include <bit>
+#include <cmath>
+
+namespace accelscope {
+
+std::vector<uint32_t> select_insertion_batch(const DynamicBvh& t, const InsertionOptParams& p,
+                                             std::mt19937_64& rng,
+                                             const std::vector<uint8_t>* skip) {
+    std::vector<uint32_t> cand;
+    cand.reserve(t.nodes.size() / 2);
+    size_t inner = 0;
+    for (uint32_t i = 0; i < t.nodes.size(); ++i) {
+        if (t.nodes[i].is_leaf()) continue;
+        ++inner;
+        if (i != t.root && !(skip && (*skip)[i])) cand.push_back(i);
+    }
+    if (cand.empty()) return cand;
+    size_t k = p.batch_count > 0 ? size_t(p.batch_count)
+                                 : size_t(std::llround(p.batch_fraction * double(inner)));
+    k = std::clamp<size_t>(k, 1, cand.size());
+    if (p.measure == InsertionMeasure::Random) {
+        for (size_t i = 0; i < k; ++i) {  // partial Fisher-Yates
+            std::uniform_int_distribution<size_t> pick(i, cand.size() - 1);
+            std::swap(cand[i], cand[pick(rng)]);
+        }
+        cand.resize(k);
+        return cand;
+    }
+    struct Scored {
+        double m;
+        uint32_t node;
+    };
+    std::vector<Scored> scored(cand.size());
+    for (size_t i = 0; i < cand.size(); ++i)
+        scored[i] = {inefficiency(t, cand[i], p.measure), cand[i]};
+    const auto first = [](const Scored& a, const Scored& b) {
+        return a.m > b.m || (a.m == b.m && a.node < b.node);
+    };
+    std::nth_element(scored.begin(), scored.begin() + (k - 1), scored.end(), first);
+    scored.resize(k);
+    std::sort(scored.begin(), scored.end(), first);
+    std::vector<uint32_t> batch(k);
+    for (size_t i = 0; i < k; ++i) batch[i] = scored[i].node;
+    return batch;
+}
+
+InsertionOptLog optimize_insertion(DynamicBvh& t, const InsertionOptParams& p, const SahCost& c,
+                                   const JobControl& job) {
+    NullObserver obs;
+    return optimize_insertion(t, p, c, obs, job);
+}
+
+bool replay_insertion_events(DynamicBvh& t, std::span<const Event> events) {
+    NullObserver obs;
+    DynRemoval pending{};
+    int next = 2;  // detached children of the last removal still to insert
+    for (const Event& e : events) {
+        if (e.type == EventType::NodeRemoved) {
+            const uint32_t n = e.node;
+            if (next != 2 || n >= t.nodes.size() || n == t.root || t.nodes[n].is_leaf())
+                return false;
+            pending = t.remove(n, obs);
+            next = 0;
+        } else if (e.type == EventType::NodeInserted) {
+            const uint32_t f = e.node, y = std::bit_cast<uint32_t>(e.a);
+            if (next >= 2 || f != pending.freed[next] || y >= t.nodes.size()) return false;
+            t.insert(pending.detached[next], y, f, obs);
+            ++next;
+        }
+    }
+    return next == 2;
+}
+
+}  // namespace accelscope
