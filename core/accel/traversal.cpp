@@ -1,5 +1,7 @@
 #include "core/accel/traversal.h"
 
+#include "core/name_table.h"
+
 #include <array>
 
 namespace accelscope {
@@ -17,28 +19,14 @@ std::string join(std::span<const Traversal> ts) {
 }
 }  // namespace
 
+namespace {
+constexpr NameTable<StructureKind, 3> kKindNames{kKinds, {"bvh", "kdtree", "grid"}};
+}  // namespace
+
 std::span<const StructureKind> structure_kinds() { return kKinds; }
-
-const char* structure_name(StructureKind k) {
-    switch (k) {
-        case StructureKind::Bvh: return "bvh";
-        case StructureKind::Kdtree: return "kdtree";
-        case StructureKind::Grid: return "grid";
-    }
-    return "?";
-}
-
-std::optional<StructureKind> parse_structure(std::string_view name) {
-    for (StructureKind k : kKinds)
-        if (name == structure_name(k)) return k;
-    return std::nullopt;
-}
-
-std::string structure_names() {
-    std::string s;
-    for (StructureKind k : kKinds) s += (s.empty() ? "" : ", ") + std::string(structure_name(k));
-    return s;
-}
+const char* structure_name(StructureKind k) { return kKindNames.name(k); }
+std::optional<StructureKind> parse_structure(std::string_view name) { return kKindNames.parse(name); }
+std::string structure_names() { return kKindNames.joined(); }
 
 std::span<const Traversal> all_traversals() { return kAll; }
 

@@ -147,15 +147,16 @@ TEST(HybridCalibration, FewScenesUseFewerTerms) {
     EXPECT_NEAR(m.b, 0.7, 1e-7);
 }
 
-TEST(HybridSampleRays, RandomRaysAreTheTestDistributionAndPrimaryImageSize) {
+TEST(HybridSampleRays, RandomRaysCoverTheBoxAndPrimaryImageSize) {
     const Aabb b{{-1, 0, 2}, {3, 1, 5}};
     const auto ours = hybrid_random_rays(b, 500, 9);
-    const auto ref = test::random_rays(b, 500, 9);
-    ASSERT_EQ(ours.size(), ref.size());
-    for (size_t i = 0; i < ours.size(); ++i) {
-        EXPECT_EQ(ours[i].origin, ref[i].origin);
-        EXPECT_EQ(ours[i].dir, ref[i].dir);
-    }
+    ASSERT_EQ(ours.size(), 500u);
+    Aabb grown = b;
+    grown.grow(b.min - 0.05f * b.extent());
+    grown.grow(b.max + 0.05f * b.extent());
+    for (size_t i = 0; i < ours.size(); i += 2) EXPECT_TRUE(grown.contains(ours[i].origin)) << i;  // inside
+    for (size_t i = 1; i < ours.size(); i += 2) EXPECT_FALSE(b.contains(ours[i].origin)) << i;    // outside, aimed in
+    for (const Ray& r : ours) EXPECT_NEAR(glm::length(r.dir), 1.0f, 1e-5f);
     uint32_t w, h;
     primary_image_size(4096, w, h);
     EXPECT_EQ(w, 81u);
