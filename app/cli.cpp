@@ -1,5 +1,6 @@
 #include "app/cli.h"
 
+#include <cstdlib>
 #include <exception>
 #include <iostream>
 #include <string>
@@ -12,9 +13,9 @@ namespace accelscope {
 
 namespace {
 
-// What `accelscope` with no subcommand does until the explorer GUI lands: render the bundled
-// default scene to this file in the current directory, through the render subcommand itself, so
-// there is one render path.
+// `accelscope` with no subcommand opens the explorer (`view`) on the bundled default scene, or, with
+// no display to open a window on, renders that scene to this file in the current directory
+// through the render subcommand itself (so there is one render path) and says why.
 constexpr const char* kDefaultImage = "accelscope-default.png";
 
 int parse_and_run(int argc, char** argv, bool& ran_subcommand) {
@@ -48,10 +49,14 @@ int run_cli(int argc, char** argv) {
         bool ran = false;
         const int rc = parse_and_run(argc, argv, ran);
         if (ran) return rc;
-        std::cout << "no subcommand given: rendering the bundled default scene to " << kDefaultImage
-                  << " (see accelscope --help for the subcommands)\n";
-        std::vector<std::string> args = {argc > 0 ? argv[0] : "accelscope", "render", "--out",
-                                         kDefaultImage};
+        const char* display = std::getenv("DISPLAY");
+        std::vector<std::string> args = {argc > 0 ? argv[0] : "accelscope", "view"};
+        if (!display || !*display) {
+            std::cout << "no subcommand and no display (DISPLAY is not set): rendering the bundled default "
+                         "scene to "
+                      << kDefaultImage << " instead of opening the explorer (see accelscope --help)\n";
+            args = {argc > 0 ? argv[0] : "accelscope", "render", "--out", kDefaultImage};
+        }
         std::vector<char*> render_argv;
         for (auto& a : args) render_argv.push_back(a.data());
         return parse_and_run(int(render_argv.size()), render_argv.data(), ran);

@@ -1,6 +1,9 @@
 // `accelscope render --out` and plain `accelscope`: a real PNG of the requested size is written.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+#include <string>
+
 #include <array>
 #include <fstream>
 
@@ -49,8 +52,31 @@ TEST(CliRender, WritesPngOfTheRequestedSize) {
     EXPECT_EQ(png.height, 64u);
 }
 
-TEST(CliRender, NoSubcommandRendersTheDefaultScene) {
+// Sets (or, with nullptr, unsets) DISPLAY for the runs of one test, restoring it afterwards.
+class DisplayEnv {
+  public:
+    explicit DisplayEnv(const char* value) {
+        if (const char* d = std::getenv("DISPLAY")) saved_ = d, had_ = true;
+        if (value)
+            setenv("DISPLAY", value, 1);
+        else
+            unsetenv("DISPLAY");
+    }
+    ~DisplayEnv() {
+        if (had_)
+            setenv("DISPLAY", saved_.c_str(), 1);
+        else
+            unsetenv("DISPLAY");
+    }
+
+  private:
+    std::string saved_;
+    bool had_ = false;
+};
+
+TEST(CliRender, NoSubcommandWithoutADisplayRendersTheDefaultScene) {
     TempDir dir;
+    const DisplayEnv none(nullptr);
     const auto r = run_accelscope("", dir.path());
     ASSERT_EQ(r.exit_code, 0) << r.output;
     const auto out = dir / "accelscope-default.png";
@@ -61,6 +87,17 @@ TEST(CliRender, NoSubcommandRendersTheDefaultScene) {
     EXPECT_EQ(png.height, 800u);
     // The render command's report: the statistics of what was drawn.
     EXPECT_NE(r.output.find("Mrays/s"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("no display"), std::string::npos) << r.output;
+}
+
+TEST(CliRender, NoSubcommandWithADisplayOpensTheExplorer) {
+    // A display that does not exist: the explorer is what tries (and fails) to open a window there.
+    TempDir dir;
+    const DisplayEnv bogus(":987654");
+    const auto r = run_accelscope("", dir.path());
+    EXPECT_EQ(r.exit_code, 1) << r.output;
+    EXPECT_NE(r.output.find("accelscope view:"), std::string::npos) << r.output;
+    EXPECT_FALSE(std::filesystem::exists(dir / "accelscope-default.png"));
 }
 
 TEST(CliRender, UnwritablePngIsNamed) {
