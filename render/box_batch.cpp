@@ -4,6 +4,7 @@
 #include "render/shaders/box_frag.glsl.h"
 #include "render/shaders/box_vert.glsl.h"
 
+#include <algorithm>
 #include <cstddef>
 #include <glm/gtc/type_ptr.hpp>
 
@@ -43,8 +44,9 @@ void BoxBatch::upload(std::span<const BoxInstance> boxes) {
                       GL_STATIC_DRAW);
 }
 
-void BoxBatch::draw(const glm::mat4& view_projection, bool depth_test) const {
-    if (count_ == 0) return;
+void BoxBatch::draw(const glm::mat4& view_projection, bool depth_test, size_t max_count) const {
+    const size_t count = std::min(count_, max_count);
+    if (count == 0) return;
     program_.use();
     glUniformMatrix4fv(program_.uniform("u_view_proj"), 1, GL_FALSE, glm::value_ptr(view_projection));
     glBindVertexArray(vao_);
@@ -53,7 +55,7 @@ void BoxBatch::draw(const glm::mat4& view_projection, bool depth_test) const {
         glDepthFunc(GL_LEQUAL);
     else
         glDisable(GL_DEPTH_TEST);
-    glDrawArraysInstanced(GL_LINES, 0, kVerticesPerBox, GLsizei(count_));
+    glDrawArraysInstanced(GL_LINES, 0, kVerticesPerBox, GLsizei(count));
     if (depth_test)
         glDepthFunc(GL_LESS);
     else

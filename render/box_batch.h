@@ -29,8 +29,9 @@ class BoxBatch {
 
     std::string init();  // needs a current context
     void upload(std::span<const BoxInstance> boxes);
-    // `depth_test` off: the boxes show through the mesh (the stepper's highlights).
-    void draw(const glm::mat4& view_projection, bool depth_test = true) const;
+    // `depth_test` off: the boxes show through the mesh (the stepper's highlights). At most
+    // `max_count` instances (the first ones uploaded).
+    void draw(const glm::mat4& view_projection, bool depth_test = true, size_t max_count = ~size_t(0)) const;
     size_t size() const { return count_; }
 
   private:

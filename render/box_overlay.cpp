@@ -134,10 +134,16 @@ void BoxOverlay::upload_instances() {
         if (hi > 0.0) range_ = BoxValueRange{lo, hi};
     }
     colors_.assign(nodes_.size(), Rgba8{0, 0, 0, 0});
+    // Shallow boxes first, so a prefix of the instances is a coarser view of the same selection
+    // (what a moving camera draws, see draw()).
+    std::vector<uint32_t> order;
+    for (uint32_t i = 0; i < nodes_.size(); ++i)
+        if (drawn(nodes_[i])) order.push_back(i);
+    std::stable_sort(order.begin(), order.end(),
+                     [&](uint32_t a, uint32_t b) { return nodes_[a].depth < nodes_[b].depth; });
     std::vector<BoxInstance> boxes;
-    for (uint32_t i = 0; i < nodes_.size(); ++i) {
+    for (const uint32_t i : order) {
         const Node& n = nodes_[i];
-        if (!drawn(n)) continue;
         Rgba8 c = by_value ? box_value_color(node_value(i, selection_.mode), range_) : box_color(selection_, n.depth);
         colors_[i] = c;
         if (i == highlight_) {
@@ -152,6 +158,8 @@ void BoxOverlay::upload_instances() {
     batch_.upload(boxes);
 }
 
-void BoxOverlay::draw(const glm::mat4& view_projection) const { batch_.draw(view_projection); }
+void BoxOverlay::draw(const glm::mat4& view_projection, size_t max_instances) const {
+    batch_.draw(view_projection, true, max_instances);
+}
 
 }  // namespace accelscope

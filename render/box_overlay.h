@@ -63,7 +63,8 @@ class BoxOverlay {
     // Highlights node `node`'s subtree: its boxes keep their colours (the node itself is drawn
     // white), every other box is dimmed. kInvalidId (the default) highlights nothing.
     void highlight(uint32_t node);
-    void draw(const glm::mat4& view_projection) const;
+    // At most max_instances boxes: the shallowest first (instances are ordered by depth).
+    void draw(const glm::mat4& view_projection, size_t max_instances = ~size_t(0)) const;
 
     const BoxSelection& selection() const { return selection_; }
     size_t instance_count() const { return instances_; }

@@ -40,7 +40,7 @@ class MeshRenderer {
     size_t lod_triangle_count() const { return lod_.triangles; }
 
     static constexpr size_t kLodThreshold = 300000;
-    static constexpr size_t kLodTriangles = 120000;
+    static constexpr size_t kLodTriangles = 80000;
     // Counts uploads: a cached image of the mesh is stale once it changes.
     uint64_t generation() const { return generation_; }
 

@@ -108,6 +108,7 @@ void SceneView::draw(uint32_t width, uint32_t height, const ViewSettings& s) con
     last_view_ = view;
     last_proj_ = proj;
     const bool lod = s.lod_while_moving && moving && mesh_.has_lod();
+    const size_t max_boxes = s.lod_while_moving && moving ? ViewSettings::kMovingBoxes : ~size_t(0);
     bool drawn = false;
     if (cache_on_) {
         CacheKey key{view, proj, width, height, s.show_mesh, s.wireframe, s.smooth, lod, s.background,
@@ -146,11 +147,13 @@ void SceneView::draw(uint32_t width, uint32_t height, const ViewSettings& s) con
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
     if (s.show_boxes) {
-        boxes_.draw(proj * view);
+        boxes_.draw(proj * view, max_boxes);
         ++box_passes_;
     }
     glDisable(GL_DEPTH_TEST);
-    if (cache_on_ && drawn && frame_fbo_) {
+    // A frame with only part of the boxes (a moving camera) is not kept: the next still frame
+    // draws them all.
+    if (cache_on_ && drawn && frame_fbo_ && (!s.show_boxes || max_boxes >= boxes_.instance_count())) {
         // Keep this frame's 3D view for the next frames while nothing changes.
         GLint target = 0;
         glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &target);

@@ -26,6 +26,9 @@ struct ViewSettings {
     // differs from the previous frame's; the first frame of a still camera draws the full mesh
     // again, and the cache keeps it.
     bool lod_while_moving = true;
+    // The same for the node boxes: while the camera moves at most kMovingBoxes are drawn, the
+    // shallowest first (lod_while_moving switches both).
+    static constexpr size_t kMovingBoxes = 1024;
 };
 
 class SceneView {

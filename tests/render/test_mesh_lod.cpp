@@ -4,6 +4,7 @@
 // triangles; and the scene view draws it exactly while the camera moves, the full mesh as soon as
 // it stops (so the cached still image is the exact one).
 #include "assets/procedural.h"
+#include "core/bvh/build.h"
 #include "gl_test_context.h"
 #include "render/mesh_lod.h"
 
@@ -88,6 +89,33 @@ TEST_F(MeshLodViewTest, MovingFramesDrawTheStandInStillFramesTheFullMesh) {
     view_->camera().orbit(10.0f, 0.0f);
     view_->draw(200, 150, s);
     EXPECT_EQ(view_->lod_passes(), 3u);
+    EXPECT_EQ(debug().errors(), 0u);
+}
+
+TEST_F(MeshLodViewTest, MovingFramesDrawTheShallowBoxesStillFramesAllOfThem) {
+    const Bvh bvh = build_bvh(big_, BvhBuildParams{});
+    view_->boxes().set_tree(bvh);
+    BoxSelection sel;
+    sel.depth_max = 12;
+    view_->boxes().select(sel);
+    ASSERT_GT(view_->boxes().instance_count(), ViewSettings::kMovingBoxes);
+    ViewSettings s;
+    view_->draw(200, 150, s);
+    view_->draw(200, 150, s);
+    const Image still = read_framebuffer(200, 150);
+    view_->camera().orbit(25.0f, 0.0f);
+    view_->draw(200, 150, s);
+    const Image moving = read_framebuffer(200, 150);
+    view_->camera().orbit(-25.0f, 0.0f);
+    view_->draw(200, 150, s);  // moved back: still a moving frame (partial boxes, not kept)
+    view_->draw(200, 150, s);  // still: every box again
+    EXPECT_EQ(read_framebuffer(200, 150).pixels, still.pixels);
+    EXPECT_NE(moving.pixels, still.pixels);
+    // Without the level of detail every frame draws every box: the first still frame after the
+    // move equals a frame that never moved.
+    s.lod_while_moving = false;
+    view_->draw(200, 150, s);
+    EXPECT_EQ(read_framebuffer(200, 150).pixels, still.pixels);
     EXPECT_EQ(debug().errors(), 0u);
 }
 
