@@ -14,10 +14,43 @@ std::string num(float v) {
     return buf;
 }
 
+// The kd-tree and grid traversals (ALGORITHMS.md sections 2 and 3; their events in
+// core/kdtree/kd_traverse_*.h and core/grid/grid_traverse.h).
+std::string explain_other_enter(std::string_view traversal, VisitState s) {
+    if (traversal == "dda")
+        return s == VisitState::Root
+                   ? "The ray enters the grid's box: locate the cell holding the entry point."
+                   : "3D-DDA step (Amanatides & Woo): into the neighbour cell across the face the ray "
+                     "leaves through first. Test the cell's triangles, skipping any the mailbox says "
+                     "this ray has tested already; a hit inside this cell ends the walk, a hit beyond "
+                     "its exit may still be beaten by a later cell.";
+    if (s == VisitState::Root) {
+        if (traversal == "sequential")
+            return "Point location (Kaplan): descend from the root to the leaf containing the current "
+                   "point of the ray, choosing at each node the side of the split plane it lies on.";
+        if (traversal == "restart")
+            return "kd-restart (Foley & Sugerman): start again at the root with t_min moved to the "
+                   "exit of the last leaf; no stack is kept.";
+        if (traversal == "push-down")
+            return "kd-push-down: restart from the deepest node whose voxel contained the whole "
+                   "remaining segment, not from the root.";
+        return "Start at the root: clip the ray to the scene box, giving [t_entry, t_exit].";
+    }
+    if (s == VisitState::FromSibling && traversal == "ropes")
+        return "Followed the exit face's rope to the neighbour node; descend from it to the leaf that "
+               "contains the exit point.";
+    if (s == VisitState::FromStack)
+        return "Popped the far child with its exit point: the near part of the segment produced no "
+               "closer hit, so the far part is searched now.";
+    return "Descend to the child on the ray's side of the split plane (the near child first when "
+           "the segment crosses the plane).";
+}
+
 std::string explain_enter(std::string_view traversal, VisitState s) {
     const bool stackless = traversal == "stackless";
     const bool axis = traversal == "stack-axis";
     const bool bvh = stackless || axis || traversal == "stack";
+    if (!bvh) return explain_other_enter(traversal, s);
     switch (s) {
         case VisitState::Root:
             return "Start at the root: test the ray against the root's box. If it misses, the ray "
@@ -34,12 +67,10 @@ std::string explain_enter(std::string_view traversal, VisitState s) {
                        "split axis). Test this box, culled by the closest hit. Inner node hit: "
                        "push the far child and visit the near one. Leaf hit: test its "
                        "primitives. Miss or leaf done: pop the next node from the stack.";
-            if (bvh)
-                return "Descended to the nearer of the parent's hit children (ordered by entry "
-                       "distance; its box was tested at the parent). Inner node: test both child "
-                       "boxes, visit the nearer hit one, push the farther. Leaf: test its "
-                       "primitives, then pop.";
-            return "Descended into a child: the part of the ray segment inside it is searched next.";
+            return "Descended to the nearer of the parent's hit children (ordered by entry "
+                   "distance; its box was tested at the parent). Inner node: test both child "
+                   "boxes, visit the nearer hit one, push the farther. Leaf: test its "
+                   "primitives, then pop.";
         case VisitState::FromSibling:
             return "fromSibling: reached from the near sibling, whose whole subtree is finished. "
                    "Test this box, culled by the closest hit (which may have shrunk in the "
@@ -57,11 +88,8 @@ std::string explain_enter(std::string_view traversal, VisitState s) {
                        "subtree is finished. Its box is tested only now, so it is culled by any "
                        "hit found meanwhile (the same test, at the same moment, as the stack-less "
                        "traversal's fromSibling step).";
-            if (bvh)
-                return "Popped from the stack: a farther child deferred at its parent. Its entry "
-                       "distance was checked against the closest hit when popped; visit it.";
-            return "Popped from the stack: a deferred far part of the ray segment, searched now "
-                   "that the nearer part produced no closer hit.";
+            return "Popped from the stack: a farther child deferred at its parent. Its entry "
+                   "distance was checked against the closest hit when popped; visit it.";
     }
     return "Entered a node.";
 }
