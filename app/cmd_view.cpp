@@ -1,7 +1,7 @@
 // `accelscope view [SCENE] [build options] [--build B1,B2,...] [--frames N --screenshot OUT.png]
 //  [--depth-min A --depth-max B] [--leaves-only] [--wireframe] [--select-node N] [--raytrace MODE]
 //  [--stepper-pixel X,Y [--stepper-traversal T] [--stepper-compare T] [--stepper-position N|end]
-//   [--stepper-any-hit]] [--width W --height H] [--headless] [--no-settings]`:
+//   [--stepper-any-hit]] [--replay [--replay-position N|end]] [--width W --height H] [--headless] [--no-settings]`:
 // (with no SCENE, the last scene of the saved settings, when it still loads)
 // the explorer window (or, with --headless, the same frames rendered offscreen through EGL).
 #include "app/cli_common.h"
@@ -29,7 +29,20 @@ struct ViewCommandOptions {
     std::string raytrace;  // --raytrace MODE
     std::string stepper_pixel, stepper_traversal = traversal_name(BvhTraversal::Stackless), stepper_compare;
     std::string stepper_position;  // a number or "end"
+    std::string replay_position;   // a number or "end"
 };
+
+// --replay-position into e.replay; prints the problem and returns false when it is bad.
+bool resolve_replay_options(const ViewCommandOptions& o, ExplorerOptions& e) {
+    if (!e.replay.enabled || o.replay_position.empty() || o.replay_position == "end") return true;
+    const auto n = parse_list<size_t>(o.replay_position, 1);
+    if (!n) {
+        std::cerr << "--replay-position: '" << o.replay_position << "' is neither a non-negative integer nor 'end'\n";
+        return false;
+    }
+    e.replay.position = (*n)[0];
+    return true;
+}
 
 // The --stepper-* options into e.stepper; prints the problem and returns false when one is bad.
 bool resolve_stepper_options(const ViewCommandOptions& o, ExplorerOptions& e) {
@@ -117,6 +130,13 @@ void add_view_command(CLI::App& app, CommandResult& result) {
         ->needs(stepper_pixel);
     cmd->add_flag("--stepper-any-hit", e.stepper.any_hit, "stepper: an any-hit (occlusion) query")
         ->needs(stepper_pixel);
+    CLI::Option* replay = cmd->add_flag(
+        "--replay", e.replay.enabled,
+        "open the optimisation replay: record the BHH13 optimisation (--measure, --batch, --passes ...) of the active "
+        "structure's tree");
+    cmd->add_option("--replay-position", opts->replay_position,
+                    "replay: events applied, or 'end' (the default)")
+        ->needs(replay);
     cmd->add_option("--width", e.width, "window / image width in pixels")
         ->check(CLI::Range(1u, kMaxViewSize))
         ->capture_default_str();
@@ -164,7 +184,7 @@ void add_view_command(CLI::App& app, CommandResult& result) {
                 return;
             }
         }
-        if (!resolve_stepper_options(*opts, e)) {
+        if (!resolve_stepper_options(*opts, e) || !resolve_replay_options(*opts, e)) {
             result.exit_code = kExitUsage;
             return;
         }

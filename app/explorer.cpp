@@ -3,6 +3,7 @@
 #include "app/cli_common.h"
 #include "app/explorer_inspection.h"
 #include "app/explorer_settings.h"
+#include "app/explorer_replay.h"
 #include "app/explorer_stepper.h"
 #include "app/scene_loader.h"
 #include "assets/load_scene.h"
@@ -47,9 +48,11 @@ struct Gpu {
     std::unique_ptr<ImguiLayer> imgui;
     std::unique_ptr<ExplorerInspection> inspection;
     std::unique_ptr<ExplorerStepper> stepper;
+    std::unique_ptr<ExplorerReplay> replay;
 
     ~Gpu() {
         // Reverse order of creation; the context goes last.
+        replay.reset();
         stepper.reset();
         inspection.reset();
         imgui.reset();
@@ -239,12 +242,21 @@ int run_explorer(const ExplorerOptions& o) {
         std::cerr << "accelscope view: " << error << "\n";
         return kExitFailure;
     }
+    gpu.replay = std::make_unique<ExplorerReplay>(*scene);
+    if (error = gpu.replay->init(); !error.empty()) {
+        std::cerr << "accelscope view: " << error << "\n";
+        return kExitFailure;
+    }
     bool stepper_pending = o.stepper.enabled;  // picked once the first frame has the active tree
-    if (o.stepper.enabled) {
-        // Stepping: the stepper takes the right column, the 3D view keeps the middle.
+    bool replay_pending = o.replay.enabled;    // recorded once the first frame has the active tree
+    if (o.stepper.enabled || o.replay.enabled) {
+        // Stepping or replaying: the panel takes the right column, the 3D view keeps the middle.
         for (const char* name : {"Statistics", "View", "Tree", "Node inspector"})
             for (size_t i = 0; i < kPanelCount; ++i)
                 if (std::string_view(panel_names()[i]) == name) state.panel_open[i] = false;
+    }
+    if (o.replay.enabled) state.panel_open[kReplayPanel] = true;
+    if (o.stepper.enabled) {
         state.panel_open[kStepperPanel] = true;
         state.stepper.traversal = o.stepper.traversal;
         state.stepper.side_by_side = o.stepper.compare.has_value();
@@ -286,6 +298,11 @@ int run_explorer(const ExplorerOptions& o) {
                 if (ImGui::IsKeyPressed(GLFW_KEY_RIGHT)) stepper_move(state.stepper, StepperMove::Forward);
                 if (ImGui::IsKeyPressed(GLFW_KEY_LEFT)) stepper_move(state.stepper, StepperMove::Back);
                 if (ImGui::IsKeyPressed(GLFW_KEY_SPACE, false)) state.stepper.playing = !state.stepper.playing;
+            } else if (keys && replay_shown(state)) {
+                // The same keys for the optimisation replay (when the stepper does not take them).
+                if (ImGui::IsKeyPressed(GLFW_KEY_RIGHT)) replay_move(state.replay, ReplayMove::Forward);
+                if (ImGui::IsKeyPressed(GLFW_KEY_LEFT)) replay_move(state.replay, ReplayMove::Back);
+                if (ImGui::IsKeyPressed(GLFW_KEY_SPACE, false)) state.replay.playing = !state.replay.playing;
             }
         }
         draw_panels(state);
@@ -310,6 +327,7 @@ int run_explorer(const ExplorerOptions& o) {
         if (std::optional<LoadResult> loaded = loader.take()) {
             state.loading = false;
             if (std::unique_ptr<Scene> next = apply_load(state, loader.spec(), std::move(*loaded))) {
+                gpu.replay.reset();
                 gpu.stepper.reset();
                 gpu.inspection.reset();
                 builds.reset();
@@ -318,7 +336,10 @@ int run_explorer(const ExplorerOptions& o) {
                 gpu.inspection = std::make_unique<ExplorerInspection>(*scene, kInvalidId);
                 gpu.stepper = std::make_unique<ExplorerStepper>(*scene);
                 state.stepper = StepperState{};  // its ray and recordings belong to the old scene
+                gpu.replay = std::make_unique<ExplorerReplay>(*scene);
+                state.replay = ReplayState{};  // its recording too
                 if (error = gpu.inspection->init(); error.empty()) error = gpu.stepper->init();
+                if (error.empty()) error = gpu.replay->init();
                 if (!error.empty()) {
                     std::cerr << "accelscope view: " << error << "\n";
                     return kExitFailure;
@@ -368,8 +389,15 @@ int run_explorer(const ExplorerOptions& o) {
             view.camera().orbit_radians(glm::radians(o.stepper.orbit_degrees), 0.0f);
         }
         gpu.stepper->update(state, ImGui::GetIO().DeltaTime);
+        if (replay_pending && state.tree) {
+            replay_pending = false;
+            gpu.replay->record(state);
+            state.replay.position = std::min(o.replay.position, state.replay.end_position());
+        }
+        gpu.replay->update(state, ImGui::GetIO().DeltaTime);
         gpu.inspection->draw(state, view, w, h);
         gpu.stepper->draw(state, view, w, h);
+        gpu.replay->draw(state, view, w, h);
         gpu.imgui->end_frame();
         // The frame is complete when the GL has executed it, not when the calls were queued.
         glFinish();
@@ -413,6 +441,7 @@ int run_explorer(const ExplorerOptions& o) {
                     min_ms, max_ms, drawn);
     gpu.inspection->report(state);
     gpu.stepper->report(state);
+    gpu.replay->report(state);
     std::printf("gl errors  %llu\n", static_cast<unsigned long long>(gpu.debug->errors()));
     for (const std::string& m : gpu.debug->messages()) std::fprintf(stderr, "gl error: %s\n", m.c_str());
     if (!settings_folder.empty()) {

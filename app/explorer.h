@@ -26,6 +26,13 @@ struct StepperStart {
     float orbit_degrees = 0.0f;    // then turn the camera about its target, to see the ray from the side
 };
 
+// The optimisation replay at start (`view --replay`): opens the Replay panel and records the BHH13
+// optimisation of the active structure's tree with params.insertion.
+struct ReplayStart {
+    bool enabled = false;
+    size_t position = ~size_t(0);  // events applied; ~0 = the end
+};
+
 struct ExplorerOptions {
     std::string scene;  // a SCENE spec as load_scene takes it
     BvhBuildParams params;
@@ -40,6 +47,7 @@ struct ExplorerOptions {
     uint32_t select_node = kInvalidId;     // node selected in the first structure (tree, inspector)
     std::optional<RenderMode> raytrace;    // start in the ray-traced view, in this mode
     StepperStart stepper;
+    ReplayStart replay;
     bool headless = false;
     // Settings (ui layout, recent scenes, last scene, open panels) are read from and written to
     // the user's config folder (app/explorer_settings.h) unless this is set.

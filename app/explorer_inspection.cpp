@@ -86,6 +86,7 @@ void ExplorerInspection::draw(const ExplorerState& state, const SceneView& view,
                               uint32_t height) const {
     ViewSettings settings = state.view;
     if (stepper_shown(state) && state.stepper.hide_structure_boxes) settings.show_boxes = false;
+    if (replay_shown(state) && state.replay.hide_structure_boxes) settings.show_boxes = false;
     if (state.raytrace && have_image_) {
         image_.draw(width, height);
         view.draw_boxes_over(width, height, settings);

@@ -104,7 +104,9 @@ void SceneView::draw(uint32_t width, uint32_t height, const ViewSettings& s) con
     const glm::mat4 view = camera_.view();
     const glm::mat4 proj = camera_.projection(aspect);
     // A camera that moved since the last frame: the level of detail keeps the frame rate.
-    const bool moving = view != last_view_ || proj != last_proj_;
+    // (The first frame has no previous one: it is drawn in full.)
+    const bool moving = have_last_ && (view != last_view_ || proj != last_proj_);
+    have_last_ = true;
     last_view_ = view;
     last_proj_ = proj;
     const bool lod = s.lod_while_moving && moving && mesh_.has_lod();

@@ -79,6 +79,7 @@ class SceneView {
     mutable CacheKey cache_key_;
     mutable uint64_t mesh_passes_ = 0, box_passes_ = 0, lod_passes_ = 0;
     mutable glm::mat4 last_view_{0.0f}, last_proj_{0.0f};  // the previous draw's camera
+    mutable bool have_last_ = false;
     // Second level: the mesh pass with the boxes over it (colour only), while neither changed.
     mutable unsigned frame_fbo_ = 0, frame_color_ = 0;
     mutable bool frame_valid_ = false;

@@ -9,6 +9,7 @@
 #include "render/node_queries.h"
 #include "render/scene_view.h"
 #include "ui/message_log.h"
+#include "ui/replay_state.h"
 #include "ui/stepper_state.h"
 #include "ui/structure_list.h"
 
@@ -21,15 +22,17 @@
 
 namespace accelscope {
 
-// Panels the View menu shows and hides (names in ui/panels.h panel_names()); the stepper and the
-// file browser are the last two and start closed.
-inline constexpr size_t kPanelCount = 10;
-inline constexpr size_t kStepperPanel = kPanelCount - 2;
+// Panels the View menu shows and hides (names in ui/panels.h panel_names()); the stepper, the
+// optimisation replay and the file browser are the last three and start closed.
+inline constexpr size_t kPanelCount = 11;
+inline constexpr size_t kStepperPanel = kPanelCount - 3;
+inline constexpr size_t kReplayPanel = kPanelCount - 2;
 inline constexpr size_t kFileBrowserPanel = kPanelCount - 1;
 constexpr std::array<bool, kPanelCount> make_panels_open() {
     std::array<bool, kPanelCount> a{};
     for (bool& b : a) b = true;
     a[kStepperPanel] = false;
+    a[kReplayPanel] = false;
     a[kFileBrowserPanel] = false;
     return a;
 }
@@ -90,6 +93,9 @@ struct ExplorerState {
     // Traversal stepper (panel "Stepper").
     StepperState stepper;
 
+    // Optimisation replay of BHH13 on the active structure (panel "Replay").
+    ReplayState replay;
+
     // Frame timing, measured by the app: the previous frame's wall time.
     double frame_ms = 0.0;
 
@@ -110,5 +116,8 @@ struct ExplorerState {
 
 // The stepper's overlay is shown: its panel is open and it has a traced ray.
 inline bool stepper_shown(const ExplorerState& s) { return s.panel_open[kStepperPanel] && s.stepper.has_trace(); }
+
+// The optimisation replay's overlay is shown: its panel is open and it has a recording.
+inline bool replay_shown(const ExplorerState& s) { return s.panel_open[kReplayPanel] && s.replay.has_recording(); }
 
 }  // namespace accelscope

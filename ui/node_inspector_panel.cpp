@@ -1,5 +1,6 @@
 // Node inspector: the selected node of the active BVH: box, depth, primitives, its term of the
-// SAH cost, links to its relatives (clicking one selects it), and its bytes as laid out in memory.
+// SAH cost, an inner node's BHH13 inefficiency measures (ALGORITHMS.md section 5 step 1), links to its relatives (clicking one selects it), and its bytes as laid out in memory.
+#include "core/bvh/insertion_replay.h"
 #include "ui/imgui_include.h"
 #include "ui/panels.h"
 
@@ -75,6 +76,28 @@ void draw_node_inspector_panel(ExplorerState& state) {
     const double sah = sah_contribution(*bvh, n, state.built_params.cost);
     ImGui::Text("SAH contribution %.5f (%.2f%% of %.3f)", sah,
                 state.stats.sah_cost > 0.0 ? 100.0 * sah / state.stats.sah_cost : 0.0, state.stats.sah_cost);
+
+    if (!node.is_leaf()) {
+        // BHH13 inefficiency (section 5 step 1) from the node's and its children's boxes; the
+        // measure the optimisation selects by is marked.
+        const InefficiencyMeasures m =
+            inefficiency_measures(double(node.box().area()), double(bvh->nodes[node.left()].box().area()),
+                                  double(bvh->nodes[node.right()].box().area()));
+        const InsertionMeasure used = state.params.insertion.measure;
+        const auto row = [&](const char* name, double v, InsertionMeasure which) {
+            ImGui::Text("%s%-6s %.5g", used == which ? "* " : "  ", name, v);
+        };
+        ImGui::TextUnformatted("inefficiency (BHH13):");
+        row("M_sum", m.sum, InsertionMeasure::Sum);
+        ImGui::SameLine();
+        row("M_min", m.min, InsertionMeasure::Min);
+        row("M_area", m.area, InsertionMeasure::Area);
+        ImGui::SameLine();
+        row("M_comb", m.comb, InsertionMeasure::Comb);
+        if (ImGui::IsItemHovered())
+            ImGui::SetTooltip("M_sum = SA(N) / mean SA(children), M_min = SA(N) / min SA(children), "
+                              "M_area = SA(N), M_comb = M_sum * M_min * M_area; * = the measure selected");
+    }
 
     const size_t count = bvh->nodes.size();
     const uint32_t parent = n < bvh->parents.size() ? bvh->parents[n] : kInvalidId;

@@ -70,25 +70,25 @@ TEST_F(MeshLodViewTest, MovingFramesDrawTheStandInStillFramesTheFullMesh) {
     EXPECT_LE(view_->mesh().lod_triangle_count(), MeshRenderer::kLodTriangles);
     ViewSettings s;
     s.show_boxes = false;
-    view_->draw(200, 150, s);  // the first frame counts as moved
-    EXPECT_EQ(view_->lod_passes(), 1u);
-    view_->draw(200, 150, s);  // still: the full mesh, then cached
+    view_->draw(200, 150, s);  // the first frame has no previous one: the full mesh
+    EXPECT_EQ(view_->lod_passes(), 0u);
+    view_->draw(200, 150, s);  // still: the cached full mesh
     const Image still = read_framebuffer(200, 150);
-    EXPECT_EQ(view_->lod_passes(), 1u);
-    EXPECT_EQ(view_->mesh_passes(), 2u);
+    EXPECT_EQ(view_->lod_passes(), 0u);
+    EXPECT_EQ(view_->mesh_passes(), 1u);
     view_->camera().orbit(30.0f, 0.0f);
     view_->draw(200, 150, s);
-    EXPECT_EQ(view_->lod_passes(), 2u) << "a moved camera draws the stand-in";
+    EXPECT_EQ(view_->lod_passes(), 1u) << "a moved camera draws the stand-in";
     view_->camera().orbit(-30.0f, 0.0f);
     view_->draw(200, 150, s);
     view_->draw(200, 150, s);
-    EXPECT_EQ(view_->lod_passes(), 3u);
+    EXPECT_EQ(view_->lod_passes(), 2u);
     EXPECT_EQ(read_framebuffer(200, 150).pixels, still.pixels) << "stopped: exactly the full mesh again";
     // Off: every pass draws the full mesh.
     s.lod_while_moving = false;
     view_->camera().orbit(10.0f, 0.0f);
     view_->draw(200, 150, s);
-    EXPECT_EQ(view_->lod_passes(), 3u);
+    EXPECT_EQ(view_->lod_passes(), 2u);
     EXPECT_EQ(debug().errors(), 0u);
 }
 

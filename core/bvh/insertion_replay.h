@@ -1,0 +1,153 @@
+#pragma once
+// Step-by-step replay of a recorded insertion-based optimisation (BHH13, ALGORITHMS.md sections 5
+// and 9): the explorer's optimisation replay panel moves a position over the recorded events, and
+// the tree at any position is the initial tree with the events before it applied.
+//
+// The stream (optimize_insertion.h): tree_cost(initial), then per kept update
+//   refit...  node_removed(N)  candidate_popped...  refit...  node_inserted(F1, Y1)
+//             candidate_popped...  refit...  node_inserted(F2, Y2)
+// and tree_cost(C) after each pass. A position P means events [0, P) applied: NodeRemoved and
+// NodeInserted change the tree (exactly as replay_insertion_events), the others only describe it.
+// The refits before node_removed are reported by the removal itself, so the tree changes at the
+// NodeRemoved event; refit events are not replayed separately.
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "core/bvh/build_params.h"
+#include "core/bvh/build_prims.h"
+#include "core/bvh/bvh.h"
+#include "core/bvh/dynamic_bvh.h"
+#include "core/bvh/insertion_params.h"
+#include "core/bvh/optimize_insertion.h"
+#include "core/job.h"
+#include "core/observer/events.h"
+
+namespace accelscope {
+
+// A recorded optimisation and its index.
+struct InsertionRecording {
+    DynamicBvh initial;         // the tree the optimisation started from (one prim per leaf)
+    std::vector<Event> events;  // the kept updates, as optimize_insertion reports them
+    InsertionOptLog log;
+    SahCost cost;
+    double seconds = 0.0;  // the optimisation with recording
+
+    // One kept update: event indices of its first event (the first refit of the removal, or the
+    // removal), the NodeRemoved, and the two NodeInserted; `pass` it belongs to (0-based).
+    struct Update {
+        size_t begin = 0, removed = 0, inserted[2] = {0, 0};
+        uint32_t pass = 0;
+        uint64_t candidates_before = 0;  // CandidatePopped events before `begin`
+    };
+    std::vector<Update> updates;
+    std::vector<size_t> tree_costs;  // indices of the TreeCost events (the first: the initial cost)
+    // C(T) of the one-primitive-per-leaf tree: (events applied, cost) at 0 and after every update
+    // (recomputed incrementally while indexing; exact at every pass end).
+    struct CostPoint {
+        size_t position;
+        double cost;
+    };
+    std::vector<CostPoint> cost_curve;
+
+    size_t bytes() const { return events.size() * sizeof(Event); }
+};
+
+// Optimises a copy of `bvh` (DynamicBvh::from_bvh) with p, records the events and indexes them.
+// The result's events are empty when the job was stopped.
+InsertionRecording record_insertion_optimisation(const Bvh& bvh, const BuildPrims& prims,
+                                                 const InsertionOptParams& p, const SahCost& c,
+                                                 const JobControl& job = {});
+
+// The optimised tree of a recording as a flat BVH: the whole stream replayed on the initial tree
+// (the initial tree itself when the optimisation reverted), compacted (DynamicBvh::to_bvh). Empty
+// when the stream does not fit.
+Bvh optimised_bvh(const InsertionRecording& r, uint32_t max_leaf, uint32_t max_depth);
+
+// Fills updates, tree_costs and cost_curve from initial and events; false when the stream does
+// not fit the tree (then they are left empty).
+bool index_insertion_recording(InsertionRecording& r);
+
+// Positions the moves of the replay panel jump to: the position just after the next update is
+// complete (its second NodeInserted applied), or just after the next TreeCost (a pass end).
+// Both return events.size() when there is none.
+size_t next_update_position(const InsertionRecording& r, size_t position);
+size_t next_pass_position(const InsertionRecording& r, size_t position);
+
+// What the replay shows at a position (events [0, position) applied).
+struct InsertionStep {
+    enum class Phase : uint8_t {
+        Start,      // nothing applied
+        PassEnd,    // the last event is a TreeCost
+        Removing,   // refits of the removal (node_removed comes next)
+        Removed,    // node_removed applied
+        Searching,  // search `search` of the update: candidates popped / refits of its insertion
+        Inserted,   // node_inserted of search `search` applied
+    };
+    Phase phase = Phase::Start;
+    size_t update = SIZE_MAX;       // index into InsertionRecording::updates (SIZE_MAX: none)
+    uint32_t removed = kInvalidId;  // N of the update
+    int search = -1;                // 0 / 1: the search (re-insertion) shown
+    size_t candidates_begin = 0, candidates_end = 0;     // event range of that search shown so far
+    float induced_min = 0.0f, induced_max = 0.0f;        // over the whole search (stable colours)
+    uint32_t sibling = kInvalidId, parent = kInvalidId;  // Phase::Inserted: Y and F
+    uint32_t pass = 0;                                   // passes completed
+    uint64_t updates_done = 0;                           // updates complete
+    uint64_t candidates = 0;                             // candidates popped so far
+    double cost = 0.0;  // C(T) after the last complete update (or pass)
+};
+InsertionStep describe_insertion_step(const InsertionRecording& r, size_t position);
+
+// One line explaining the event at index i ("remove node 12 and its parent ...").
+std::string explain_insertion_event(const InsertionRecording& r, size_t i);
+
+// Replays a recording to any position, forward incrementally and backward from the nearest
+// checkpoint (a full copy of the tree every `checkpoint_interval` events; 0 = chosen so that at
+// most kMaxCheckpoints copies of at most kCheckpointBytes in all exist).
+class InsertionReplayer {
+  public:
+    static constexpr size_t kMaxCheckpoints = 8;
+    static constexpr size_t kMinInterval = 4096;
+    static constexpr size_t kCheckpointBytes = size_t(256) << 20;
+
+    explicit InsertionReplayer(const InsertionRecording& r, size_t checkpoint_interval = 0);
+
+    // Events [0, position) applied (clamped to the stream). False when the stream does not fit.
+    bool seek(size_t position);
+    size_t position() const { return position_; }
+    const DynamicBvh& tree() const { return tree_; }
+    // The removal of the current (or last) update: detached children in re-insertion order and
+    // the freed nodes; `inserted` of its children re-inserted so far (2: complete).
+    const DynRemoval& removal() const { return pending_; }
+    int inserted() const { return next_; }
+
+  private:
+    struct Checkpoint {
+        size_t position = 0;
+        std::vector<DynNode> nodes;
+        uint32_t root = kInvalidId;
+        DynRemoval pending{};
+        int next = 2;
+    };
+    bool apply(const Event& e);
+    void restore(const Checkpoint& c);
+
+    const InsertionRecording& rec_;
+    size_t interval_;
+    DynamicBvh tree_;
+    DynRemoval pending_{};
+    int next_ = 2;
+    size_t position_ = 0;
+    bool ok_ = true;
+    std::vector<Checkpoint> checkpoints_;  // at 0, interval, 2 * interval, ... as reached
+};
+
+// Inefficiency measures of an inner node with the given box areas (inefficiency.h).
+struct InefficiencyMeasures {
+    double sum = 0.0, min = 0.0, area = 0.0, comb = 0.0;
+};
+InefficiencyMeasures inefficiency_measures(double area, double area_left, double area_right);
+
+}  // namespace accelscope

@@ -1,0 +1,290 @@
+// Optimisation replay (BHH13, ALGORITHMS.md sections 5 and 9): record the insertion-based
+// optimisation of a copy of the active structure's tree with the BHH13 parameters, then step
+// forward and back, run to the end of the update or of the pass, scrub, or auto-play over the
+// recorded events. Shows the current event and what it means, the pass, the update, the counts,
+// the tree cost, and the tree-cost curve over the events with the current step marked (a click on
+// the curve moves there). The 3D overlay (app/explorer_replay.cpp) shows the removed node, the
+// candidates popped by the current search coloured by induced cost, and the chosen position.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+#include "core/observer/event_names.h"
+#include "core/render/color_map.h"
+#include "ui/imgui_include.h"
+#include "ui/panels.h"
+#include "ui/replay_colors.h"
+
+namespace accelscope {
+
+namespace {
+
+constexpr InsertionMeasure kMeasures[] = {InsertionMeasure::Comb, InsertionMeasure::Sum,
+                                          InsertionMeasure::Min, InsertionMeasure::Area,
+                                          InsertionMeasure::Random};
+
+ImU32 to_u32(Rgba8 c) { return IM_COL32(c.r, c.g, c.b, 255); }
+
+void color_swatch(Rgba8 c, const char* label) {
+    ImGui::ColorButton(label, ImVec4(c.r / 255.0f, c.g / 255.0f, c.b / 255.0f, 1.0f),
+                       ImGuiColorEditFlags_NoTooltip, ImVec2(10, 10));
+    ImGui::SameLine();
+    ImGui::TextUnformatted(label);
+}
+
+void legend(const InsertionStep& st) {
+    using namespace replay_colors;
+    color_swatch(kRemoved, "removed node");
+    ImGui::SameLine();
+    color_swatch(kInserting, "being inserted");
+    ImGui::SameLine();
+    color_swatch(kRefit, "refit");
+    color_swatch(kSibling, "chosen sibling");
+    ImGui::SameLine();
+    color_swatch(kParent, "new parent");
+    // The candidates' colour bar: viridis over the search's induced costs.
+    ImGui::TextUnformatted("candidates popped:");
+    ImGui::SameLine();
+    ImDrawList* dl = ImGui::GetWindowDrawList();
+    const ImVec2 p = ImGui::GetCursorScreenPos();
+    constexpr float kBarW = 80.0f, kBarH = 10.0f;
+    constexpr int kSteps = 16;
+    for (int i = 0; i < kSteps; ++i) {
+        const float x0 = p.x + kBarW * float(i) / kSteps, x1 = p.x + kBarW * float(i + 1) / kSteps;
+        dl->AddRectFilled(
+            ImVec2(x0, p.y + 2), ImVec2(x1, p.y + 2 + kBarH),
+            to_u32(viridis(replay_colors::candidate_shade((float(i) + 0.5f) / kSteps))));
+    }
+    ImGui::Dummy(ImVec2(kBarW, kBarH + 2));
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("induced cost, low (dark) to high (yellow) over the current search");
+    if (st.search >= 0) {
+        ImGui::SameLine();
+        ImGui::TextDisabled("induced cost %.4g .. %.4g", double(st.induced_min),
+                            double(st.induced_max));
+    }
+}
+
+const char* phase_text(InsertionStep::Phase p) {
+    switch (p) {
+        case InsertionStep::Phase::Start:
+            return "start";
+        case InsertionStep::Phase::PassEnd:
+            return "pass end";
+        case InsertionStep::Phase::Removing:
+            return "removing (refits)";
+        case InsertionStep::Phase::Removed:
+            return "removed";
+        case InsertionStep::Phase::Searching:
+            return "searching";
+        case InsertionStep::Phase::Inserted:
+            return "inserted";
+    }
+    return "";
+}
+
+// The tree cost over the events, the current position marked; a click or drag moves there.
+void cost_curve(ReplayState& s) {
+    const InsertionRecording& r = *s.rec;
+    if (r.cost_curve.empty()) return;
+    double lo = r.cost_curve.front().cost, hi = lo;
+    for (const auto& q : r.cost_curve) {
+        lo = std::min(lo, q.cost);
+        hi = std::max(hi, q.cost);
+    }
+    if (hi <= lo) hi = lo + std::max(1e-9, std::abs(lo) * 1e-6);
+    char top[32], bottom[32];
+    std::snprintf(top, sizeof top, "%.5g", hi);
+    std::snprintf(bottom, sizeof bottom, "%.5g", lo);
+    ImGui::TextUnformatted("tree cost C(T) over the events (one primitive per leaf)");
+    const float label_w =
+        std::max(ImGui::CalcTextSize(top).x, ImGui::CalcTextSize(bottom).x) + 6.0f;
+    const ImVec2 origin = ImGui::GetCursorScreenPos();
+    const float w = std::max(60.0f, ImGui::GetContentRegionAvail().x - label_w), h = 110.0f;
+    const ImVec2 p0(origin.x + label_w, origin.y), p1(p0.x + w, p0.y + h);
+    ImDrawList* dl = ImGui::GetWindowDrawList();
+    dl->AddRectFilled(p0, p1, IM_COL32(20, 20, 26, 255));
+    dl->AddRect(p0, p1, IM_COL32(90, 90, 100, 255));
+    dl->AddText(ImVec2(origin.x, p0.y), IM_COL32(200, 200, 200, 255), top);
+    dl->AddText(ImVec2(origin.x, p1.y - ImGui::GetTextLineHeight()), IM_COL32(200, 200, 200, 255),
+                bottom);
+    const double n = double(std::max<size_t>(1, r.events.size()));
+    const auto px = [&](size_t pos) { return p0.x + float(double(pos) / n) * w; };
+    const auto py = [&](double c) {
+        return p1.y - 3.0f - float((c - lo) / (hi - lo)) * (h - 6.0f);
+    };
+    // Steps: the cost holds from one point to the next; one vertex pair per pixel column at most.
+    std::vector<ImVec2> line;
+    line.reserve(std::min<size_t>(r.cost_curve.size() * 2, size_t(w) * 4 + 4));
+    float last_x = -1e30f;
+    for (size_t i = 0; i < r.cost_curve.size(); ++i) {
+        const float x = px(r.cost_curve[i].position), y = py(r.cost_curve[i].cost);
+        if (!line.empty() && x - last_x < 1.0f && i + 1 < r.cost_curve.size()) {
+            line.back().y = y;  // same column: keep the latest value
+            continue;
+        }
+        if (!line.empty()) line.emplace_back(x, line.back().y);
+        line.emplace_back(x, y);
+        last_x = x;
+    }
+    line.emplace_back(p1.x, line.back().y);
+    dl->AddPolyline(line.data(), int(line.size()), IM_COL32(120, 200, 255, 255), 0, 1.5f);
+    // Pass ends.
+    for (size_t k = 1; k < r.tree_costs.size(); ++k) {
+        const float x = px(r.tree_costs[k] + 1);
+        dl->AddLine(ImVec2(x, p0.y + 1), ImVec2(x, p1.y - 1), IM_COL32(255, 255, 255, 40));
+    }
+    // The current step.
+    const float cx = px(s.position);
+    dl->AddLine(ImVec2(cx, p0.y), ImVec2(cx, p1.y), IM_COL32(255, 210, 60, 255), 1.5f);
+    dl->AddCircleFilled(ImVec2(cx, py(s.step.cost)), 4.0f, IM_COL32(255, 210, 60, 255));
+    ImGui::SetCursorScreenPos(p0);
+    ImGui::InvisibleButton("##cost_curve", ImVec2(w, h));
+    if (ImGui::IsItemActive()) {
+        const float f = std::clamp((ImGui::GetIO().MousePos.x - p0.x) / w, 0.0f, 1.0f);
+        s.position = std::min(r.events.size(), size_t(std::llround(double(f) * n)));
+        s.playing = false;
+    }
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("click or drag to move the replay there; faint lines: pass ends");
+    ImGui::SetCursorScreenPos(ImVec2(origin.x, p1.y + 2));
+    ImGui::TextDisabled("events 0 .. %zu (x); the marker: event %zu, cost %.6g", r.events.size(),
+                        s.position, s.step.cost);
+}
+
+void parameters(ExplorerState& state) {
+    InsertionOptParams& p = state.params.insertion;
+    if (ImGui::BeginCombo("measure", measure_name(p.measure))) {
+        for (InsertionMeasure m : kMeasures)
+            if (ImGui::Selectable(measure_name(m), m == p.measure)) p.measure = m;
+        ImGui::EndCombo();
+    }
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("inefficiency measure that picks the nodes to re-insert");
+    float batch = float(p.batch_fraction * 100.0);
+    if (ImGui::DragFloat("batch %", &batch, 0.05f, 0.001f, 100.0f, "%.3f",
+                         ImGuiSliderFlags_AlwaysClamp))
+        p.batch_fraction = batch / 100.0;
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("inner nodes re-inserted per pass, in percent");
+    int passes = int(p.max_passes);
+    if (ImGui::InputInt("max passes", &passes))
+        p.max_passes = uint32_t(std::clamp<int64_t>(passes, 0, InsertionOptParams::kMaxPasses));
+    ImGui::Checkbox("reject worse updates", &p.reject_worse);
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("roll back an update that does not lower the cost (off: plain BHH13)");
+}
+
+}  // namespace
+
+void draw_replay_panel(ExplorerState& state) {
+    ImGui::PushStyleColor(ImGuiCol_WindowBg, ImVec4(0.07f, 0.07f, 0.09f, 1.0f));
+    const bool open = ImGui::Begin("Replay", &state.panel_open[kReplayPanel]);
+    ImGui::PopStyleColor();
+    if (!open) {
+        ImGui::End();
+        return;
+    }
+    ReplayState& s = state.replay;
+    if (!state.tree) {
+        ImGui::TextDisabled("build a structure first");
+        ImGui::End();
+        return;
+    }
+    ImGui::TextUnformatted("BHH13 insertion-based optimisation");
+    parameters(state);
+    const std::string err = validate(state.params.insertion);
+    ImGui::BeginDisabled(!err.empty());
+    if (ImGui::Button("Record")) s.record_requested = true;
+    ImGui::EndDisabled();
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip(
+            "optimise a copy of the active structure's tree, recording every step (the structure "
+            "itself is unchanged)");
+    if (!err.empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.4f, 1), "%s", err.c_str());
+    if (!s.has_recording()) {
+        ImGui::TextDisabled(
+            "record to replay the optimisation of %s",
+            state.structures.active() ? state.structures.active()->name.c_str() : "-");
+        ImGui::End();
+        return;
+    }
+    const InsertionRecording& r = *s.rec;
+    ImGui::SameLine();
+    if (ImGui::Button("Add result as a structure")) s.add_structure_requested = true;
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("put the optimised (compacted) tree into the Structures list");
+    ImGui::TextDisabled("on %s, %.3f s: %zu events (%zu bytes)", s.structure_name.c_str(),
+                        r.seconds, r.events.size(), r.bytes());
+    ImGui::TextDisabled("%zu updates in %zu passes, cost %.6g -> %.6g%s", r.updates.size(),
+                        r.log.passes.size(), r.log.initial_cost, r.log.final_cost,
+                        r.log.reverted ? " (reverted)" : "");
+    ImGui::Separator();
+    // Controls.
+    if (ImGui::Button("|<")) replay_move(s, ReplayMove::Start);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("start (the initial tree)");
+    ImGui::SameLine();
+    if (ImGui::Button("<")) replay_move(s, ReplayMove::Back);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("one event back; key: left");
+    ImGui::SameLine();
+    if (ImGui::Button(s.playing ? "pause" : "play")) {
+        if (!s.playing && s.position == s.end_position()) s.position = 0;
+        s.playing = !s.playing;
+    }
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("auto-play at the speed below (at the end: from the start); key: space");
+    ImGui::SameLine();
+    if (ImGui::Button(">")) replay_move(s, ReplayMove::Forward);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("one event forward; key: right");
+    ImGui::SameLine();
+    if (ImGui::Button("update")) replay_move(s, ReplayMove::NextUpdate);
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("to the end of the update (both children re-inserted)");
+    ImGui::SameLine();
+    if (ImGui::Button("pass")) replay_move(s, ReplayMove::NextPass);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("to the end of the pass (its tree cost)");
+    ImGui::SameLine();
+    if (ImGui::Button(">|")) replay_move(s, ReplayMove::End);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("end (the optimised tree)");
+    const size_t end = s.end_position();
+    int pos = int(std::min<size_t>(s.position, size_t(INT32_MAX)));
+    if (ImGui::SliderInt("events", &pos, 0, int(std::min<size_t>(end, size_t(INT32_MAX))))) {
+        s.position = size_t(std::max(pos, 0));
+        s.playing = false;
+    }
+    ImGui::SliderFloat("speed", &s.speed, ReplayState::kMinSpeed, ReplayState::kMaxSpeed,
+                       "%.0f events/s", ImGuiSliderFlags_Logarithmic);
+    legend(s.step);
+    ImGui::Checkbox("hide the structure's boxes", &s.hide_structure_boxes);
+    ImGui::Separator();
+    // The state at the position.
+    const InsertionStep& st = s.step;
+    ImGui::Text("event %zu / %zu, pass %u of %zu, %s", s.position, end, st.pass,
+                r.log.passes.size(), phase_text(st.phase));
+    if (st.update != SIZE_MAX)
+        ImGui::Text("update %zu / %zu: node %u removed", st.update + 1, r.updates.size(),
+                    st.removed);
+    ImGui::Text("updates done %llu, candidates popped %llu",
+                static_cast<unsigned long long>(st.updates_done),
+                static_cast<unsigned long long>(st.candidates));
+    ImGui::Text("tree cost %.6g", st.cost);
+    if (st.phase == InsertionStep::Phase::Inserted)
+        ImGui::Text("inserted beside node %u under node %u", st.sibling, st.parent);
+    if (s.position > 0) {
+        const Event& e = r.events[s.position - 1];
+        if (e.type == EventType::TreeCost)
+            ImGui::Text("last: %s %.6g", event_type_name(e.type), double(e.a));
+        else
+            ImGui::Text("last: %s %u", event_type_name(e.type), e.node);
+        ImGui::PushTextWrapPos(0.0f);
+        ImGui::TextUnformatted(explain_insertion_event(r, s.position - 1).c_str());
+        ImGui::PopTextWrapPos();
+    } else {
+        ImGui::TextDisabled("at the start: the initial tree");
+    }
+    ImGui::Separator();
+    cost_curve(s);
+    ImGui::End();
+}
+
+}  // namespace accelscope
