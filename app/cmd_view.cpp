@@ -7,6 +7,7 @@
 #include "app/cli_common.h"
 #include "app/commands.h"
 #include "app/explorer.h"
+#include "ui/hybrid_state.h"
 #include "app/parse_list.h"
 
 #include <cstdlib>
@@ -27,7 +28,7 @@ struct ViewCommandOptions {
     unsigned threads = 0;
     ExplorerOptions explorer;
     std::string raytrace;  // --raytrace MODE
-    std::string stepper_pixel, stepper_traversal = traversal_name(BvhTraversal::Stackless), stepper_compare;
+    std::string stepper_pixel, stepper_traversal = traversal_name(Traversal::Stackless), stepper_compare;
     std::string stepper_position;  // a number or "end"
     std::string replay_position;   // a number or "end"
 };
@@ -61,8 +62,8 @@ bool resolve_stepper_options(const ViewCommandOptions& o, ExplorerOptions& e) {
     e.stepper.x = (*xy)[0];
     e.stepper.y = (*xy)[1];
     // CLI11 checked the traversal names while parsing.
-    e.stepper.traversal = parse_traversal(o.stepper_traversal).value_or(BvhTraversal::Stackless);
-    if (!o.stepper_compare.empty()) e.stepper.compare = parse_traversal(o.stepper_compare);
+    e.stepper.traversal = parse_any_traversal(o.stepper_traversal).value_or(Traversal::Stackless);
+    if (!o.stepper_compare.empty()) e.stepper.compare = parse_any_traversal(o.stepper_compare);
     if (!o.stepper_position.empty() && o.stepper_position != "end") {
         const auto n = parse_list<size_t>(o.stepper_position, 1);
         if (!n) {
@@ -109,15 +110,16 @@ void add_view_command(CLI::App& app, CommandResult& result) {
         "--stepper-pixel", opts->stepper_pixel,
         "X,Y: open the traversal stepper on the primary ray through this pixel of the view (y = 0 at the top)");
     std::vector<std::string> traversals;
-    for (BvhTraversal t : bvh_traversals()) traversals.emplace_back(traversal_name(t));
+    for (Traversal t : all_traversals()) traversals.emplace_back(traversal_name(t));
     cmd->add_option("--stepper-traversal", opts->stepper_traversal,
-                    "stepper: the traversal stepped through (" + traversal_names() + ")")
+                    "stepper: the traversal stepped through (" + all_traversal_names() +
+                        "; kd-tree and grid ones run on a kd-tree / grid built for the scene)")
         ->check(CLI::IsMember(traversals))
         ->needs(stepper_pixel)
         ->capture_default_str();
     cmd->add_option("--stepper-compare", opts->stepper_compare,
                     "stepper: a second traversal side by side, in lockstep on the box and primitive tests (" +
-                        traversal_names() + ")")
+                        all_traversal_names() + ")")
         ->check(CLI::IsMember(traversals))
         ->needs(stepper_pixel);
     cmd->add_option("--stepper-position", opts->stepper_position,
@@ -137,6 +139,11 @@ void add_view_command(CLI::App& app, CommandResult& result) {
     cmd->add_option("--replay-position", opts->replay_position,
                     "replay: events applied, or 'end' (the default)")
         ->needs(replay);
+    CLI::Option* hybrid = cmd->add_option("--hybrid", e.hybrid.rays,
+                                          "open the Hybrid panel and decide grid or BVH (HKH11) for this many rays")
+                              ->check(CLI::Range(HybridPanelState::kMinRays, HybridPanelState::kMaxRays));
+    cmd->add_flag("--hybrid-verify", e.hybrid.verify, "with --hybrid: also build the BVH and measure both")
+        ->needs(hybrid);
     cmd->add_option("--width", e.width, "window / image width in pixels")
         ->check(CLI::Range(1u, kMaxViewSize))
         ->capture_default_str();

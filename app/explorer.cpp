@@ -1,6 +1,7 @@
 #include "app/explorer.h"
 
 #include "app/cli_common.h"
+#include "app/explorer_hybrid.h"
 #include "app/explorer_inspection.h"
 #include "app/explorer_settings.h"
 #include "app/explorer_replay.h"
@@ -247,7 +248,15 @@ int run_explorer(const ExplorerOptions& o) {
         std::cerr << "accelscope view: " << error << "\n";
         return kExitFailure;
     }
+    auto hybrid = std::make_unique<ExplorerHybrid>(*scene);
+    if (o.hybrid.rays > 0.0) {
+        state.panel_open[kHybridPanel] = true;
+        state.hybrid.rays = o.hybrid.rays;
+        state.hybrid.verify = o.hybrid.verify;
+        state.hybrid.requested = true;
+    }
     bool stepper_pending = o.stepper.enabled;  // picked once the first frame has the active tree
+    bool stepper_position_pending = false;
     bool replay_pending = o.replay.enabled;    // recorded once the first frame has the active tree
     if (o.stepper.enabled || o.replay.enabled) {
         // Stepping or replaying: the panel takes the right column, the 3D view keeps the middle.
@@ -331,7 +340,10 @@ int run_explorer(const ExplorerOptions& o) {
                 gpu.stepper.reset();
                 gpu.inspection.reset();
                 builds.reset();
+                hybrid.reset();
                 scene = std::move(next);
+                hybrid = std::make_unique<ExplorerHybrid>(*scene);
+                state.hybrid = HybridPanelState{};  // its decision was for the old scene
                 builds = std::make_unique<BuildController>(*scene);
                 gpu.inspection = std::make_unique<ExplorerInspection>(*scene, kInvalidId);
                 gpu.stepper = std::make_unique<ExplorerStepper>(*scene);
@@ -385,16 +397,22 @@ int run_explorer(const ExplorerOptions& o) {
         if (stepper_pending && state.tree) {
             stepper_pending = false;
             gpu.stepper->pick_pixel(state, view, o.stepper.x, o.stepper.y, w, h);
-            state.stepper.position = std::min(o.stepper.position, state.stepper.end_position());
             view.camera().orbit_radians(glm::radians(o.stepper.orbit_degrees), 0.0f);
+            stepper_position_pending = true;
         }
-        gpu.stepper->update(state, ImGui::GetIO().DeltaTime);
+        gpu.stepper->update(state, ImGui::GetIO().DeltaTime, o.headless);
+        // The start position, once the recording exists (a kd-tree / grid may be built first).
+        if (stepper_position_pending && state.stepper.has_trace()) {
+            stepper_position_pending = false;
+            state.stepper.position = std::min(o.stepper.position, state.stepper.end_position());
+        }
         if (replay_pending && state.tree) {
             replay_pending = false;
             gpu.replay->record(state);
             state.replay.position = std::min(o.replay.position, state.replay.end_position());
         }
         gpu.replay->update(state, ImGui::GetIO().DeltaTime);
+        hybrid->update(state.hybrid, o.headless);
         gpu.inspection->draw(state, view, w, h);
         gpu.stepper->draw(state, view, w, h);
         gpu.replay->draw(state, view, w, h);
@@ -442,6 +460,7 @@ int run_explorer(const ExplorerOptions& o) {
     gpu.inspection->report(state);
     gpu.stepper->report(state);
     gpu.replay->report(state);
+    hybrid->report(state.hybrid);
     std::printf("gl errors  %llu\n", static_cast<unsigned long long>(gpu.debug->errors()));
     for (const std::string& m : gpu.debug->messages()) std::fprintf(stderr, "gl error: %s\n", m.c_str());
     if (!settings_folder.empty()) {

@@ -2,7 +2,7 @@
 // The explorer: loads a scene, builds its BVH, and runs the frame loop of the 3D view and the UI
 // panels, in a GLFW window or headless (EGL surfaceless into an offscreen framebuffer).
 #include "core/bvh/build_params.h"
-#include "core/bvh/traversal_kind.h"
+#include "core/accel/traversal.h"
 #include "core/render/render_modes.h"
 #include "render/box_overlay.h"
 #include "render/scene_view.h"
@@ -19,8 +19,8 @@ namespace accelscope {
 struct StepperStart {
     bool enabled = false;
     uint32_t x = 0, y = 0;
-    BvhTraversal traversal = BvhTraversal::Stackless;
-    std::optional<BvhTraversal> compare;  // side by side with this one
+    Traversal traversal = Traversal::Stackless;
+    std::optional<Traversal> compare;  // side by side with this one
     bool any_hit = false;
     size_t position = ~size_t(0);  // events (side by side: tests) applied; ~0 = the end
     float orbit_degrees = 0.0f;    // then turn the camera about its target, to see the ray from the side
@@ -31,6 +31,13 @@ struct StepperStart {
 struct ReplayStart {
     bool enabled = false;
     size_t position = ~size_t(0);  // events applied; ~0 = the end
+};
+
+// The hybrid decision at start (`view --hybrid R [--hybrid-verify]`): opens the Hybrid panel and
+// decides for R rays.
+struct HybridStart {
+    double rays = 0.0;  // 0: not asked
+    bool verify = false;
 };
 
 struct ExplorerOptions {
@@ -47,6 +54,7 @@ struct ExplorerOptions {
     uint32_t select_node = kInvalidId;     // node selected in the first structure (tree, inspector)
     std::optional<RenderMode> raytrace;    // start in the ray-traced view, in this mode
     StepperStart stepper;
+    HybridStart hybrid;
     ReplayStart replay;
     bool headless = false;
     // Settings (ui layout, recent scenes, last scene, open panels) are read from and written to

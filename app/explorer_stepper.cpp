@@ -3,6 +3,8 @@
 #include "app/view_click.h"
 #include "core/observer/event_names.h"
 #include "core/observer/event_recorder.h"
+#include "core/accel/accel_build.h"
+#include "core/kdtree/kd_stats.h"
 #include "core/render/camera.h"
 #include "ui/stepper_colors.h"
 
@@ -17,20 +19,21 @@ namespace {
 
 constexpr uint32_t kBounceSeed = 1234;  // as make_diffuse_rays' default: the bench's diffuse rays
 
-std::shared_ptr<const TraceRecording> record_traversal(const Scene& scene, const Bvh& bvh, BvhTraversal t,
+std::shared_ptr<const TraceRecording> record_traversal(const Scene& scene, const Accel& accel, Traversal t,
                                                        const Ray& ray, bool any_hit) {
     auto rec = std::make_shared<TraceRecording>();
+    rec->kind = accel.kind;
     rec->traversal = traversal_name(t);
     EventRecorder recorder;
     const Triangle* tris = scene.triangles.data();
     if (any_hit) {
         // The primitive that stopped the traversal is the last one tested (and it hit).
-        if (intersect_any(t, bvh, tris, ray, recorder) && !recorder.events.empty()) {
+        if (intersect_any(accel, t, tris, ray, recorder) && !recorder.events.empty()) {
             rec->hit.prim = recorder.events.back().node;
             rec->hit.t = recorder.events.back().a;
         }
     } else {
-        intersect_closest(t, bvh, tris, ray, rec->hit, recorder);
+        intersect_closest(accel, t, tris, ray, rec->hit, recorder);
     }
     rec->events = std::move(recorder.events);
     return rec;
@@ -45,6 +48,67 @@ float far_end(const Ray& ray, const Aabb& bounds) {
 }
 
 }  // namespace
+
+ExplorerStepper::~ExplorerStepper() {
+    if (builder_.joinable()) builder_.request_stop();
+}
+
+void ExplorerStepper::take_built() {
+    if (building_.load()) return;
+    const std::lock_guard lock(built_mutex_);
+    if (built_.kd && !built_.kd->nodes.empty()) {
+        kd_ = std::move(built_.kd);
+        kd_voxels_ = kd_->voxels.size() == kd_->nodes.size() ? kd_->voxels : kd_voxels(*kd_);
+    }
+    if (built_.grid && !built_.grid->empty()) grid_ = std::move(built_.grid);
+    built_ = Accel{};
+}
+
+Accel ExplorerStepper::structure(StructureKind k, const ExplorerState& state) {
+    switch (k) {
+        case StructureKind::Bvh: return Accel{k, state.tree, {}, {}};
+        case StructureKind::Kdtree:
+            if (kd_) return Accel{k, {}, kd_, {}};
+            break;
+        case StructureKind::Grid:
+            if (grid_) return Accel{k, {}, {}, grid_};
+            break;
+    }
+    if (!building_.load()) {
+        if (builder_.joinable()) builder_.join();
+        building_ = true;
+        builder_ = std::jthread([this, k](std::stop_token stop) {
+            AccelBuildParams p;
+            p.kind = k;
+            JobControl job;
+            job.stop = stop;
+            Accel a = build_accel(scene_, p, job);
+            {
+                const std::lock_guard lock(built_mutex_);
+                built_ = std::move(a);
+            }
+            building_ = false;
+        });
+    }
+    return Accel{k, {}, {}, {}};
+}
+
+std::optional<Aabb> ExplorerStepper::node_box(StructureKind k, uint32_t node, const ExplorerState& state) const {
+    switch (k) {
+        case StructureKind::Bvh:
+            if (state.tree && node < state.tree->nodes.size()) return state.tree->nodes[node].box();
+            break;
+        case StructureKind::Kdtree:
+            if (node < kd_voxels_.size()) return kd_voxels_[node];
+            break;
+        case StructureKind::Grid:
+            if (!grid_) break;
+            if (node == kGridBoundsNode) return grid_->bounds;
+            if (node < grid_->cell_count()) return grid_->cell_box(node);
+            break;
+    }
+    return std::nullopt;
+}
 
 std::string ExplorerStepper::init() {
     if (std::string err = boxes_.init(); !err.empty()) return err;
@@ -82,16 +146,30 @@ void ExplorerStepper::record(ExplorerState& state) {
         s.position = 0;
         return;
     }
-    s.structure_name = active->name;
-    s.a = record_traversal(scene_, *state.tree, s.traversal, s.ray, s.any_hit);
-    s.b = s.side_by_side ? record_traversal(scene_, *state.tree, s.traversal_b, s.ray, s.any_hit) : nullptr;
+    const StructureKind ka = structure_of(s.traversal), kb = structure_of(s.traversal_b);
+    const Accel a = structure(ka, state);
+    const Accel b = s.side_by_side ? structure(kb, state) : Accel{};
+    if (a.empty() || (s.side_by_side && b.empty())) {
+        // Recorded once the background build is done (update()).
+        s.waiting_for = structure_name(a.empty() ? ka : kb);
+        s.a.reset();
+        s.b.reset();
+        record_pending_ = true;
+        return;
+    }
+    s.waiting_for.clear();
+    record_pending_ = false;
+    s.structure_name = ka == StructureKind::Bvh ? active->name
+                                                : std::string(structure_name(ka)) + " of the scene (default parameters)";
+    s.a = record_traversal(scene_, a, s.traversal, s.ray, s.any_hit);
+    s.b = s.side_by_side ? record_traversal(scene_, b, s.traversal_b, s.ray, s.any_hit) : nullptr;
     s.comparison = s.b ? compare_test_sequences(s.a->events, s.b->events) : SequenceComparison{};
     s.position = std::min(s.position, s.end_position());
     s.play_clock = 0.0;
     shown_rec_ = nullptr;  // the overlay shows another recording now
 }
 
-void ExplorerStepper::update(ExplorerState& state, double dt) {
+void ExplorerStepper::update(ExplorerState& state, double dt, bool wait) {
     StepperState& s = state.stepper;
     if (s.typed_requested) {
         s.typed_requested = false;
@@ -110,6 +188,14 @@ void ExplorerStepper::update(ExplorerState& state, double dt) {
             s.position = 0;
             record(state);
         }
+    }
+    // Waiting (headless): build what the traversals need one after the other (a and b may need a
+    // kd-tree and a grid), so the frame shows the recording.
+    for (int round = 0; round < 3; ++round) {
+        if (wait && building_.load() && builder_.joinable()) builder_.join();
+        take_built();
+        if (!record_pending_ || building_.load()) break;
+        record(state);
     }
     // A traversal choice changed, or the active structure was switched or rebuilt.
     if (s.retrace_requested || (s.source != StepperRaySource::None && state.structures.active_serial() != serial_)) {
@@ -139,16 +225,16 @@ void ExplorerStepper::update(ExplorerState& state, double dt) {
 void ExplorerStepper::rebuild_overlay(const ExplorerState& state) {
     using namespace stepper_colors;
     const StepperState& s = state.stepper;
-    const Bvh& bvh = *state.tree;
     std::vector<BoxInstance> boxes;
-    const auto add = [&](uint32_t node, Rgba8 c) {
-        if (node < bvh.nodes.size()) boxes.push_back({bvh.nodes[node].bmin, bvh.nodes[node].bmax, c});
+    const auto box_of = [&](const TraceRecording& rec, uint32_t node, Rgba8 c) {
+        if (const std::optional<Aabb> b = node_box(rec.kind, node, state)) boxes.push_back({b->min, b->max, c});
     };
+    const auto add = [&](uint32_t node, Rgba8 c) { box_of(*s.a, node, c); };
     const TraceState& st = s.state_a;
     for (uint32_t n : st.visited) add(n, kVisited);
     for (uint32_t n : st.culled) add(n, kCulled);
     for (const StackEntry& e : st.stack) add(e.node, kStacked);
-    if (s.b && s.state_b.current != st.current) add(s.state_b.current, kOther);
+    if (s.b && (s.state_b.current != st.current || s.b->kind != s.a->kind)) box_of(*s.b, s.state_b.current, kOther);
     add(st.current, kCurrent);
     boxes_.upload(boxes);
 

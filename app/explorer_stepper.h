@@ -4,21 +4,32 @@
 // the typed ray), records the chosen traversals of it on the active structure with EventRecorder,
 // replays the events up to the panel's position (core/stepper/trace_replay.h), advances auto-play,
 // and draws the ray, its current [t_min, t_max] segment, the closest hit and the boxes of the
-// current, visited, culled and stacked nodes over the frame.
+// current, visited, culled and stacked nodes over the frame. The kd-tree and grid traversals run on
+// a kd-tree / grid of the scene (default parameters) that the stepper builds in the background
+// the first time one is chosen, and keeps for the scene.
+#include "core/accel/accel.h"
 #include "core/scene/scene.h"
 #include "render/box_batch.h"
 #include "render/line_batch.h"
 #include "render/scene_view.h"
 #include "ui/explorer_state.h"
 
+#include <atomic>
 #include <cstdint>
+#include <mutex>
+#include <optional>
 #include <string>
+#include <thread>
+#include <vector>
 
 namespace accelscope {
 
 class ExplorerStepper {
   public:
     explicit ExplorerStepper(const Scene& scene) : scene_(scene) {}
+    ~ExplorerStepper();
+    ExplorerStepper(const ExplorerStepper&) = delete;
+    ExplorerStepper& operator=(const ExplorerStepper&) = delete;
     std::string init();  // GL objects: needs a current context
 
     // A click on the view while picking is armed (not over a panel): returns true when it was
@@ -28,7 +39,8 @@ class ExplorerStepper {
     void pick_pixel(ExplorerState& state, const SceneView& view, uint32_t x, uint32_t y, uint32_t width,
                     uint32_t height);
     // Once a frame after the panels: requests, recording, auto-play (dt seconds), replay, overlay.
-    void update(ExplorerState& state, double dt);
+    // `wait`: block until a kd-tree / grid being built for the stepper is done (headless runs).
+    void update(ExplorerState& state, double dt, bool wait = false);
     void draw(const ExplorerState& state, const SceneView& view, uint32_t width, uint32_t height) const;
 
     // A summary line of a run (headless runs print it).
@@ -37,6 +49,20 @@ class ExplorerStepper {
   private:
     void record(ExplorerState& state);
     void rebuild_overlay(const ExplorerState& state);
+    // The structure a traversal of kind k runs on; empty while it is not built yet (then the
+    // background build is started).
+    Accel structure(StructureKind k, const ExplorerState& state);
+    std::optional<Aabb> node_box(StructureKind k, uint32_t node, const ExplorerState& state) const;
+    void take_built();  // moves a finished background build in
+
+    std::shared_ptr<const KdTree> kd_;
+    std::vector<Aabb> kd_voxels_;
+    std::shared_ptr<const Grid> grid_;
+    std::jthread builder_;
+    std::atomic<bool> building_{false};
+    std::mutex built_mutex_;
+    Accel built_;  // guarded by built_mutex_: the finished background build, not yet taken
+    bool record_pending_ = false;  // a recording waits for a structure
 
     const Scene& scene_;
     uint32_t serial_ = 0;  // the structure the recordings were made on

@@ -8,6 +8,7 @@
 #include "render/box_overlay.h"
 #include "render/node_queries.h"
 #include "render/scene_view.h"
+#include "ui/hybrid_state.h"
 #include "ui/message_log.h"
 #include "ui/replay_state.h"
 #include "ui/stepper_state.h"
@@ -23,16 +24,18 @@
 namespace accelscope {
 
 // Panels the View menu shows and hides (names in ui/panels.h panel_names()); the stepper, the
-// optimisation replay and the file browser are the last three and start closed.
-inline constexpr size_t kPanelCount = 11;
-inline constexpr size_t kStepperPanel = kPanelCount - 3;
-inline constexpr size_t kReplayPanel = kPanelCount - 2;
+// optimisation replay, the hybrid decision and the file browser are the last four and start closed.
+inline constexpr size_t kPanelCount = 12;
+inline constexpr size_t kStepperPanel = kPanelCount - 4;
+inline constexpr size_t kReplayPanel = kPanelCount - 3;
+inline constexpr size_t kHybridPanel = kPanelCount - 2;
 inline constexpr size_t kFileBrowserPanel = kPanelCount - 1;
 constexpr std::array<bool, kPanelCount> make_panels_open() {
     std::array<bool, kPanelCount> a{};
     for (bool& b : a) b = true;
     a[kStepperPanel] = false;
     a[kReplayPanel] = false;
+    a[kHybridPanel] = false;
     a[kFileBrowserPanel] = false;
     return a;
 }
@@ -95,6 +98,9 @@ struct ExplorerState {
 
     // Optimisation replay of BHH13 on the active structure (panel "Replay").
     ReplayState replay;
+
+    // HKH11 grid-or-hierarchy decision for the scene (panel "Hybrid").
+    HybridPanelState hybrid;
 
     // Frame timing, measured by the app: the previous frame's wall time.
     double frame_ms = 0.0;

@@ -9,7 +9,7 @@ namespace accelscope {
 
 const std::array<const char*, kPanelCount>& panel_names() {
     static const std::array<const char*, kPanelCount> names = {
-        "Structure", "Boxes", "View", "Statistics", "Structures", "Messages", "Tree", "Node inspector", "Stepper", "Replay", "Open scene"};
+        "Structure", "Boxes", "View", "Statistics", "Structures", "Messages", "Tree", "Node inspector", "Stepper", "Replay", "Hybrid", "Open scene"};
     return names;
 }
 
@@ -46,6 +46,8 @@ void draw_panels(ExplorerState& state) {
     // The optimisation replay (closed at first: View > Replay, or `view --replay`), also on the right.
     if (place(kReplayPanel, ImVec2(std::max(350.0f, display.x - 490.0f), 30), ImVec2(480, std::max(300.0f, display.y - 40.0f))))
         draw_replay_panel(state);
+    // The hybrid decision (closed at first: View > Hybrid, or `view --hybrid R`) in the middle.
+    if (place(kHybridPanel, ImVec2(350, 30), ImVec2(520, 470))) draw_hybrid_panel(state);
     // The file browser (File > Open...) last, over the others.
     if (place(kFileBrowserPanel, ImVec2(350, 60), ImVec2(520, 420))) draw_file_browser_panel(state);
 }

@@ -14,6 +14,7 @@ void draw_tree_panel(ExplorerState& state);  // lazily expanded tree of the acti
 void draw_node_inspector_panel(ExplorerState& state);  // the selected node
 void draw_stepper_panel(ExplorerState& state);  // traversal stepper (ui/stepper_state.h)
 void draw_replay_panel(ExplorerState& state);   // BHH13 optimisation replay (ui/replay_state.h)
+void draw_hybrid_panel(ExplorerState& state);   // HKH11 grid-or-hierarchy decision (ui/hybrid_state.h)
 
 void draw_menu_bar(ExplorerState& state);           // File (open, recent, screenshot, quit), View (panels)
 void draw_file_browser_panel(ExplorerState& state); // "Open scene": folders, supported files, procedural

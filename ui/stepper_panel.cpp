@@ -50,14 +50,19 @@ std::string t_text(float t) {
     return buf;
 }
 
-bool traversal_combo(const char* label, BvhTraversal& t) {
+// Every traversal, grouped by structure ("bvh: stackless", "kdtree: ropes", "grid: dda").
+bool traversal_combo(const char* label, Traversal& t) {
     bool changed = false;
-    if (ImGui::BeginCombo(label, traversal_name(t))) {
-        for (BvhTraversal v : bvh_traversals())
-            if (ImGui::Selectable(traversal_name(v), v == t)) {
-                changed = v != t;
-                t = v;
-            }
+    const std::string shown = std::string(structure_name(structure_of(t))) + ": " + traversal_name(t);
+    if (ImGui::BeginCombo(label, shown.c_str())) {
+        for (StructureKind k : structure_kinds()) {
+            ImGui::TextDisabled("%s", structure_name(k));
+            for (Traversal v : traversals_of(k))
+                if (ImGui::Selectable(traversal_name(v), v == t)) {
+                    changed = v != t;
+                    t = v;
+                }
+        }
         ImGui::EndCombo();
     }
     return changed;
@@ -119,7 +124,7 @@ void state_section(const char* title, const StepperState& s, const TraceRecordin
     if (st.current != kInvalidId) {
         ImGui::Text("node %u, %s", st.current, visit_state_name(st.state));
         if (st.has_case) {
-            ImGui::SameLine();
+            ImGui::SameLine(0.0f, 0.0f);
             ImGui::Text(", case %s", kd_case_name(st.kd_case));
         }
     } else {
@@ -134,7 +139,8 @@ void state_section(const char* title, const StepperState& s, const TraceRecordin
                 static_cast<unsigned long long>(st.leaves));
     ImGui::Text("box tests %llu, prim tests %llu", static_cast<unsigned long long>(st.box_tests),
                 static_cast<unsigned long long>(st.prim_tests));
-    if (rec.traversal != "stackless") {
+    if (rec.traversal != "stackless" && rec.traversal != "dda" && rec.traversal != "sequential" &&
+        rec.traversal != "restart" && rec.traversal != "push-down" && rec.traversal != "ropes") {
         // Top of the stack first: the node popped next.
         ImGui::Text("stack (%zu)%s", st.stack.size(), st.stack.empty() ? ": empty" : ", top first:");
         int shown = 0;
@@ -143,8 +149,9 @@ void state_section(const char* title, const StepperState& s, const TraceRecordin
         if (st.stack.size() > size_t(kShownStack))
             ImGui::TextDisabled("  ... %zu more", st.stack.size() - size_t(kShownStack));
     } else {
-        ImGui::TextDisabled("no stack: the state and the");
-        ImGui::TextDisabled("parent links say where to go");
+        ImGui::TextDisabled("no stack: %s", rec.traversal == "stackless" ? "the state and parent links say where to go"
+                                             : rec.traversal == "dda" ? "the DDA walks cell by cell"
+                                                                      : "the tree is re-entered for each leaf");
     }
     if (applied > 0) {
         const Event& e = rec.events[applied - 1];
@@ -182,6 +189,8 @@ void draw_stepper_panel(ExplorerState& state) {
     retrace |= ImGui::Checkbox("side by side", &s.side_by_side);
     if (s.side_by_side) retrace |= traversal_combo("with", s.traversal_b);
     if (retrace) s.retrace_requested = true;
+    if (!s.waiting_for.empty()) ImGui::TextColored(ImVec4(1, 0.85f, 0.2f, 1), "building the %s for the stepper ...",
+                                                   s.waiting_for.c_str());
 
     if (!s.has_trace()) {
         ImGui::TextDisabled("choose a ray to step through its traversal");

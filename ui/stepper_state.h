@@ -3,7 +3,7 @@
 // 7 and 9). The panel chooses the ray and the traversals and moves the position; the app
 // (app/explorer_stepper.h) records the traversals of the ray on the active structure, replays
 // the events up to the position, advances auto-play and draws the 3D overlay.
-#include "core/bvh/traversal_kind.h"
+#include "core/accel/traversal.h"
 #include "core/geometry/ray.h"
 #include "core/observer/events.h"
 #include "core/render/ray_gen.h"
@@ -19,6 +19,7 @@ namespace accelscope {
 
 // One recorded traversal of the stepper's ray.
 struct TraceRecording {
+    StructureKind kind = StructureKind::Bvh;  // the structure it ran on (node ids are its own)
     std::string traversal;  // its name, as traversal_name() gives it
     std::vector<Event> events;
     Hit hit;  // the traversal's result (prim kInvalidId: no hit)
@@ -42,9 +43,13 @@ struct StepperState {
     bool secondary_requested = false;  // trace the bounce of the current ray's hit
     bool retrace_requested = false;    // traversals or any-hit changed: record again
 
-    BvhTraversal traversal = BvhTraversal::Stackless;
+    // Any traversal of core/accel/traversal.h: the BVH ones run on the active structure, the
+    // kd-tree and grid ones on a kd-tree / grid the stepper builds for the scene (default
+    // parameters) in the background the first time one is chosen.
+    Traversal traversal = Traversal::Stackless;
     bool side_by_side = false;  // a second traversal in lockstep on the box / primitive tests
-    BvhTraversal traversal_b = BvhTraversal::StackAxis;
+    Traversal traversal_b = Traversal::StackAxis;
+    std::string waiting_for;  // set by the app while the structure a traversal needs is being built
     bool any_hit = false;
     bool hide_structure_boxes = true;  // while a ray is shown, only the stepper's boxes are drawn
 

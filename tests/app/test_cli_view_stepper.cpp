@@ -118,3 +118,31 @@ TEST(CliViewStepper, BadStepperOptionsAreUsageErrors) {
     EXPECT_EQ(position.exit_code, 2) << position.output;
     EXPECT_NE(position.output.find("neither a non-negative integer nor 'end'"), std::string::npos) << position.output;
 }
+
+TEST(CliViewStepper, KdTreeAndGridTraversalsStepOnStructuresBuiltForTheStepper) {
+    TempDir dir;
+    const RunResult kd = run_accelscope(kCommon + "--stepper-traversal recursive --stepper-position 20 --screenshot " +
+                                        quoted(dir / "kd.png"));
+    if (no_egl(kd)) GTEST_SKIP() << "no EGL surfaceless context here: " << kd.output;
+    ASSERT_EQ(kd.exit_code, 0) << kd.output;
+    EXPECT_NE(kd.output.find("stepper    recursive, event 20 of"), std::string::npos) << kd.output;
+    const RunResult grid =
+        run_accelscope(kCommon + "--stepper-traversal dda --screenshot " + quoted(dir / "grid.png"));
+    ASSERT_EQ(grid.exit_code, 0) << grid.output;
+    EXPECT_NE(grid.output.find("stepper    dda, event"), std::string::npos) << grid.output;
+    // Every structure finds the same closest hit for the ray.
+    const RunResult bvh = run_accelscope(kCommon + "--screenshot " + quoted(dir / "bvh.png"));
+    ASSERT_EQ(bvh.exit_code, 0) << bvh.output;
+    const std::regex hit(R"(hit prim (\d+) t)");
+    std::smatch mb, mg;
+    ASSERT_TRUE(std::regex_search(bvh.output, mb, hit)) << bvh.output;
+    ASSERT_TRUE(std::regex_search(grid.output, mg, hit)) << grid.output;
+    EXPECT_EQ(mb[1].str(), mg[1].str());
+    // The kd-tree's ropes against its recursive traversal, side by side.
+    const RunResult ropes = run_accelscope(kCommon + "--stepper-traversal ropes --stepper-compare recursive --screenshot " +
+                                           quoted(dir / "ropes.png"));
+    ASSERT_EQ(ropes.exit_code, 0) << ropes.output;
+    EXPECT_NE(ropes.output.find("compare    ropes vs recursive"), std::string::npos) << ropes.output;
+    const Png a = load(dir / "kd.png"), b = load(dir / "grid.png");
+    EXPECT_GT(view_difference(a, b), 50u) << "kd voxels and grid cells are drawn differently";
+}

@@ -1,0 +1,42 @@
+#pragma once
+// The explorer's HKH11 decision (the Hybrid panel): core decide() and, when asked, verify() on the
+// loaded scene, on a background std::jthread, with the built-in constants
+// (core/hybrid/default_constants.h); the UI thread only asks, polls and takes the result.
+#include "core/hybrid/decide.h"
+#include "core/scene/scene.h"
+#include "ui/hybrid_state.h"
+
+#include <atomic>
+#include <mutex>
+#include <optional>
+#include <thread>
+
+namespace accelscope {
+
+class ExplorerHybrid {
+  public:
+    explicit ExplorerHybrid(const Scene& scene) : scene_(scene) {}
+    ~ExplorerHybrid() { stop(); }
+    ExplorerHybrid(const ExplorerHybrid&) = delete;
+    ExplorerHybrid& operator=(const ExplorerHybrid&) = delete;
+
+    // Once a frame: starts a requested decision (stopping a running one), hands a finished one
+    // to the state. `wait`: block until it is done (headless screenshots).
+    void update(HybridPanelState& state, bool wait = false);
+    void stop();
+    void report(const HybridPanelState& state) const;
+
+  private:
+    struct Result {
+        HybridDecision decision;
+        std::optional<HybridVerification> verification;
+    };
+    const Scene& scene_;
+    std::jthread worker_;
+    std::mutex mutex_;
+    std::optional<Result> done_;  // guarded by mutex_
+    std::atomic<bool> running_{false};
+    std::atomic<double> progress_{0.0};
+};
+
+}  // namespace accelscope
