@@ -144,6 +144,9 @@ void add_view_command(CLI::App& app, CommandResult& result) {
                               ->check(CLI::Range(HybridPanelState::kMinRays, HybridPanelState::kMaxRays));
     cmd->add_flag("--hybrid-verify", e.hybrid.verify, "with --hybrid: also build the BVH and measure both")
         ->needs(hybrid);
+    cmd->add_flag("--measure-rebuild", e.measure_rebuild,
+                  "measure: turn auto-rebuild on, change K_T at the second frame, print the time until the "
+                  "rebuilt structure is on screen and exit (give --frames as an upper bound)");
     cmd->add_option("--width", e.width, "window / image width in pixels")
         ->check(CLI::Range(1u, kMaxViewSize))
         ->capture_default_str();

@@ -31,6 +31,7 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <string_view>
 
 namespace accelscope {
@@ -283,6 +284,9 @@ int run_explorer(const ExplorerOptions& o) {
     int screenshots = 0;
     bool write_failed = false;
     Clock::time_point last = Clock::now();
+    std::optional<Clock::time_point> rebuild_t0;  // --measure-rebuild: when K_T changed
+    float rebuild_kt = 0.0f;
+    double rebuild_seconds = -1.0;
     for (uint32_t frame = 0; frames == 0 || frame < frames; ++frame) {
         const Clock::time_point t0 = Clock::now();
         uint32_t w = o.width, h = o.height;
@@ -369,8 +373,16 @@ int run_explorer(const ExplorerOptions& o) {
             }
         }
     
+        if (o.measure_rebuild && frame == 1) {
+            state.auto_rebuild = true;
+            state.params.cost.kt *= 1.5f;
+            rebuild_kt = state.params.cost.kt;
+            rebuild_t0 = Clock::now();
+        }
         // Act on what the panels asked for, before drawing, so this frame shows it.
         if (builds->update(state)) show_active(state, view, state.tree_depth);
+        const bool rebuilt_shown = rebuild_t0 && rebuild_seconds < 0.0 && state.structures.active() &&
+                                   state.structures.active()->params.cost.kt == rebuild_kt;
         if (state.reset_camera_requested) {
             state.reset_camera_requested = false;
             view.camera().reset(scene->bounds);
@@ -420,6 +432,7 @@ int run_explorer(const ExplorerOptions& o) {
         // The frame is complete when the GL has executed it, not when the calls were queued.
         glFinish();
         const double ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+        if (rebuilt_shown) rebuild_seconds = std::chrono::duration<double>(Clock::now() - *rebuild_t0).count();
 
         const bool final_frame = frames != 0 && frame + 1 == frames;
         if (final_frame && !o.screenshot.empty())
@@ -430,6 +443,10 @@ int run_explorer(const ExplorerOptions& o) {
         if (gpu.window) gpu.window->swap_buffers();
 
         state.frame_ms = ms;
+        if (o.measure_rebuild && rebuild_seconds >= 0.0) {
+            ++drawn;
+            break;
+        }
         ++drawn;
         // The first frame compiles and JITs shaders (llvmpipe): reported apart from the rest.
         if (frame == 0) {
@@ -457,6 +474,11 @@ int run_explorer(const ExplorerOptions& o) {
     if (timed)
         std::printf("frame time %.2f ms mean, %.2f min, %.2f max (frames 2..%u)\n", sum_ms / timed,
                     min_ms, max_ms, drawn);
+    if (o.measure_rebuild)
+        std::printf("rebuild    K_T change to the rebuilt structure on screen: %s (auto-rebuild waits %.0f ms for "
+                    "the value to settle)\n",
+                    rebuild_seconds >= 0.0 ? (std::to_string(rebuild_seconds) + " s").c_str() : "not seen",
+                    std::chrono::duration<double, std::milli>(BuildController::kAutoRebuildDelay).count());
     gpu.inspection->report(state);
     gpu.stepper->report(state);
     gpu.replay->report(state);

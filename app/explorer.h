@@ -55,6 +55,9 @@ struct ExplorerOptions {
     std::optional<RenderMode> raytrace;    // start in the ray-traced view, in this mode
     StepperStart stepper;
     HybridStart hybrid;
+    // Measurement: at the second frame turn auto-rebuild on and change K_T as a user would in the
+    // Structure panel; report the time until the rebuilt structure is on screen, then exit.
+    bool measure_rebuild = false;
     ReplayStart replay;
     bool headless = false;
     // Settings (ui layout, recent scenes, last scene, open panels) are read from and written to

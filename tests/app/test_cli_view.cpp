@@ -2,6 +2,8 @@
 // under Xvfb when xvfb-run is installed. These tests hold the x_display ctest lock (tests/CMakeLists).
 #include <gtest/gtest.h>
 
+#include <regex>
+
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wall"
 #pragma GCC diagnostic ignored "-Wextra"
@@ -134,6 +136,20 @@ TEST(CliView, InvertedDepthRangeIsAUsageError) {
     const RunResult r = run_accelscope("view --headless --depth-min 5 --depth-max 2");
     EXPECT_EQ(r.exit_code, 2) << r.output;
     EXPECT_NE(r.output.find("depth-min = 5"), std::string::npos) << r.output;
+}
+
+TEST(CliView, MeasureRebuildSeesTheAutoRebuiltStructureOnScreen) {
+    const RunResult r =
+        run_accelscope("view procedural:sphere:3000 --headless --no-settings --width 320 --height 200 --frames 600 "
+                       "--measure-rebuild");
+    if (r.exit_code == 1 && r.output.find("EGL") != std::string::npos) GTEST_SKIP() << r.output;
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const std::regex line(R"(rebuild    K_T change to the rebuilt structure on screen: ([0-9.]+) s)");
+    std::smatch m;
+    ASSERT_TRUE(std::regex_search(r.output, m, line)) << r.output;
+    // Not before the auto-rebuild delay has passed.
+    EXPECT_GE(std::stod(m[1].str()), 0.25) << r.output;
+    EXPECT_NE(r.output.find("structures 1"), std::string::npos) << "the rebuild replaces the active structure";
 }
 
 }  // namespace
