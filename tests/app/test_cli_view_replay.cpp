@@ -4,52 +4,14 @@
 // step. Holds the x_display ctest lock with the other app tests.
 #include <gtest/gtest.h>
 
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wall"
-#pragma GCC diagnostic ignored "-Wextra"
-#include <stb_image.h>
-#pragma GCC diagnostic pop
-
 #include <regex>
-#include <vector>
+#include <string>
 
-#include "cli_runner.h"
+#include "view_screenshot.h"
 
 using namespace accelscope::test;
 
 namespace {
-
-struct Png {
-    int w = 0, h = 0;
-    std::vector<unsigned char> rgba;
-};
-
-Png load(const std::filesystem::path& p) {
-    Png out;
-    int channels = 0;
-    unsigned char* data = stbi_load(p.string().c_str(), &out.w, &out.h, &channels, 4);
-    if (!data) return out;
-    out.rgba.assign(data, data + size_t(out.w) * size_t(out.h) * 4);
-    stbi_image_free(data);
-    return out;
-}
-
-// Pixels that differ inside the part of the 3D view no panel covers while replaying (between the
-// left column and the replay panel on the right, above the bottom row).
-size_t view_difference(const Png& a, const Png& b) {
-    size_t n = 0;
-    for (int y = 40; y < 590; ++y)
-        for (int x = 350; x < 780; ++x) {
-            const size_t i = (size_t(y) * size_t(a.w) + size_t(x)) * 4;
-            n += a.rgba[i] != b.rgba[i] || a.rgba[i + 1] != b.rgba[i + 1] ||
-                 a.rgba[i + 2] != b.rgba[i + 2];
-        }
-    return n;
-}
-
-bool no_egl(const RunResult& r) {
-    return r.exit_code == 1 && r.output.find("EGL") != std::string::npos;
-}
 
 const std::string kCommon = "view --headless --no-settings --width 1280 --height 800 --replay ";
 
@@ -84,7 +46,7 @@ TEST(CliViewReplay, MovingThePositionChangesTheHighlightedBoxes) {
     EXPECT_EQ(mend[3].str(), mend[1].str()) << "without --replay-position the replay is at the end";
     EXPECT_EQ(mend[4].str(), "tree_cost") << "the stream ends with the last pass's cost";
     EXPECT_NE(re.output.find(", cost "), std::string::npos);
-    const Png a = load(early), b = load(later), c = load(end);
+    const Png a = load_png(early), b = load_png(later), c = load_png(end);
     ASSERT_EQ(a.w, 1280);
     ASSERT_EQ(b.h, 800);
     ASSERT_EQ(c.w, 1280);

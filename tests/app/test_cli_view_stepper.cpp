@@ -4,51 +4,16 @@
 // traversal a difference. Holds the x_display ctest lock with the other app tests.
 #include <gtest/gtest.h>
 
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wall"
-#pragma GCC diagnostic ignored "-Wextra"
-#include <stb_image.h>
-#pragma GCC diagnostic pop
-
 #include <regex>
-#include <vector>
+#include <string>
 
-#include "cli_runner.h"
+#include "view_screenshot.h"
 
 using namespace accelscope::test;
 
 namespace {
 
 constexpr int kW = 1280, kH = 800;
-
-struct Png {
-    int w = 0, h = 0;
-    std::vector<unsigned char> rgba;
-};
-
-Png load(const std::filesystem::path& p) {
-    Png out;
-    int channels = 0;
-    unsigned char* data = stbi_load(p.string().c_str(), &out.w, &out.h, &channels, 4);
-    if (!data) return out;
-    out.rgba.assign(data, data + size_t(out.w) * size_t(out.h) * 4);
-    stbi_image_free(data);
-    return out;
-}
-
-// Pixels that differ inside the part of the 3D view no panel covers while stepping (between the
-// left column and the stepper on the right, above the bottom row).
-size_t view_difference(const Png& a, const Png& b) {
-    size_t n = 0;
-    for (int y = 40; y < 590; ++y)
-        for (int x = 350; x < 780; ++x) {
-            const size_t i = (size_t(y) * size_t(a.w) + size_t(x)) * 4;
-            n += a.rgba[i] != b.rgba[i] || a.rgba[i + 1] != b.rgba[i + 1] || a.rgba[i + 2] != b.rgba[i + 2];
-        }
-    return n;
-}
-
-bool no_egl(const RunResult& r) { return r.exit_code == 1 && r.output.find("EGL") != std::string::npos; }
 
 const std::string kCommon =
     "view --headless --no-settings --width 1280 --height 800 --stepper-pixel 640,400 --stepper-orbit 40 ";
@@ -78,7 +43,7 @@ TEST(CliViewStepper, SteppingMovesTheHighlightedNodeInTheView) {
     EXPECT_NE(me[3].str(), ml[3].str()) << "a different node after 24 more events";
     // The stack-less traversal ends where it started: climbing back to the root.
     EXPECT_NE(rend.output.find("node 0 (fromChild)"), std::string::npos) << rend.output;
-    const Png a = load(early), b = load(late), c = load(end);
+    const Png a = load_png(early), b = load_png(late), c = load_png(end);
     ASSERT_EQ(a.w, kW);
     ASSERT_EQ(b.h, kH);
     EXPECT_GT(view_difference(a, b), 50u) << "the 3D view shows other highlighted boxes";
@@ -143,6 +108,6 @@ TEST(CliViewStepper, KdTreeAndGridTraversalsStepOnStructuresBuiltForTheStepper) 
                                            quoted(dir / "ropes.png"));
     ASSERT_EQ(ropes.exit_code, 0) << ropes.output;
     EXPECT_NE(ropes.output.find("compare    ropes vs recursive"), std::string::npos) << ropes.output;
-    const Png a = load(dir / "kd.png"), b = load(dir / "grid.png");
+    const Png a = load_png(dir / "kd.png"), b = load_png(dir / "grid.png");
     EXPECT_GT(view_difference(a, b), 50u) << "kd voxels and grid cells are drawn differently";
 }
