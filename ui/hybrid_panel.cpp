@@ -91,7 +91,11 @@ void draw_plot(const HybridPanelState& s, const HybridDecision& d) {
 }  // namespace
 
 void draw_hybrid_panel(ExplorerState& state) {
-    if (!ImGui::Begin("Hybrid", &state.panel_open[kHybridPanel])) {
+    // Opaque, as the stepper: it opens over other panels.
+    ImGui::PushStyleColor(ImGuiCol_WindowBg, ImVec4(0.07f, 0.07f, 0.09f, 1.0f));
+    const bool open = ImGui::Begin("Hybrid", &state.panel_open[kHybridPanel]);
+    ImGui::PopStyleColor();
+    if (!open) {
         ImGui::End();
         return;
     }
