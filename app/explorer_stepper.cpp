@@ -232,10 +232,28 @@ void ExplorerStepper::rebuild_overlay(const ExplorerState& state) {
     const auto add = [&](uint32_t node, Rgba8 c) { box_of(*s.a, node, c); };
     const TraceState& st = s.state_a;
     for (uint32_t n : st.visited) add(n, kVisited);
+    if (s.a->kind != StructureKind::Bvh) {
+        // The kd-tree and grid traversals test no box per node: the nodes (voxels, cells) entered
+        // so far are the visited ones.
+        std::vector<uint32_t> entered;
+        for (size_t i = 0; i < st.applied; ++i)
+            if (s.a->events[i].type == EventType::NodeEnter) entered.push_back(s.a->events[i].node);
+        std::sort(entered.begin(), entered.end());
+        entered.erase(std::unique(entered.begin(), entered.end()), entered.end());
+        for (uint32_t n : entered) add(n, kVisited);
+    }
     for (uint32_t n : st.culled) add(n, kCulled);
     for (const StackEntry& e : st.stack) add(e.node, kStacked);
     if (s.b && (s.state_b.current != st.current || s.b->kind != s.a->kind)) box_of(*s.b, s.state_b.current, kOther);
     add(st.current, kCurrent);
+    // A kd inner node: its split plane, clipped to its voxel (a flat box).
+    if (s.a->kind == StructureKind::Kdtree && kd_ && st.current < kd_->nodes.size() &&
+        !kd_->nodes[st.current].is_leaf() && st.current < kd_voxels_.size()) {
+        const KdNode& n = kd_->nodes[st.current];
+        Aabb plane = kd_voxels_[st.current];
+        plane.min[int(n.axis())] = plane.max[int(n.axis())] = n.split();
+        boxes.push_back({plane.min, plane.max, kPlane});
+    }
     boxes_.upload(boxes);
 
     lines_.clear();

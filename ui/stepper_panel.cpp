@@ -41,6 +41,7 @@ void legend() {
     color_swatch(kHit, "closest hit");
     ImGui::SameLine();
     color_swatch(kOther, "2nd traversal");
+    color_swatch(kPlane, "kd split plane");
 }
 
 std::string t_text(float t) {
