@@ -11,7 +11,6 @@
 #include "assets/load_scene.h"
 #include "assets/procedural.h"
 #include "core/bvh/build.h"
-#include "core/bvh/traversal_kind.h"
 
 namespace accelscope {
 
@@ -227,24 +226,16 @@ nlohmann::json params_to_json(const BvhBuildParams& p) {
     return j;
 }
 
-TimedBvh build_bvh_with_progress(const Scene& scene, const BvhBuildParams& params) {
+TimedBvh build_bvh_with_progress(const Scene& scene, const BvhBuildParams& params, BvhBuildLog* log) {
     ProgressBar bar("build");
     const auto t0 = std::chrono::steady_clock::now();
     TimedBvh r;
-    r.bvh = build_bvh(scene, params, bar.job());
+    r.bvh = build_bvh(scene, params, bar.job(), log);
     r.seconds = seconds_since(t0);
     return r;
 }
 
 // --- threads ------------------------------------------------------------------------------------
-
-void add_traversal_option(CLI::App& cmd, std::string& value, const std::string& what) {
-    std::vector<std::string> names;
-    for (BvhTraversal t : bvh_traversals()) names.emplace_back(traversal_name(t));
-    cmd.add_option("--traversal", value, what + ": " + traversal_names())
-        ->check(CLI::IsMember(names))
-        ->capture_default_str();
-}
 
 void add_threads_option(CLI::App& cmd, unsigned& threads) {
     cmd.add_option("--threads", threads,

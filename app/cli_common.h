@@ -27,6 +27,7 @@
 #include <stop_token>
 #include <string>
 
+#include "core/bvh/build.h"
 #include "core/bvh/build_params.h"
 #include "core/bvh/bvh.h"
 #include "core/job.h"
@@ -93,20 +94,19 @@ int resolve_build_options(BuildOptions& opts);
 // update_passes, parallel, parallel_batch}.
 nlohmann::json params_to_json(const BvhBuildParams& p);
 
-// Builds the BVH with a progress bar labelled "build" and times it (wall clock, seconds).
+// Builds the BVH with a progress bar labelled "build" and times it (wall clock, seconds); `log`
+// (optional) receives the insertion builders' per-pass log.
 struct TimedBvh {
     Bvh bvh;
     double seconds = 0.0;
 };
-TimedBvh build_bvh_with_progress(const Scene& scene, const BvhBuildParams& params);
+TimedBvh build_bvh_with_progress(const Scene& scene, const BvhBuildParams& params, BvhBuildLog* log = nullptr);
 
 // --- threads ------------------------------------------------------------------------------------
 
 // Adds --threads N, checked by CLI11 against 1..max_threads() while parsing (a parse error: the
 // message names --threads and the range). threads stays 0 when the option is not given, meaning
 // oneTBB's default (all hardware threads).
-// --traversal NAME, checked against the BVH traversal names; `what` starts the help text.
-void add_traversal_option(CLI::App& cmd, std::string& value, const std::string& what);
 void add_threads_option(CLI::App& cmd, unsigned& threads);
 
 // Upper end of --threads: 4 * hardware threads (oversubscription beyond that only measures noise).

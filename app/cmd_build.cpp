@@ -2,7 +2,6 @@
 // [--json OUT]`: builds one structure and prints its statistics (core compute_stats for a BVH, the
 // same numbers the GUI's statistics panel shows; compute_accel_stats for the others, with the same
 // JSON keys plus the kind's own figures).
-#include <chrono>
 #include <cstdio>
 #include <memory>
 
@@ -160,14 +159,8 @@ void add_build_command(CLI::App& app, CommandResult& result) {
             return;
         }
         const BvhBuildParams& p = opts->build.params;
-        TimedBvh built;
         BvhBuildLog log;
-        {
-            ProgressBar bar("build");
-            const auto t0 = std::chrono::steady_clock::now();
-            built.bvh = build_bvh(*scene, p, bar.job(), &log);
-            built.seconds = seconds_since(t0);
-        }
+        const TimedBvh built = build_bvh_with_progress(*scene, p, &log);
         const BvhStats s = compute_stats(built.bvh, p.cost);
         print_build_report(opts->scene, *scene, p, s, built.seconds);
         const bool insertion =

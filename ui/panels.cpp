@@ -27,7 +27,7 @@ void draw_panels(ExplorerState& state) {
         return true;
     };
     if (place(0, ImVec2(10, 30), ImVec2(kWidth, 0))) draw_structure_panel(state);
-    if (place(1, ImVec2(10, 290), ImVec2(kWidth, 0))) draw_boxes_panel(state);
+    if (place(1, ImVec2(10, 315), ImVec2(kWidth, 0))) draw_boxes_panel(state);
     if (place(3, ImVec2(display.x - 290, 30), ImVec2(280, 0))) draw_statistics_panel(state);
     if (place(2, ImVec2(display.x - 290, 250), ImVec2(280, 0))) draw_view_panel(state);
     // Structures and messages along the bottom; in a small window they start collapsed there, so

@@ -93,7 +93,12 @@ void draw_structure_panel(ExplorerState& state) {
     ImGui::EndDisabled();
     input_uint("max depth", p.max_depth, 1, BvhBuildParams::kMaxDepth, "deeper nodes become leaves");
     ImGui::Checkbox("parallel", &p.parallel);
-    if (p.builder == BvhBuilder::InsertionOpt || p.builder == BvhBuilder::Incremental) insertion_parameters(p);
+    // Folded by default, so the panel keeps its height and the Boxes panel below stays clear of it.
+    if ((p.builder == BvhBuilder::InsertionOpt || p.builder == BvhBuilder::Incremental) &&
+        ImGui::TreeNode(p.builder == BvhBuilder::InsertionOpt ? "BHH13 parameters" : "BHH15 parameters")) {
+        insertion_parameters(p);
+        ImGui::TreePop();
+    }
 
     const std::string err = validate(p);
     ImGui::BeginDisabled(!err.empty() || state.build_running);

@@ -100,6 +100,36 @@ inline void grid_walk(const Grid& g, const Ray& ray, const RayBoxPrecomp& rb, fl
 
 }  // namespace detail
 
+namespace detail {
+// What closest and any hit share: the grid box test over [ray.tmin, tfar], then the cells in ray
+// order with their events and the mailbox. `test(wr, prim)` tests one triangle not yet tested by
+// this ray and returns true to stop the walk; `done(t_out)` says whether the walk may end after a
+// cell that ends at t_out.
+template <class Observer, class Test, class Done>
+inline void grid_cells(const Grid& g, const Ray& ray, float tfar, GridMailbox& mb, Observer& obs, Test&& test,
+                       Done&& done) {
+    const RayBoxPrecomp rb(ray);
+    float t0, t1;
+    const bool in = intersect_box(rb, g.bounds.min, g.bounds.max, ray.tmin, tfar, t0, t1);
+    obs.box_test(kGridBoundsNode, t0, t1, in);
+    if (!in) return;
+    const WatertightRay wr(ray);
+    mb.begin_ray(g.prim_count);
+    const uint32_t* refs = g.refs.data();
+    grid_walk(g, ray, rb, t0, t1, [&](uint32_t cell, float t_in, float t_out) {
+        obs.node_enter(cell, VisitState::FromParent);
+        obs.interval_change(t_in, t_out);
+        const uint32_t begin = g.cell_start[cell], end = g.cell_start[cell + 1];
+        if (begin != end) {
+            obs.leaf_visit(cell);
+            for (uint32_t k = begin; k < end; ++k)
+                if (!mb.seen(refs[k]) && test(wr, refs[k])) return true;
+        }
+        return done(t_out);
+    });
+}
+}  // namespace detail
+
 // Closest hit in [ray.tmin, min(ray.tmax, hit.t)]; `hit` may carry an earlier hit to beat.
 // Returns whether `hit` changed.
 template <class Observer>
@@ -109,32 +139,16 @@ bool intersect_closest_grid(const Grid& g, const Triangle* tris, const Ray& ray,
     if (ray.tmax < hit.t) hit.t = ray.tmax;
     const float hit_t_in = hit.t;
     const uint32_t prim_in = hit.prim;
-    const RayBoxPrecomp rb(ray);
-    float t0, t1;
-    const bool in = intersect_box(rb, g.bounds.min, g.bounds.max, ray.tmin, hit.t, t0, t1);
-    obs.box_test(kGridBoundsNode, t0, t1, in);
-    if (!in) return false;
-    const WatertightRay wr(ray);
-    mb.begin_ray(g.prim_count);
-    const uint32_t* refs = g.refs.data();
-    detail::grid_walk(g, ray, rb, t0, t1, [&](uint32_t cell, float t_in, float t_out) {
-        obs.node_enter(cell, VisitState::FromParent);
-        obs.interval_change(t_in, t_out);
-        const uint32_t begin = g.cell_start[cell], end = g.cell_start[cell + 1];
-        if (begin != end) {
-            obs.leaf_visit(cell);
-            for (uint32_t k = begin; k < end; ++k) {
-                const uint32_t prim = refs[k];
-                if (mb.seen(prim)) continue;
-                TriangleHit th;
-                const bool h =
-                    intersect_triangle(wr, tris[prim], ray.tmin, hit.t, th) && closer(th.t, prim, hit);
-                obs.prim_test(prim, h, h ? th.t : 0.0f);
-                if (h) hit = Hit{th.t, th.u, th.v, prim};
-            }
-        }
-        return hit.t <= t_out;
-    });
+    detail::grid_cells(
+        g, ray, hit.t, mb, obs,
+        [&](const WatertightRay& wr, uint32_t prim) {
+            TriangleHit th;
+            const bool h = intersect_triangle(wr, tris[prim], ray.tmin, hit.t, th) && closer(th.t, prim, hit);
+            obs.prim_test(prim, h, h ? th.t : 0.0f);
+            if (h) hit = Hit{th.t, th.u, th.v, prim};
+            return false;
+        },
+        [&](float t_out) { return hit.t <= t_out; });
     return hit.t != hit_t_in || hit.prim != prim_in;
 }
 
@@ -149,35 +163,16 @@ template <class Observer>
 bool intersect_any_grid(const Grid& g, const Triangle* tris, const Ray& ray, GridMailbox& mb,
                         Observer& obs) {
     if (g.empty()) return false;
-    const RayBoxPrecomp rb(ray);
-    float t0, t1;
-    const bool in = intersect_box(rb, g.bounds.min, g.bounds.max, ray.tmin, ray.tmax, t0, t1);
-    obs.box_test(kGridBoundsNode, t0, t1, in);
-    if (!in) return false;
-    const WatertightRay wr(ray);
-    mb.begin_ray(g.prim_count);
-    const uint32_t* refs = g.refs.data();
     bool found = false;
-    detail::grid_walk(g, ray, rb, t0, t1, [&](uint32_t cell, float t_in, float t_out) {
-        obs.node_enter(cell, VisitState::FromParent);
-        obs.interval_change(t_in, t_out);
-        const uint32_t begin = g.cell_start[cell], end = g.cell_start[cell + 1];
-        if (begin != end) {
-            obs.leaf_visit(cell);
-            for (uint32_t k = begin; k < end; ++k) {
-                const uint32_t prim = refs[k];
-                if (mb.seen(prim)) continue;
-                TriangleHit th;
-                const bool h = intersect_triangle(wr, tris[prim], ray.tmin, ray.tmax, th);
-                obs.prim_test(prim, h, h ? th.t : 0.0f);
-                if (h) {
-                    found = true;
-                    return true;
-                }
-            }
-        }
-        return ray.tmax <= t_out;
-    });
+    detail::grid_cells(
+        g, ray, ray.tmax, mb, obs,
+        [&](const WatertightRay& wr, uint32_t prim) {
+            TriangleHit th;
+            found = intersect_triangle(wr, tris[prim], ray.tmin, ray.tmax, th);
+            obs.prim_test(prim, found, found ? th.t : 0.0f);
+            return found;
+        },
+        [&](float t_out) { return ray.tmax <= t_out; });
     return found;
 }
 

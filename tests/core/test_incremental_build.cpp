@@ -64,21 +64,7 @@ struct IncrementalChecker : NullObserver {
     size_t insertions = 0, removals = 0, failures = 0, reinsert_left = 0;
     size_t detached_prims = 0;
 
-    size_t subtree(uint32_t n) const {
-        size_t c = 0;
-        std::vector<uint32_t> st{n};
-        while (!st.empty()) {
-            const DynNode& d = tree->nodes[st.back()];
-            st.pop_back();
-            if (d.is_leaf()) {
-                ++c;
-            } else {
-                st.push_back(d.child[0]);
-                st.push_back(d.child[1]);
-            }
-        }
-        return c;
-    }
+    size_t subtree(uint32_t n) const { return test::subtree_leaves(*tree, n); }
     void node_removed(uint32_t) {
         ++removals;
         // The two detached subtrees are the children recorded in the removal plan; they are the

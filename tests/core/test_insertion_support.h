@@ -14,6 +14,23 @@ namespace accelscope::test {
 // Walks the tree from the root: parent links consistent, leaf boxes equal to the primitive boxes,
 // inner boxes exactly the union of the children (tight), no node or primitive reached twice.
 // Returns the number of primitives reached (ADD_FAILURE on any violation).
+// Leaves (one primitive each) of the subtree at n.
+inline size_t subtree_leaves(const DynamicBvh& t, uint32_t n) {
+    size_t c = 0;
+    std::vector<uint32_t> st{n};
+    while (!st.empty()) {
+        const DynNode& d = t.nodes[st.back()];
+        st.pop_back();
+        if (d.is_leaf()) {
+            ++c;
+        } else {
+            st.push_back(d.child[0]);
+            st.push_back(d.child[1]);
+        }
+    }
+    return c;
+}
+
 inline size_t check_dynamic_bvh(const DynamicBvh& t, const BuildPrims& prims) {
     if (t.root == kInvalidId) return 0;
     std::vector<uint8_t> seen_node(t.nodes.size(), 0), seen_prim(prims.size(), 0);
@@ -70,21 +87,7 @@ struct CheckingObserver : NullObserver {
     size_t removals = 0, insertions = 0, checks_failed = 0, pops = 0;
     size_t detached = 0;  // primitives of the removal's detached subtrees still out
 
-    size_t subtree_prims(uint32_t n) const {
-        size_t c = 0;
-        std::vector<uint32_t> st{n};
-        while (!st.empty()) {
-            const DynNode& d = tree->nodes[st.back()];
-            st.pop_back();
-            if (d.is_leaf()) {
-                ++c;
-            } else {
-                st.push_back(d.child[0]);
-                st.push_back(d.child[1]);
-            }
-        }
-        return c;
-    }
+    size_t subtree_prims(uint32_t n) const { return subtree_leaves(*tree, n); }
     void node_removed(uint32_t n) {
         ++removals;
         (void)n;
