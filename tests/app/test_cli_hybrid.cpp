@@ -46,7 +46,10 @@ TEST(CliHybrid, CalibrateWritesConstantsWithTheExpectedKeys) {
     EXPECT_GT(j["grid_build_seconds_per_triangle"].get<double>(), 0.0);
     EXPECT_GT(j["hier_build_cb"].get<double>(), 0.0);
     for (const char* key : {"a", "b", "c", "terms"}) EXPECT_TRUE(j["ray_model"].contains(key)) << key;
-    EXPECT_EQ(j["ray_model"]["terms"].get<int>(), 2);  // two scenes: a and b
+    // Two scenes: a and b, unless their grid times are nearly equal and b is not identifiable.
+    const int terms = j["ray_model"]["terms"].get<int>();
+    EXPECT_GE(terms, 1);
+    EXPECT_LE(terms, 2);
     ASSERT_EQ(j["scenes"].size(), 2u);
     const auto soup = accelscope::load_scene("procedural:soup:2000");
     ASSERT_TRUE(soup.scene);
@@ -59,6 +62,7 @@ TEST(CliHybrid, CalibrateWritesConstantsWithTheExpectedKeys) {
         EXPECT_EQ(s["mismatches"].get<int>(), 0);
         EXPECT_EQ(s["rays"].get<int>(), 256);
         // Fitted with two scenes and two terms: the in-sample fit is exact.
+        if (terms != 2) continue;
         const double pred = std::exp(j["ray_model"]["a"].get<double>() +
                                      j["ray_model"]["b"].get<double>() * std::log(s["grid_ray_s"].get<double>()));
         EXPECT_NEAR(pred / s["hier_ray_s"].get<double>(), 1.0, 1e-6);

@@ -201,7 +201,11 @@ TEST(HybridPipeline, MeasureDecideVerifyOnSmallScenes) {
     }
     const HybridConstants k = fit_constants(samples, p, 1, "test");
     EXPECT_GT(k.hier_build_cb, 0.0);
-    EXPECT_EQ(k.ray_model.terms, 2u);
+    // Two scenes give at most two terms; when their measured grid times happen to be nearly equal
+    // (it happened once on a loaded CI machine) b is not identifiable and the fit rightly falls
+    // back to one term, so the count depends on the timings (FewScenesUseFewerTerms pins it).
+    EXPECT_GE(k.ray_model.terms, 1u);
+    EXPECT_LE(k.ray_model.terms, 2u);
     const Scene target = make_sphere(5000);
     for (double r : {100.0, 1e8}) {
         const HybridRun run = decide(target, k, r, p);
