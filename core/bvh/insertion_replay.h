@@ -10,6 +10,15 @@
 // NodeInserted change the tree (exactly as replay_insertion_events), the others only describe it.
 // The refits before node_removed are reported by the removal itself, so the tree changes at the
 // NodeRemoved event; refit events are not replayed separately.
+//
+// The same replay serves a recorded incremental build (BHH15, ALGORITHMS.md section 6;
+// record_incremental_build, incremental_recording.h). Its stream, per inserted primitive:
+//   leaf_added(L, prim)  candidate_popped...  refit...  node_inserted(F, Y)
+// (the first primitive only leaf_added: it becomes the root), and each global update as the BHH13
+// stream above: tree_cost(initial), kept updates, tree_cost after each pass. The initial tree
+// holds every leaf at its final id, detached, the inner nodes blank and no root; LeafAdded
+// attaches the leaf (as the root when the tree is empty) and the NodeInserted without a pending
+// removal inserts it beside Y under F.
 #include <cstddef>
 #include <cstdint>
 #include <span>
@@ -27,10 +36,22 @@
 
 namespace accelscope {
 
-// A recorded optimisation and its index.
+enum class RecordingKind : uint8_t {
+    Optimisation,      // BHH13 on a built tree (record_insertion_optimisation)
+    IncrementalBuild,  // BHH15 from nothing (record_incremental_build)
+};
+
+// A recorded optimisation or incremental build and its index.
 struct InsertionRecording {
-    DynamicBvh initial;         // the tree the optimisation started from (one prim per leaf)
+    RecordingKind kind = RecordingKind::Optimisation;
+    // Optimisation: the tree the optimisation started from (one prim per leaf). IncrementalBuild:
+    // every leaf at its final id, detached, inner nodes blank, no root (see the stream above).
+    DynamicBvh initial;
     std::vector<Event> events;  // the kept updates, as optimize_insertion reports them
+    // IncrementalBuild: the primitives in insertion order, and whether the candidate and refit
+    // events were kept (a big scene records only the insertions and updates).
+    std::vector<uint32_t> order;
+    bool has_search_events = true;
     InsertionOptLog log;
     SahCost cost;
     double seconds = 0.0;  // the optimisation with recording
@@ -44,8 +65,21 @@ struct InsertionRecording {
     };
     std::vector<Update> updates;
     std::vector<size_t> tree_costs;  // indices of the TreeCost events (the first: the initial cost)
+    // IncrementalBuild: per inserted primitive, the indices of its LeafAdded and of its
+    // NodeInserted (the LeafAdded's own index for the first primitive, which becomes the root);
+    // and per global update, the index of its first TreeCost and one past its last event.
+    struct Insertion {
+        size_t added = 0, inserted = 0;
+        uint64_t candidates_before = 0;  // CandidatePopped events before `added`
+    };
+    std::vector<Insertion> insertions;
+    struct GlobalUpdate {
+        size_t begin = 0, end = 0;
+    };
+    std::vector<GlobalUpdate> global_updates;
     // C(T) of the one-primitive-per-leaf tree: (events applied, cost) at 0 and after every update
-    // (recomputed incrementally while indexing; exact at every pass end).
+    // and insertion (recomputed incrementally while indexing; exact at every pass end). An
+    // incremental build's tree is the part inserted so far.
     struct CostPoint {
         size_t position;
         double cost;
@@ -71,10 +105,13 @@ Bvh optimised_bvh(const InsertionRecording& r, uint32_t max_leaf, uint32_t max_d
 bool index_insertion_recording(InsertionRecording& r);
 
 // Positions the moves of the replay panel jump to: the position just after the next update is
-// complete (its second NodeInserted applied), or just after the next TreeCost (a pass end).
-// Both return events.size() when there is none.
+// complete (its second NodeInserted applied), just after the next TreeCost (a pass end), just
+// after the next primitive's insertion (incremental builds), or at the end of the next global
+// update (incremental builds). Each returns events.size() when there is none.
 size_t next_update_position(const InsertionRecording& r, size_t position);
 size_t next_pass_position(const InsertionRecording& r, size_t position);
+size_t next_insertion_position(const InsertionRecording& r, size_t position);
+size_t next_global_update_position(const InsertionRecording& r, size_t position);
 
 // What the replay shows at a position (events [0, position) applied).
 struct InsertionStep {
@@ -85,6 +122,8 @@ struct InsertionStep {
         Removed,    // node_removed applied
         Searching,  // search `search` of the update: candidates popped / refits of its insertion
         Inserted,   // node_inserted of search `search` applied
+        Adding,     // incremental build: leaf_added applied, its search / refits under way
+        Added,      // incremental build: the new leaf's node_inserted applied (or it became the root)
     };
     Phase phase = Phase::Start;
     size_t update = SIZE_MAX;       // index into InsertionRecording::updates (SIZE_MAX: none)
@@ -96,7 +135,12 @@ struct InsertionStep {
     uint32_t pass = 0;                                   // passes completed
     uint64_t updates_done = 0;                           // updates complete
     uint64_t candidates = 0;                             // candidates popped so far
-    double cost = 0.0;  // C(T) after the last complete update (or pass)
+    double cost = 0.0;  // C(T) after the last complete update (or pass, or insertion)
+    // Incremental builds: the leaf being (Adding) or just (Added) inserted and its primitive,
+    // primitives in the tree, and the global update the position is in (SIZE_MAX: none).
+    uint32_t leaf = kInvalidId, prim = kInvalidId;
+    uint64_t prims_inserted = 0;
+    size_t global_update = SIZE_MAX;
 };
 InsertionStep describe_insertion_step(const InsertionRecording& r, size_t position);
 
@@ -122,6 +166,8 @@ class InsertionReplayer {
     // the freed nodes; `inserted` of its children re-inserted so far (2: complete).
     const DynRemoval& removal() const { return pending_; }
     int inserted() const { return next_; }
+    // Incremental build: the leaf added and not yet inserted (kInvalidId: none).
+    uint32_t adding() const { return adding_; }
 
   private:
     struct Checkpoint {
@@ -130,6 +176,7 @@ class InsertionReplayer {
         uint32_t root = kInvalidId;
         DynRemoval pending{};
         int next = 2;
+        uint32_t adding = kInvalidId;
     };
     bool apply(const Event& e);
     void restore(const Checkpoint& c);
@@ -139,6 +186,7 @@ class InsertionReplayer {
     DynamicBvh tree_;
     DynRemoval pending_{};
     int next_ = 2;
+    uint32_t adding_ = kInvalidId;  // incremental build: the leaf added, not yet inserted
     size_t position_ = 0;
     bool ok_ = true;
     std::vector<Checkpoint> checkpoints_;  // at 0, interval, 2 * interval, ... as reached

@@ -30,6 +30,8 @@ const char* event_type_name(EventType t) {
             return "refit";
         case EventType::TreeCost:
             return "tree_cost";
+        case EventType::LeafAdded:
+            return "leaf_added";
     }
     return "unknown";
 }

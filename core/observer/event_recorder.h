@@ -43,6 +43,9 @@ struct EventRecorder : NullObserver {
     }
     void refit(uint32_t n) { push(EventType::Refit, n); }
     void tree_cost(float c) { push(EventType::TreeCost, 0, c); }
+    void leaf_added(uint32_t leaf, uint32_t prim) {
+        push(EventType::LeafAdded, leaf, std::bit_cast<float>(prim));
+    }
 };
 
 }  // namespace accelscope

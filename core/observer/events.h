@@ -28,6 +28,7 @@ enum class EventType : uint8_t {
     NodeInserted,    // node = new parent, a = bit_cast<float>(sibling it was inserted beside)
     Refit,           // node
     TreeCost,        // a = whole-tree SAH cost
+    LeafAdded,       // node = new leaf, a = bit_cast<float>(primitive) (BHH15 insertion begins)
 };
 
 // One recorded event: 16 bytes, so a recorder can hold millions.
@@ -57,6 +58,7 @@ struct NullObserver {
     void node_inserted(uint32_t /*new_parent*/, uint32_t /*sibling*/) {}
     void refit(uint32_t /*node*/) {}
     void tree_cost(float /*cost*/) {}
+    void leaf_added(uint32_t /*leaf*/, uint32_t /*prim*/) {}
 };
 
 // Counts what the heatmaps and per-ray statistics show. "Steps" are node visits (NodeEnter).
