@@ -1,7 +1,7 @@
 // `accelscope view [SCENE] [build options] [--build B1,B2,...] [--frames N --screenshot OUT.png]
 //  [--depth-min A --depth-max B] [--leaves-only] [--wireframe] [--select-node N] [--raytrace MODE]
 //  [--stepper-pixel X,Y [--stepper-traversal T] [--stepper-compare T] [--stepper-position N|end]
-//   [--stepper-any-hit]] [--replay [--replay-position N|end]] [--width W --height H] [--headless] [--no-settings]`:
+//   [--stepper-any-hit]] [--replay [--replay-position N|end] [--replay-source optimisation|incremental]] [--width W --height H] [--headless] [--no-settings]`:
 // (with no SCENE, the last scene of the saved settings, when it still loads)
 // the explorer window (or, with --headless, the same frames rendered offscreen through EGL).
 #include "app/cli_common.h"
@@ -31,11 +31,14 @@ struct ViewCommandOptions {
     std::string stepper_pixel, stepper_traversal = traversal_name(Traversal::Stackless), stepper_compare;
     std::string stepper_position;  // a number or "end"
     std::string replay_position;   // a number or "end"
+    std::string replay_source = "optimisation";
 };
 
 // --replay-position into e.replay; prints the problem and returns false when it is bad.
 bool resolve_replay_options(const ViewCommandOptions& o, ExplorerOptions& e) {
-    if (!e.replay.enabled || o.replay_position.empty() || o.replay_position == "end") return true;
+    if (!e.replay.enabled) return true;
+    e.replay.source = o.replay_source == "incremental" ? RecordingKind::IncrementalBuild : RecordingKind::Optimisation;
+    if (o.replay_position.empty() || o.replay_position == "end") return true;
     const auto n = parse_list<size_t>(o.replay_position, 1);
     if (!n) {
         std::cerr << "--replay-position: '" << o.replay_position << "' is neither a non-negative integer nor 'end'\n";
@@ -138,6 +141,11 @@ void add_view_command(CLI::App& app, CommandResult& result) {
         "structure's tree");
     cmd->add_option("--replay-position", opts->replay_position,
                     "replay: events applied, or 'end' (the default)")
+        ->needs(replay);
+    cmd->add_option("--replay-source", opts->replay_source,
+                    "replay: 'optimisation' (BHH13 on the active structure, the default) or 'incremental' (a BHH15 "
+                    "build of the scene with --order, --update-growth ...)")
+        ->check(CLI::IsMember({"optimisation", "incremental"}))
         ->needs(replay);
     CLI::Option* hybrid = cmd->add_option("--hybrid", e.hybrid.rays,
                                           "open the Hybrid panel and decide grid or BVH (HKH11) for this many rays")

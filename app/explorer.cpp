@@ -418,9 +418,10 @@ int run_explorer(const ExplorerOptions& o) {
             stepper_position_pending = false;
             state.stepper.position = std::min(o.stepper.position, state.stepper.end_position());
         }
-        if (replay_pending && state.tree) {
+        if (replay_pending && (state.tree || o.replay.source == RecordingKind::IncrementalBuild)) {
             replay_pending = false;
-            gpu.replay->record(state);
+            state.replay.source = o.replay.source;
+            gpu.replay->record(state, true);  // the start position needs the recording
             state.replay.position = std::min(o.replay.position, state.replay.end_position());
         }
         gpu.replay->update(state, ImGui::GetIO().DeltaTime);

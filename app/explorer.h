@@ -2,6 +2,7 @@
 // The explorer: loads a scene, builds its BVH, and runs the frame loop of the 3D view and the UI
 // panels, in a GLFW window or headless (EGL surfaceless into an offscreen framebuffer).
 #include "core/bvh/build_params.h"
+#include "core/bvh/insertion_replay.h"
 #include "core/accel/traversal.h"
 #include "core/render/render_modes.h"
 #include "render/box_overlay.h"
@@ -26,10 +27,12 @@ struct StepperStart {
     float orbit_degrees = 0.0f;    // then turn the camera about its target, to see the ray from the side
 };
 
-// The optimisation replay at start (`view --replay`): opens the Replay panel and records the BHH13
-// optimisation of the active structure's tree with params.insertion.
+// The replay at start (`view --replay [--replay-source incremental]`): opens the Replay panel and
+// records the BHH13 optimisation of the active structure's tree with params.insertion, or a BHH15
+// incremental build of the scene with params.incremental.
 struct ReplayStart {
     bool enabled = false;
+    RecordingKind source = RecordingKind::Optimisation;
     size_t position = ~size_t(0);  // events applied; ~0 = the end
 };
 

@@ -87,6 +87,7 @@ void ExplorerInspection::draw(const ExplorerState& state, const SceneView& view,
     ViewSettings settings = state.view;
     if (stepper_shown(state) && state.stepper.hide_structure_boxes) settings.show_boxes = false;
     if (replay_shown(state) && state.replay.hide_structure_boxes) settings.show_boxes = false;
+    if (replay_shown(state) && state.replay.incremental()) settings.show_mesh = false;  // drawn by the replay
     if (state.raytrace && have_image_) {
         image_.draw(width, height);
         view.draw_boxes_over(width, height, settings);

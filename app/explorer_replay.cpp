@@ -6,6 +6,8 @@
 #include <vector>
 
 #include "core/bvh/bvh_stats.h"
+#include "core/bvh/incremental_recording.h"
+#include "render/gl.h"
 #include "core/observer/event_names.h"
 #include "core/render/color_map.h"
 #include "ui/replay_colors.h"
@@ -22,10 +24,28 @@ std::string seconds_text(double s) {
 
 }  // namespace
 
-std::string ExplorerReplay::init() { return boxes_.init(); }
+ExplorerReplay::~ExplorerReplay() { worker_.request_stop(); }
 
-void ExplorerReplay::record(ExplorerState& state) {
-    ReplayState& s = state.replay;
+std::string ExplorerReplay::init() {
+    if (std::string err = boxes_.init(); !err.empty()) return err;
+    return ordered_.init();
+}
+
+const BuildPrims& ExplorerReplay::prims() {
+    if (!prims_) prims_ = std::make_unique<BuildPrims>(make_build_prims(scene_));
+    return *prims_;
+}
+
+void ExplorerReplay::record(ExplorerState& state, bool wait) {
+    if (state.replay.source == RecordingKind::IncrementalBuild) {
+        start_incremental(state);
+        if (wait) take_incremental(state, true);
+    } else {
+        record_optimisation(state);
+    }
+}
+
+void ExplorerReplay::record_optimisation(ExplorerState& state) {
     const BuiltStructure* active = state.structures.active();
     if (!state.tree || state.tree->empty() || !active) {
         state.log.error("replay: no structure to optimise");
@@ -35,30 +55,103 @@ void ExplorerReplay::record(ExplorerState& state) {
         state.log.error("replay: " + err);
         return;
     }
-    if (!prims_) prims_ = std::make_unique<BuildPrims>(make_build_prims(scene_));
     auto rec = std::make_shared<InsertionRecording>(record_insertion_optimisation(
-        *state.tree, *prims_, state.params.insertion, active->params.cost));
+        *state.tree, prims(), state.params.insertion, active->params.cost));
     recorded_params_ = active->params;
-    s.params = state.params.insertion;
-    s.structure_name = active->name;
+    state.replay.structure_name = active->name;
+    adopt(state, std::move(rec));
+    const InsertionRecording& r = *state.replay.rec;
+    state.log.info("replay: recorded BHH13 on " + active->name + " in " + seconds_text(r.seconds) +
+                   ", " + std::to_string(r.events.size()) + " events, " +
+                   std::to_string(r.updates.size()) + " updates");
+}
+
+void ExplorerReplay::start_incremental(ExplorerState& state) {
+    if (scene_.size() == 0) {
+        state.log.error("replay: the scene has no triangles to insert");
+        return;
+    }
+    for (const std::string& err :
+         {validate(state.params.incremental), validate(state.params.insertion)})
+        if (!err.empty()) {
+            state.log.error("replay: " + err);
+            return;
+        }
+    worker_.request_stop();  // a running recording is replaced
+    if (worker_.joinable()) worker_.join();
+    const bool search = state.replay.search_events == SearchEvents::On ||
+                        (state.replay.search_events == SearchEvents::Auto &&
+                         scene_.size() <= kRecordSearchEventsMaxPrims);
+    pending_ = std::make_shared<Pending>();
+    pending_params_ = state.params;
+    pending_params_.builder = BvhBuilder::Incremental;
+    const BuildPrims& p = prims();
+    worker_ = std::jthread([pending = pending_, &p, params = pending_params_,
+                            search](std::stop_token stop) {
+        JobControl job{[&](double f) { pending->progress = f; }, stop};
+        InsertionRecording r =
+            record_incremental_build(p, params.incremental, params.insertion, params.cost, search, job);
+        {
+            std::lock_guard lock(pending->mutex);
+            pending->result = std::move(r);
+        }
+        pending->done = true;
+    });
+    state.replay.recording = true;
+    state.replay.record_progress = 0.0f;
+}
+
+void ExplorerReplay::take_incremental(ExplorerState& state, bool wait) {
+    if (!pending_) return;
+    if (wait && worker_.joinable()) worker_.join();
+    state.replay.record_progress = float(pending_->progress.load());
+    if (!pending_->done) return;
+    std::optional<InsertionRecording> r;
+    {
+        std::lock_guard lock(pending_->mutex);
+        r = std::move(pending_->result);
+    }
+    const bool cancelled = worker_.get_stop_token().stop_requested();
+    pending_.reset();
+    state.replay.recording = false;
+    if (!r || r->events.empty()) {
+        state.log.error(cancelled ? "replay: recording cancelled"
+                                  : "replay: the recorded incremental build does not replay its "
+                                    "tree (a global update reverted? keep 'reject worse updates' on)");
+        return;
+    }
+    recorded_params_ = pending_params_;
+    state.replay.structure_name.clear();
+    auto rec = std::make_shared<InsertionRecording>(std::move(*r));
+    const std::string what = "replay: recorded BHH15 on the scene in " + seconds_text(rec->seconds) +
+                             ", " + std::to_string(rec->events.size()) + " events (" +
+                             std::to_string(rec->bytes() >> 20) + " MiB), " +
+                             std::to_string(rec->global_updates.size()) + " global updates" +
+                             (rec->has_search_events ? "" : "; searches not recorded (big scene)");
+    adopt(state, std::move(rec));
+    state.log.info(what);
+}
+
+void ExplorerReplay::adopt(ExplorerState& state, std::shared_ptr<const InsertionRecording> rec) {
+    ReplayState& s = state.replay;
+    s.params = recorded_params_.insertion;
     s.rec = std::move(rec);
     s.position = std::min(s.position, s.end_position());
     s.playing = false;
     s.play_clock = 0.0;
-    state.log.info("replay: recorded BHH13 on " + active->name + " in " +
-                   seconds_text(s.rec->seconds) + ", " + std::to_string(s.rec->events.size()) +
-                   " events, " + std::to_string(s.rec->updates.size()) + " updates");
 }
 
 void ExplorerReplay::add_structure(ExplorerState& state) {
     const InsertionRecording& r = *state.replay.rec;
     BuiltStructure b;
     b.params = recorded_params_;
-    if (b.params.builder != BvhBuilder::InsertionOpt) b.params.insertion_from = b.params.builder;
-    if (b.params.insertion_from == BvhBuilder::InsertionOpt)
-        b.params.insertion_from = BvhBuilder::BinnedSah;
-    b.params.builder = BvhBuilder::InsertionOpt;
-    b.params.insertion = state.replay.params;
+    if (r.kind == RecordingKind::Optimisation) {
+        if (b.params.builder != BvhBuilder::InsertionOpt) b.params.insertion_from = b.params.builder;
+        if (b.params.insertion_from == BvhBuilder::InsertionOpt)
+            b.params.insertion_from = BvhBuilder::BinnedSah;
+        b.params.builder = BvhBuilder::InsertionOpt;
+        b.params.insertion = state.replay.params;
+    }
     b.bvh = optimised_bvh(r, b.params.max_leaf, b.params.max_depth);
     if (b.bvh.empty()) {
         state.log.error("replay: the recording does not replay");
@@ -67,16 +160,23 @@ void ExplorerReplay::add_structure(ExplorerState& state) {
     b.stats = compute_stats(b.bvh, b.params.cost);
     b.seconds = r.seconds;
     const BuiltStructure& added = state.structures.add(std::move(b));
-    state.log.info("replay: added " + added.name + " (the optimised tree of " +
-                   state.replay.structure_name + ")");
+    state.log.info("replay: added " + added.name +
+                   (r.kind == RecordingKind::Optimisation
+                        ? " (the optimised tree of " + state.replay.structure_name + ")"
+                        : std::string(" (the recorded incremental build)")));
 }
 
-void ExplorerReplay::update(ExplorerState& state, double dt) {
+void ExplorerReplay::update(ExplorerState& state, double dt, bool wait) {
     ReplayState& s = state.replay;
     if (s.record_requested) {
         s.record_requested = false;
-        record(state);
+        record(state, wait);
     }
+    if (s.cancel_requested) {
+        s.cancel_requested = false;
+        worker_.request_stop();
+    }
+    take_incremental(state, wait);
     if (!s.rec) {
         replayer_.reset();
         rec_.reset();
@@ -99,12 +199,23 @@ void ExplorerReplay::update(ExplorerState& state, double dt) {
         if (s.position == s.end_position()) s.playing = false;
     }
     s.position = std::min(s.position, s.end_position());
-    if (s.position != shown_) {
+    s.tree_depth = std::clamp(s.tree_depth, 0, ReplayState::kMaxTreeDepth);
+    if (s.position != shown_ || s.tree_depth != shown_depth_) {
         shown_ = s.position;
+        shown_depth_ = s.tree_depth;
         if (!replayer_->seek(s.position))
             state.log.error("replay: the recording does not fit its tree");
         s.step = describe_insertion_step(*rec_, s.position);
         rebuild_overlay(state);
+    }
+    if (rec_->kind == RecordingKind::IncrementalBuild && ordered_for_ != rec_.get()) {
+        // The triangles in insertion order: the first k drawn are the k inserted.
+        Scene ordered;
+        ordered.triangles.reserve(rec_->order.size());
+        for (uint32_t prim : rec_->order) ordered.triangles.push_back(scene_.triangles[prim]);
+        ordered.bounds = scene_.bounds;
+        ordered_.upload(ordered, false);
+        ordered_for_ = rec_.get();
     }
 }
 
@@ -129,6 +240,18 @@ void ExplorerReplay::rebuild_overlay(const ExplorerState& state) {
     const bool removed = st.phase == InsertionStep::Phase::Removed ||
                          st.phase == InsertionStep::Phase::Searching ||
                          st.phase == InsertionStep::Phase::Inserted;
+    // An incremental build: the tree built so far, to the panel's depth, under the roles.
+    if (r.kind == RecordingKind::IncrementalBuild && s.tree_depth > 0 && !t.empty()) {
+        std::vector<std::pair<uint32_t, int>> stack{{t.root, 0}};
+        while (!stack.empty()) {
+            const auto [n, d] = stack.back();
+            stack.pop_back();
+            add(n, kTree, 0.0f);
+            const DynNode& node = t.nodes[n];
+            if (!node.is_leaf() && d + 1 < s.tree_depth)
+                for (uint32_t c : node.child) stack.emplace_back(c, d + 1);
+        }
+    }
     // The candidates popped so far by the search shown, by induced cost.
     if (st.search >= 0) {
         const float span = st.induced_max - st.induced_min;
@@ -149,8 +272,10 @@ void ExplorerReplay::rebuild_overlay(const ExplorerState& state) {
         add(st.removed, kRemoved, 3.0f);
     else if (removed)
         add_box(merge(t.nodes[rm.detached[0]].box, t.nodes[rm.detached[1]].box), kRemoved, 3.0f);
+    if (st.phase == InsertionStep::Phase::Adding) add(st.leaf, kInserting, -1.0f);
     // The chosen position last, over the others.
-    if (st.phase == InsertionStep::Phase::Inserted) {
+    if (st.phase == InsertionStep::Phase::Inserted || st.phase == InsertionStep::Phase::Added) {
+        if (st.phase == InsertionStep::Phase::Added) add(st.leaf, kInserting, -1.0f);
         add(st.sibling, kSibling, 0.0f);
         add(st.parent, kParent, 1.5f);
     }
@@ -160,6 +285,19 @@ void ExplorerReplay::rebuild_overlay(const ExplorerState& state) {
 void ExplorerReplay::draw(const ExplorerState& state, const SceneView& view, uint32_t width,
                           uint32_t height) const {
     if (!replay_shown(state) || !replayer_) return;
+    if (rec_->kind == RecordingKind::IncrementalBuild && ordered_for_ == rec_.get() && height > 0) {
+        // The inserted triangles as the mesh, the one being inserted in its role's colour, the
+        // rest ghosted (the Inspection view leaves the scene mesh out while this shows).
+        const glm::mat4 v = view.camera().view();
+        const glm::mat4 p = view.camera().projection(float(width) / float(height));
+        const size_t k = state.replay.step.prims_inserted, n = rec_->order.size();
+        const bool adding = state.replay.step.phase == InsertionStep::Phase::Adding;
+        const Rgba8 c = replay_colors::kInserting;
+        glEnable(GL_DEPTH_TEST);
+        ordered_.draw_range(v, p, 0, k, glm::vec3(0.82f, 0.80f, 0.76f), 1.0f, state.view.smooth);
+        if (adding) ordered_.draw_range(v, p, k, 1, glm::vec3(c.r, c.g, c.b) / 255.0f, 1.0f);
+        ordered_.draw_range(v, p, k + adding, n - k - adding, glm::vec3(0.55f, 0.6f, 0.7f), 0.12f);
+    }
     boxes_.draw(view.view_projection(width, height), false);
 }
 
@@ -177,6 +315,11 @@ void ExplorerReplay::report(const ExplorerState& state) const {
         else if (e.type != EventType::TreeCost)
             what += " node " + std::to_string(e.node);
     }
+    if (r.kind == RecordingKind::IncrementalBuild)
+        std::printf("replay     BHH15 build: %llu of %zu triangles inserted, global update %s of %zu\n",
+                    static_cast<unsigned long long>(s.step.prims_inserted), r.order.size(),
+                    s.step.global_update != SIZE_MAX ? std::to_string(s.step.global_update + 1).c_str() : "-",
+                    r.global_updates.size());
     std::printf(
         "replay     %zu events (%zu bytes), step %zu: %s, update %llu of %zu, pass %u, cost %.6g\n",
         r.events.size(), r.bytes(), s.position, what.c_str(),

@@ -96,9 +96,9 @@ std::string MeshRenderer::init() {
     return {};
 }
 
-void MeshRenderer::upload(const Scene& scene) {
+void MeshRenderer::upload(const Scene& scene, bool lod) {
     fill(full_, scene.triangles);
-    fill(lod_, scene.size() > kLodThreshold ? simplify_to(scene.triangles, scene.bounds, kLodTriangles)
+    fill(lod_, lod && scene.size() > kLodThreshold ? simplify_to(scene.triangles, scene.bounds, kLodTriangles)
                                             : std::vector<Triangle>{});
     ++generation_;
 }
@@ -114,6 +114,7 @@ void MeshRenderer::draw(const glm::mat4& view, const glm::mat4& projection, bool
     glUniform3f(program_.uniform("u_wire_color"), 0.10f, 0.10f, 0.12f);
     glUniform1i(program_.uniform("u_wire"), 0);
     glUniform1i(program_.uniform("u_smooth"), smooth ? 1 : 0);
+    glUniform1f(program_.uniform("u_alpha"), 1.0f);
     glBindVertexArray(b.vao);
     if (wireframe) {
         glEnable(GL_POLYGON_OFFSET_FILL);
@@ -128,6 +129,33 @@ void MeshRenderer::draw(const glm::mat4& view, const glm::mat4& projection, bool
         glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
     }
     glBindVertexArray(0);
+}
+
+void MeshRenderer::draw_range(const glm::mat4& view, const glm::mat4& projection, size_t first,
+                              size_t count, const glm::vec3& color, float alpha, bool smooth) const {
+    first = std::min(first, full_.triangles);
+    count = std::min(count, full_.triangles - first);
+    if (count == 0) return;
+    program_.use();
+    glUniformMatrix4fv(program_.uniform("u_view"), 1, GL_FALSE, glm::value_ptr(view));
+    glUniformMatrix4fv(program_.uniform("u_proj"), 1, GL_FALSE, glm::value_ptr(projection));
+    glUniform3f(program_.uniform("u_base_color"), color.r, color.g, color.b);
+    glUniform1i(program_.uniform("u_wire"), 0);
+    glUniform1i(program_.uniform("u_smooth"), smooth ? 1 : 0);
+    glUniform1f(program_.uniform("u_alpha"), alpha);
+    const bool ghost = alpha < 1.0f;
+    if (ghost) {
+        glEnable(GL_BLEND);
+        glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+        glDepthMask(GL_FALSE);
+    }
+    glBindVertexArray(full_.vao);
+    glDrawArrays(GL_TRIANGLES, GLint(first * 3), GLsizei(count * 3));
+    glBindVertexArray(0);
+    if (ghost) {
+        glDepthMask(GL_TRUE);
+        glDisable(GL_BLEND);
+    }
 }
 
 }  // namespace accelscope

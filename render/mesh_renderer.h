@@ -30,11 +30,17 @@ class MeshRenderer {
     std::string init();
     // Uploads the triangles (36 bytes per triangle) and their smooth normals (36 more). A mesh of
     // more than kLodThreshold triangles also gets its level of detail (mesh_lod.h: at most
-    // kLodTriangles), which the view draws while the camera moves.
-    void upload(const Scene& scene);
+    // kLodTriangles), which the view draws while the camera moves, unless `lod` is false.
+    void upload(const Scene& scene, bool lod = true);
     // `lod`: draw the level of detail instead (when there is one).
     void draw(const glm::mat4& view, const glm::mat4& projection, bool wireframe, bool smooth = false,
               bool lod = false) const;
+    // Triangles [first, first + count) of the full mesh in one colour; alpha < 1 draws them as a
+    // ghost (blended, no depth writes, so whatever is drawn opaque before shows through). The
+    // incremental build view draws the inserted triangles (uploaded in insertion order) opaque
+    // and the rest ghosted.
+    void draw_range(const glm::mat4& view, const glm::mat4& projection, size_t first, size_t count,
+                    const glm::vec3& color, float alpha, bool smooth = false) const;
     size_t triangle_count() const { return full_.triangles; }
     bool has_lod() const { return lod_.triangles > 0; }
     size_t lod_triangle_count() const { return lod_.triangles; }

@@ -1,10 +1,12 @@
-// Optimisation replay (BHH13, ALGORITHMS.md sections 5 and 9): record the insertion-based
-// optimisation of a copy of the active structure's tree with the BHH13 parameters, then step
-// forward and back, run to the end of the update or of the pass, scrub, or auto-play over the
-// recorded events. Shows the current event and what it means, the pass, the update, the counts,
-// the tree cost, and the tree-cost curve over the events with the current step marked (a click on
-// the curve moves there). The 3D overlay (app/explorer_replay.cpp) shows the removed node, the
-// candidates popped by the current search coloured by induced cost, and the chosen position.
+// Replay (BHH13 and BHH15, ALGORITHMS.md sections 5, 6 and 9): record the insertion-based
+// optimisation of a copy of the active structure's tree, or an incremental build of the scene,
+// then step forward and back, run to the end of the update, of the pass, of the insertion or of
+// the global update, scrub, or auto-play over the recorded events. Shows the current event and
+// what it means, the pass, the update, the counts, the tree cost, and the tree-cost curve over the
+// events with the current step and the global updates marked (a click on the curve moves there).
+// The 3D overlay (app/explorer_replay.cpp) shows the removed node or the leaf being inserted, the
+// candidates popped by the current search coloured by induced cost, and the chosen position; for
+// an incremental build also the tree so far and the inserted triangles (the rest ghosted).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -13,16 +15,13 @@
 #include "core/observer/event_names.h"
 #include "core/render/color_map.h"
 #include "ui/imgui_include.h"
+#include "ui/insertion_parameters.h"
 #include "ui/panels.h"
 #include "ui/replay_colors.h"
 
 namespace accelscope {
 
 namespace {
-
-constexpr InsertionMeasure kMeasures[] = {InsertionMeasure::Comb, InsertionMeasure::Sum,
-                                          InsertionMeasure::Min, InsertionMeasure::Area,
-                                          InsertionMeasure::Random};
 
 ImU32 to_u32(Rgba8 c) { return IM_COL32(c.r, c.g, c.b, 255); }
 
@@ -33,8 +32,14 @@ void color_swatch(Rgba8 c, const char* label) {
     ImGui::TextUnformatted(label);
 }
 
-void legend(const InsertionStep& st) {
+void legend(const ReplayState& s) {
     using namespace replay_colors;
+    const InsertionStep& st = s.step;
+    if (s.incremental()) {
+        color_swatch(kTree, "tree so far");
+        ImGui::SameLine();
+        ImGui::TextDisabled("(grey ghost: triangles not inserted yet)");
+    }
     color_swatch(kRemoved, "removed node");
     ImGui::SameLine();
     color_swatch(kInserting, "being inserted");
@@ -80,6 +85,10 @@ const char* phase_text(InsertionStep::Phase p) {
             return "searching";
         case InsertionStep::Phase::Inserted:
             return "inserted";
+        case InsertionStep::Phase::Adding:
+            return "inserting a triangle (search)";
+        case InsertionStep::Phase::Added:
+            return "triangle inserted";
     }
     return "";
 }
@@ -106,11 +115,18 @@ void cost_curve(ReplayState& s) {
     ImDrawList* dl = ImGui::GetWindowDrawList();
     dl->AddRectFilled(p0, p1, IM_COL32(20, 20, 26, 255));
     dl->AddRect(p0, p1, IM_COL32(90, 90, 100, 255));
+    const double n = double(std::max<size_t>(1, r.events.size()));
+    const auto px = [&](size_t pos) { return p0.x + float(double(pos) / n) * w; };
+    // Incremental builds: the global updates as shaded spans (under the curve).
+    for (const auto& g : r.global_updates) {
+        const Rgba8 c = replay_colors::kGlobalUpdate;
+        dl->AddRectFilled(ImVec2(px(g.begin), p0.y + 1), ImVec2(std::max(px(g.end), px(g.begin) + 1.0f), p1.y - 1),
+                          IM_COL32(c.r, c.g, c.b, 60));
+        dl->AddLine(ImVec2(px(g.begin), p0.y + 1), ImVec2(px(g.begin), p1.y - 1), IM_COL32(c.r, c.g, c.b, 255), 1.5f);
+    }
     dl->AddText(ImVec2(origin.x, p0.y), IM_COL32(200, 200, 200, 255), top);
     dl->AddText(ImVec2(origin.x, p1.y - ImGui::GetTextLineHeight()), IM_COL32(200, 200, 200, 255),
                 bottom);
-    const double n = double(std::max<size_t>(1, r.events.size()));
-    const auto px = [&](size_t pos) { return p0.x + float(double(pos) / n) * w; };
     const auto py = [&](double c) {
         return p1.y - 3.0f - float((c - lo) / (hi - lo)) * (h - 6.0f);
     };
@@ -147,32 +163,29 @@ void cost_curve(ReplayState& s) {
         s.playing = false;
     }
     if (ImGui::IsItemHovered())
-        ImGui::SetTooltip("click or drag to move the replay there; faint lines: pass ends");
+        ImGui::SetTooltip(r.global_updates.empty()
+                              ? "click or drag to move the replay there; faint lines: pass ends"
+                              : "click or drag to move the replay there; orange spans: global updates "
+                                "(BHH13 passes), faint lines: pass ends");
     ImGui::SetCursorScreenPos(ImVec2(origin.x, p1.y + 2));
     ImGui::TextDisabled("events 0 .. %zu (x); the marker: event %zu, cost %.6g", r.events.size(),
                         s.position, s.step.cost);
 }
 
-void parameters(ExplorerState& state) {
-    InsertionOptParams& p = state.params.insertion;
-    if (ImGui::BeginCombo("measure", measure_name(p.measure))) {
-        for (InsertionMeasure m : kMeasures)
-            if (ImGui::Selectable(measure_name(m), m == p.measure)) p.measure = m;
+void search_events_combo(ReplayState& s) {
+    static constexpr SearchEvents kOptions[] = {SearchEvents::Auto, SearchEvents::On, SearchEvents::Off};
+    const auto name = [](SearchEvents e) {
+        return e == SearchEvents::Auto ? "auto" : e == SearchEvents::On ? "on" : "off";
+    };
+    if (ImGui::BeginCombo("search events", name(s.search_events))) {
+        for (SearchEvents e : kOptions)
+            if (ImGui::Selectable(name(e), e == s.search_events)) s.search_events = e;
         ImGui::EndCombo();
     }
     if (ImGui::IsItemHovered())
-        ImGui::SetTooltip("inefficiency measure that picks the nodes to re-insert");
-    float batch = float(p.batch_fraction * 100.0);
-    if (ImGui::DragFloat("batch %", &batch, 0.05f, 0.001f, 100.0f, "%.3f",
-                         ImGuiSliderFlags_AlwaysClamp))
-        p.batch_fraction = batch / 100.0;
-    if (ImGui::IsItemHovered()) ImGui::SetTooltip("inner nodes re-inserted per pass, in percent");
-    int passes = int(p.max_passes);
-    if (ImGui::InputInt("max passes", &passes))
-        p.max_passes = uint32_t(std::clamp<int64_t>(passes, 0, InsertionOptParams::kMaxPasses));
-    ImGui::Checkbox("reject worse updates", &p.reject_worse);
-    if (ImGui::IsItemHovered())
-        ImGui::SetTooltip("roll back an update that does not lower the cost (off: plain BHH13)");
+        ImGui::SetTooltip("record the candidates and refits of every insertion's search (about 100 events of "
+                          "16 bytes per triangle); auto: on up to %zu triangles",
+                          kRecordSearchEventsMaxPrims);
 }
 
 }  // namespace
@@ -186,39 +199,67 @@ void draw_replay_panel(ExplorerState& state) {
         return;
     }
     ReplayState& s = state.replay;
-    if (!state.tree) {
-        ImGui::TextDisabled("build a structure first");
-        ImGui::End();
-        return;
+    int source = int(s.source);
+    ImGui::RadioButton("BHH13 optimisation", &source, int(RecordingKind::Optimisation));
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("record the insertion-based optimisation of the active structure");
+    ImGui::SameLine();
+    ImGui::RadioButton("BHH15 incremental build", &source, int(RecordingKind::IncrementalBuild));
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("record an incremental build of the whole scene");
+    s.source = RecordingKind(source);
+    const bool incremental_source = s.source == RecordingKind::IncrementalBuild;
+    const bool can_record = incremental_source || state.tree;
+    if (!can_record) ImGui::TextDisabled("build a BVH first: BHH13 optimises the active structure");
+    if (ImGui::TreeNode(incremental_source ? "BHH15 parameters" : "BHH13 parameters")) {
+        draw_insertion_parameters(state.params, {false, incremental_source, false});
+        if (incremental_source) search_events_combo(s);
+        ImGui::TreePop();
     }
-    ImGui::TextUnformatted("BHH13 insertion-based optimisation");
-    parameters(state);
-    const std::string err = validate(state.params.insertion);
-    ImGui::BeginDisabled(!err.empty());
+    std::string err = validate(state.params.insertion);
+    if (err.empty() && incremental_source) err = validate(state.params.incremental);
+    ImGui::BeginDisabled(!err.empty() || !can_record || s.recording);
     if (ImGui::Button("Record")) s.record_requested = true;
     ImGui::EndDisabled();
     if (ImGui::IsItemHovered())
-        ImGui::SetTooltip(
-            "optimise a copy of the active structure's tree, recording every step (the structure "
-            "itself is unchanged)");
+        ImGui::SetTooltip(incremental_source
+                              ? "build the scene's BVH incrementally on a background job, recording every "
+                                "insertion and global update"
+                              : "optimise a copy of the active structure's tree, recording every step (the "
+                                "structure itself is unchanged)");
     if (!err.empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.4f, 1), "%s", err.c_str());
+    if (s.recording) {
+        ImGui::ProgressBar(s.record_progress, ImVec2(-70.0f, 0.0f));
+        ImGui::SameLine();
+        if (ImGui::Button("Cancel")) s.cancel_requested = true;
+    }
     if (!s.has_recording()) {
-        ImGui::TextDisabled(
-            "record to replay the optimisation of %s",
-            state.structures.active() ? state.structures.active()->name.c_str() : "-");
+        if (incremental_source)
+            ImGui::TextDisabled("record to replay the incremental build of the scene");
+        else
+            ImGui::TextDisabled("record to replay the optimisation of %s",
+                                state.structures.active() ? state.structures.active()->name.c_str() : "-");
         ImGui::End();
         return;
     }
     const InsertionRecording& r = *s.rec;
+    const bool incremental = s.incremental();
     ImGui::SameLine();
     if (ImGui::Button("Add result as a structure")) s.add_structure_requested = true;
     if (ImGui::IsItemHovered())
-        ImGui::SetTooltip("put the optimised (compacted) tree into the Structures list");
-    ImGui::TextDisabled("on %s, %.3f s: %zu events (%zu bytes)", s.structure_name.c_str(),
-                        r.seconds, r.events.size(), r.bytes());
-    ImGui::TextDisabled("%zu updates in %zu passes, cost %.6g -> %.6g%s", r.updates.size(),
-                        r.log.passes.size(), r.log.initial_cost, r.log.final_cost,
-                        r.log.reverted ? " (reverted)" : "");
+        ImGui::SetTooltip(incremental ? "put the built (compacted) tree into the Structures list"
+                                      : "put the optimised (compacted) tree into the Structures list");
+    if (incremental) {
+        ImGui::TextDisabled("BHH15 on the scene, %.3f s: %zu events (%zu bytes, %.1f per triangle)%s", r.seconds,
+                            r.events.size(), r.bytes(), double(r.events.size()) / double(std::max<size_t>(1, r.order.size())),
+                            r.has_search_events ? "" : ", searches not recorded");
+        ImGui::TextDisabled("%zu triangles, %zu global updates, %zu passes, final cost %.6g", r.order.size(),
+                            r.global_updates.size(), r.log.passes.size(), r.log.final_cost);
+    } else {
+        ImGui::TextDisabled("on %s, %.3f s: %zu events (%zu bytes)", s.structure_name.c_str(),
+                            r.seconds, r.events.size(), r.bytes());
+        ImGui::TextDisabled("%zu updates in %zu passes, cost %.6g -> %.6g%s", r.updates.size(),
+                            r.log.passes.size(), r.log.initial_cost, r.log.final_cost,
+                            r.log.reverted ? " (reverted)" : "");
+    }
     ImGui::Separator();
     // Controls.
     if (ImGui::Button("|<")) replay_move(s, ReplayMove::Start);
@@ -244,6 +285,14 @@ void draw_replay_panel(ExplorerState& state) {
     if (ImGui::Button("pass")) replay_move(s, ReplayMove::NextPass);
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("to the end of the pass (its tree cost)");
     ImGui::SameLine();
+    if (incremental) {
+        if (ImGui::Button("insertion")) replay_move(s, ReplayMove::NextInsertion);
+        if (ImGui::IsItemHovered()) ImGui::SetTooltip("to the end of the next triangle's insertion");
+        ImGui::SameLine();
+        if (ImGui::Button("global")) replay_move(s, ReplayMove::NextGlobalUpdate);
+        if (ImGui::IsItemHovered()) ImGui::SetTooltip("to the end of the next global update");
+        ImGui::SameLine();
+    }
     if (ImGui::Button(">|")) replay_move(s, ReplayMove::End);
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("end (the optimised tree)");
     const size_t end = s.end_position();
@@ -254,13 +303,28 @@ void draw_replay_panel(ExplorerState& state) {
     }
     ImGui::SliderFloat("speed", &s.speed, ReplayState::kMinSpeed, ReplayState::kMaxSpeed,
                        "%.0f events/s", ImGuiSliderFlags_Logarithmic);
-    legend(s.step);
+    legend(s);
     ImGui::Checkbox("hide the structure's boxes", &s.hide_structure_boxes);
+    if (incremental) {
+        ImGui::SameLine();
+        ImGui::SetNextItemWidth(90.0f);
+        ImGui::SliderInt("tree depth", &s.tree_depth, 0, ReplayState::kMaxTreeDepth);
+        if (ImGui::IsItemHovered()) ImGui::SetTooltip("the tree built so far is drawn to this depth (0: not drawn)");
+    }
     ImGui::Separator();
     // The state at the position.
     const InsertionStep& st = s.step;
     ImGui::Text("event %zu / %zu, pass %u of %zu, %s", s.position, end, st.pass,
                 r.log.passes.size(), phase_text(st.phase));
+    if (incremental) {
+        ImGui::Text("triangles inserted %llu / %zu", static_cast<unsigned long long>(st.prims_inserted),
+                    r.order.size());
+        if (st.global_update != SIZE_MAX)
+            ImGui::Text("in global update %zu / %zu", st.global_update + 1, r.global_updates.size());
+        if (st.leaf != kInvalidId)
+            ImGui::Text("triangle %u as leaf %u%s", st.prim, st.leaf,
+                        st.phase == InsertionStep::Phase::Added && st.parent != kInvalidId ? "" : " (searching)");
+    }
     if (st.update != SIZE_MAX)
         ImGui::Text("update %zu / %zu: node %u removed", st.update + 1, r.updates.size(),
                     st.removed);
@@ -268,7 +332,8 @@ void draw_replay_panel(ExplorerState& state) {
                 static_cast<unsigned long long>(st.updates_done),
                 static_cast<unsigned long long>(st.candidates));
     ImGui::Text("tree cost %.6g", st.cost);
-    if (st.phase == InsertionStep::Phase::Inserted)
+    if ((st.phase == InsertionStep::Phase::Inserted || st.phase == InsertionStep::Phase::Added) &&
+        st.parent != kInvalidId)
         ImGui::Text("inserted beside node %u under node %u", st.sibling, st.parent);
     if (s.position > 0) {
         const Event& e = r.events[s.position - 1];

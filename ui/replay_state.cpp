@@ -23,6 +23,12 @@ void replay_move(ReplayState& s, ReplayMove move) {
         case ReplayMove::NextPass:
             s.position = next_pass_position(*s.rec, s.position);
             break;
+        case ReplayMove::NextInsertion:
+            s.position = next_insertion_position(*s.rec, s.position);
+            break;
+        case ReplayMove::NextGlobalUpdate:
+            s.position = next_global_update_position(*s.rec, s.position);
+            break;
         case ReplayMove::End:
             s.position = end;
             break;

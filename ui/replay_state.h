@@ -1,25 +1,39 @@
 #pragma once
-// What the optimisation replay panel (ui/replay_panel.cpp) edits and shows (BHH13, ALGORITHMS.md
-// sections 5 and 9). The panel asks for a recording and moves the position; the app
-// (app/explorer_replay.h) optimises a copy of the active structure's tree with the BHH13
-// parameters of the Structure panel while recording the events, replays them up to the position,
-// advances auto-play and draws the 3D overlay.
+// What the replay panel (ui/replay_panel.cpp) edits and shows (BHH13 and BHH15, ALGORITHMS.md
+// sections 5, 6 and 9). The panel asks for a recording and moves the position; the app
+// (app/explorer_replay.h) records either the BHH13 optimisation of a copy of the active
+// structure's tree or a BHH15 incremental build of the scene, with the parameters of the
+// Structure panel, replays the events up to the position, advances auto-play and draws the 3D
+// overlay.
 #include <cstdint>
 #include <memory>
 #include <string>
 
+#include "core/bvh/incremental_recording.h"
 #include "core/bvh/insertion_replay.h"
 
 namespace accelscope {
 
+// Whether an incremental build records the candidates and refits of its searches.
+enum class SearchEvents : uint8_t { Auto, On, Off };  // Auto: on up to kRecordSearchEventsMaxPrims
+
 struct ReplayState {
+    // What Record records: BHH13 on the active tree, or BHH15 from nothing.
+    RecordingKind source = RecordingKind::Optimisation;
+    SearchEvents search_events = SearchEvents::Auto;
+
     // Requests the panel raises; the app clears them.
-    bool record_requested = false;         // optimise a copy of the active tree, recording
-    bool add_structure_requested = false;  // put the optimised tree into the structure list
+    bool record_requested = false;         // record (source), replacing the recording
+    bool cancel_requested = false;         // stop a recording running in the background
+    bool add_structure_requested = false;  // put the optimised / built tree into the structure list
+
+    // A recording running in the background (incremental builds; set by the app).
+    bool recording = false;
+    float record_progress = 0.0f;
 
     // The recording (set by the app; null before the first Record, or after a scene change).
     std::shared_ptr<const InsertionRecording> rec;
-    std::string structure_name;  // the structure it was recorded on
+    std::string structure_name;  // the structure it was recorded on ("" for an incremental build)
     InsertionOptParams params;   // what it was recorded with
 
     // Position: events applied.
@@ -28,17 +42,24 @@ struct ReplayState {
     float speed = 200.0f;              // auto-play: events per second
     double play_clock = 0.0;           // seconds of auto-play not yet turned into events (app)
     bool hide_structure_boxes = true;  // while the replay shows, only its boxes are drawn
+    // Incremental builds: the tree built so far is drawn to this depth (0: not drawn); the
+    // triangles not yet inserted are drawn ghosted.
+    int tree_depth = 5;
+    static constexpr int kMaxTreeDepth = 16;
 
     InsertionStep step;  // at the position (app)
 
     static constexpr float kMinSpeed = 1.0f, kMaxSpeed = 100000.0f;
 
     bool has_recording() const { return rec != nullptr; }
+    bool incremental() const { return rec && rec->kind == RecordingKind::IncrementalBuild; }
     size_t end_position() const { return rec ? rec->events.size() : 0; }
 };
 
 // Moves of the replay position (buttons, keys and auto-play go through this).
-enum class ReplayMove : uint8_t { Start, Back, Forward, NextUpdate, NextPass, End };
+// NextInsertion and NextGlobalUpdate: incremental builds (the end of the next primitive's
+// insertion, of the next global update).
+enum class ReplayMove : uint8_t { Start, Back, Forward, NextUpdate, NextPass, NextInsertion, NextGlobalUpdate, End };
 void replay_move(ReplayState& s, ReplayMove move);
 
 }  // namespace accelscope

@@ -8,6 +8,7 @@ uniform vec3 u_base_color;
 uniform vec3 u_wire_color;
 uniform bool u_wire;  // second pass of the wireframe: constant colour
 uniform bool u_smooth;  // interpolated per-vertex normals instead of the face normal
+uniform float u_alpha;  // 1: opaque; below: a ghost blended over (MeshRenderer::draw_range)
 
 out vec4 frag_color;
 
@@ -19,5 +20,5 @@ void main() {
     // Derivatives of the interpolated position are constant over a triangle: its exact plane.
     vec3 n = u_smooth ? normalize(v_view_normal) : normalize(cross(dFdx(v_view_pos), dFdy(v_view_pos)));
     float c = abs(dot(n, normalize(-v_view_pos)));
-    frag_color = vec4(u_base_color * (0.15 + 0.85 * c), 1.0);
+    frag_color = vec4(u_base_color * (0.15 + 0.85 * c), u_alpha);
 }
