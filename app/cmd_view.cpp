@@ -8,6 +8,7 @@
 #include "app/commands.h"
 #include "app/explorer.h"
 #include "ui/hybrid_state.h"
+#include "ui/replay_state.h"
 #include "app/parse_list.h"
 
 #include <cstdlib>
@@ -142,6 +143,20 @@ void add_view_command(CLI::App& app, CommandResult& result) {
     cmd->add_option("--replay-position", opts->replay_position,
                     "replay: events applied, or 'end' (the default)")
         ->needs(replay);
+    CLI::Option* stream = cmd->add_flag(
+        "--stream-preview", e.replay.stream,
+        "open the Replay panel's streaming preview: insert the scene with BHH15 (--order is replaced by nearest the "
+        "camera first) in chunks while the ray-traced view renders from the tree built so far");
+    cmd->add_option("--stream-chunks", e.replay.stream_chunks, "streaming preview: chunks the scene arrives in")
+        ->check(CLI::Range(1u, ReplayState::Stream::kMaxChunks))
+        ->needs(stream);
+    cmd->add_option("--stream-delay", e.replay.stream_delay_ms, "streaming preview: pause after each chunk, in ms")
+        ->check(CLI::Range(0.0f, ReplayState::Stream::kMaxDelayMs))
+        ->needs(stream);
+    cmd->add_option("--stream-stop-after", e.replay.stream_stop_after,
+                    "streaming preview: stop once this many chunks are in (to look at a partial scene)")
+        ->check(CLI::Range(1u, ReplayState::Stream::kMaxChunks))
+        ->needs(stream);
     cmd->add_option("--replay-source", opts->replay_source,
                     "replay: 'optimisation' (BHH13 on the active structure, the default) or 'incremental' (a BHH15 "
                     "build of the scene with --order, --update-growth ...)")

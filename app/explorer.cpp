@@ -265,7 +265,14 @@ int run_explorer(const ExplorerOptions& o) {
             for (size_t i = 0; i < kPanelCount; ++i)
                 if (std::string_view(panel_names()[i]) == name) state.panel_open[i] = false;
     }
-    if (o.replay.enabled) state.panel_open[kReplayPanel] = true;
+    if (o.replay.enabled || o.replay.stream) state.panel_open[kReplayPanel] = true;
+    if (o.replay.stream) {
+        state.replay.stream.chunks = o.replay.stream_chunks;
+        state.replay.stream.delay_ms = o.replay.stream_delay_ms;
+        state.replay.stream.stop_after = o.replay.stream_stop_after;
+        state.replay.stream.start_requested = true;
+        state.replay.source = RecordingKind::IncrementalBuild;
+    }
     if (o.stepper.enabled) {
         state.panel_open[kStepperPanel] = true;
         state.stepper.traversal = o.stepper.traversal;
@@ -424,7 +431,7 @@ int run_explorer(const ExplorerOptions& o) {
             gpu.replay->record(state, true);  // the start position needs the recording
             state.replay.position = std::min(o.replay.position, state.replay.end_position());
         }
-        gpu.replay->update(state, ImGui::GetIO().DeltaTime);
+        gpu.replay->update(state, view, w, h, ImGui::GetIO().DeltaTime, o.headless);
         hybrid->update(state.hybrid, o.headless);
         gpu.inspection->draw(state, view, w, h);
         gpu.stepper->draw(state, view, w, h);

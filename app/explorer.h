@@ -33,6 +33,12 @@ struct StepperStart {
 struct ReplayStart {
     bool enabled = false;
     RecordingKind source = RecordingKind::Optimisation;
+    // `view --stream-preview [--stream-chunks N --stream-delay MS]`: start the streaming preview
+    // (app/explorer_streaming.h) instead of (or besides) a recording.
+    bool stream = false;
+    uint32_t stream_chunks = 32;
+    float stream_delay_ms = 50.0f;
+    uint32_t stream_stop_after = 0;  // > 0: stop once this many chunks are in
     size_t position = ~size_t(0);  // events applied; ~0 = the end
 };
 

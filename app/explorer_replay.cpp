@@ -28,6 +28,7 @@ ExplorerReplay::~ExplorerReplay() { worker_.request_stop(); }
 
 std::string ExplorerReplay::init() {
     if (std::string err = boxes_.init(); !err.empty()) return err;
+    if (std::string err = streaming_.init(); !err.empty()) return err;
     return ordered_.init();
 }
 
@@ -166,8 +167,10 @@ void ExplorerReplay::add_structure(ExplorerState& state) {
                         : std::string(" (the recorded incremental build)")));
 }
 
-void ExplorerReplay::update(ExplorerState& state, double dt, bool wait) {
+void ExplorerReplay::update(ExplorerState& state, const SceneView& view, uint32_t width, uint32_t height,
+                            double dt, bool wait) {
     ReplayState& s = state.replay;
+    streaming_.update(state, view, width, height, wait);
     if (s.record_requested) {
         s.record_requested = false;
         record(state, wait);
@@ -284,6 +287,7 @@ void ExplorerReplay::rebuild_overlay(const ExplorerState& state) {
 
 void ExplorerReplay::draw(const ExplorerState& state, const SceneView& view, uint32_t width,
                           uint32_t height) const {
+    streaming_.draw(state, width, height);
     if (!replay_shown(state) || !replayer_) return;
     if (rec_->kind == RecordingKind::IncrementalBuild && ordered_for_ == rec_.get() && height > 0) {
         // The inserted triangles as the mesh, the one being inserted in its role's colour, the
@@ -302,6 +306,7 @@ void ExplorerReplay::draw(const ExplorerState& state, const SceneView& view, uin
 }
 
 void ExplorerReplay::report(const ExplorerState& state) const {
+    streaming_.report(state);
     const ReplayState& s = state.replay;
     if (!s.rec) return;
     const InsertionRecording& r = *s.rec;

@@ -19,6 +19,7 @@
 #include "core/bvh/build_prims.h"
 #include "core/bvh/insertion_replay.h"
 #include "core/scene/scene.h"
+#include "app/explorer_streaming.h"
 #include "render/box_batch.h"
 #include "render/mesh_renderer.h"
 #include "render/scene_view.h"
@@ -28,7 +29,7 @@ namespace accelscope {
 
 class ExplorerReplay {
   public:
-    explicit ExplorerReplay(const Scene& scene) : scene_(scene) {}
+    explicit ExplorerReplay(const Scene& scene) : scene_(scene), streaming_(scene) {}
     ~ExplorerReplay();
     std::string init();  // GL objects: needs a current context
 
@@ -38,7 +39,10 @@ class ExplorerReplay {
     void record(ExplorerState& state, bool wait = false);
     // Once a frame after the panels: requests, the background recording, auto-play (dt seconds),
     // replay, overlay. `wait`: block for a background recording (headless runs).
-    void update(ExplorerState& state, double dt, bool wait = false);
+    // The streaming preview (explorer_streaming.h) follows the view's camera and size.
+    void update(ExplorerState& state, const SceneView& view, uint32_t width, uint32_t height, double dt,
+                bool wait = false);
+    // The streaming preview (when shown), then the replay overlay (when shown).
     void draw(const ExplorerState& state, const SceneView& view, uint32_t width,
               uint32_t height) const;
 
@@ -63,6 +67,7 @@ class ExplorerReplay {
     MeshRenderer ordered_;  // incremental builds: the scene's triangles in insertion order
     const InsertionRecording* ordered_for_ = nullptr;
     size_t shown_ = ~size_t(0);  // the replayed position the overlay shows
+    ExplorerStreaming streaming_;
     int shown_depth_ = -1;       // and the tree depth it draws
 
     // The background incremental recording.

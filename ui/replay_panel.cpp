@@ -188,6 +188,50 @@ void search_events_combo(ReplayState& s) {
                           kRecordSearchEventsMaxPrims);
 }
 
+// The streaming preview: BHH15 on a background job, chunks nearest the camera first, the view
+// ray-traced from the tree built so far.
+void stream_controls(ReplayState& s, const std::string& err) {
+    auto& st = s.stream;
+    if (st.shown) ImGui::SetNextItemOpen(true, ImGuiCond_Once);
+    if (!ImGui::TreeNode("Streaming preview")) return;
+    int chunks = int(st.chunks);
+    if (ImGui::InputInt("chunks", &chunks))
+        st.chunks = uint32_t(std::clamp<int64_t>(chunks, 1, ReplayState::Stream::kMaxChunks));
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("the scene arrives in this many chunks, nearest the camera first (1..%u)",
+                                                  ReplayState::Stream::kMaxChunks);
+    ImGui::SliderFloat("delay", &st.delay_ms, 0.0f, ReplayState::Stream::kMaxDelayMs, "%.0f ms",
+                       ImGuiSliderFlags_AlwaysClamp);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("pause after each chunk: how fast the geometry arrives");
+    ImGui::BeginDisabled(!err.empty());
+    if (ImGui::Button(st.running ? "Restart" : "Start")) st.start_requested = true;
+    ImGui::EndDisabled();
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("build the scene's BVH incrementally from the camera outwards (the BHH15 parameters "
+                          "above, order aside), ray-tracing the view from the tree after every chunk");
+    ImGui::SameLine();
+    ImGui::BeginDisabled(!st.running);
+    if (ImGui::Button("Stop")) st.stop_requested = true;
+    ImGui::EndDisabled();
+    ImGui::SameLine();
+    ImGui::BeginDisabled(!st.finished);
+    if (ImGui::Button("Add tree")) st.add_requested = true;
+    ImGui::EndDisabled();
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("put the finished tree into the Structures list");
+    if (st.shown) {
+        ImGui::SameLine();
+        if (ImGui::Button("Close preview")) {
+            st.shown = false;
+            st.stop_requested = true;
+        }
+        ImGui::ProgressBar(st.total ? float(double(st.inserted) / double(st.total)) : 0.0f, ImVec2(-1.0f, 0.0f));
+        ImGui::Text("%llu / %llu triangles, chunk %u / %u, %u previews, %.2f s%s",
+                    static_cast<unsigned long long>(st.inserted), static_cast<unsigned long long>(st.total),
+                    st.chunks_done, st.chunks, st.renders, st.seconds,
+                    st.finished ? ", done" : st.running ? "" : ", stopped");
+    }
+    ImGui::TreePop();
+}
+
 }  // namespace
 
 void draw_replay_panel(ExplorerState& state) {
@@ -226,6 +270,7 @@ void draw_replay_panel(ExplorerState& state) {
                               : "optimise a copy of the active structure's tree, recording every step (the "
                                 "structure itself is unchanged)");
     if (!err.empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.4f, 1), "%s", err.c_str());
+    if (incremental_source) stream_controls(s, err);
     if (s.recording) {
         ImGui::ProgressBar(s.record_progress, ImVec2(-70.0f, 0.0f));
         ImGui::SameLine();

@@ -49,6 +49,27 @@ struct ReplayState {
 
     InsertionStep step;  // at the position (app)
 
+    // Streaming preview (BHH15, ALGORITHMS.md section 6): the scene inserted on a background job
+    // in chunks nearest the camera first, as geometry arriving over time, and the ray-traced view
+    // rendered from the tree built so far after each chunk (app/explorer_streaming.h).
+    struct Stream {
+        bool start_requested = false, stop_requested = false, add_requested = false;
+        uint32_t chunks = 32;    // [1, kMaxChunks]
+        float delay_ms = 50.0f;  // pause after each chunk [0, kMaxDelayMs]: the arrival rate
+        uint32_t stop_after = 0; // > 0: stop once this many chunks are in (a partial scene to look at)
+        bool shown = false;      // the viewport shows the preview (until closed)
+        // Set by the app.
+        bool running = false;
+        uint64_t inserted = 0, total = 0;
+        uint32_t chunks_done = 0;
+        uint32_t renders = 0;    // previews rendered (passes of a newer tree)
+        double seconds = 0.0;    // since the start (build and pauses)
+        bool finished = false;   // all chunks inserted and the final global update done
+
+        static constexpr uint32_t kMaxChunks = 4096;
+        static constexpr float kMaxDelayMs = 2000.0f;
+    } stream;
+
     static constexpr float kMinSpeed = 1.0f, kMaxSpeed = 100000.0f;
 
     bool has_recording() const { return rec != nullptr; }

@@ -12,6 +12,7 @@
 #include "core/bvh/build_incremental.h"
 #include "core/bvh/bvh_stats.h"
 #include "core/bvh/incremental_recording.h"
+#include "core/bvh/streaming_order.h"
 #include "core/bvh/traverse_stack.h"
 #include "test_insertion_support.h"
 #include "tests/support/ray_sampling.h"
@@ -172,4 +173,32 @@ TEST(IncrementalReplay, AStreamThatDoesNotFitIsRejected) {
     bad = f.rec;
     bad.kind = RecordingKind::Optimisation;  // LeafAdded does not belong to an optimisation
     EXPECT_FALSE(index_insertion_recording(bad));
+}
+
+TEST(StreamingOrder, NearestFirstIsAPermutationByDistanceAndChunksTileIt) {
+    const Scene scene = make_teapot_in_stadium(2000);
+    const BuildPrims prims = make_build_prims(scene);
+    const glm::vec3 eye = scene.bounds.max + scene.bounds.extent();
+    const std::vector<uint32_t> order = nearest_first_order(prims, eye);
+    ASSERT_EQ(order.size(), prims.size());
+    std::vector<uint8_t> seen(prims.size(), 0);
+    for (uint32_t id : order) {
+        ASSERT_LT(id, prims.size());
+        EXPECT_EQ(seen[id]++, 0);
+    }
+    const auto dist = [&](uint32_t i) { return glm::length(prims.centroid(i) - eye); };
+    for (size_t i = 1; i < order.size(); ++i) EXPECT_LE(dist(order[i - 1]), dist(order[i])) << i;
+    // Chunks are contiguous, cover everything once, and differ in size by at most one.
+    for (size_t chunks : {1u, 7u, 32u, 5000u}) {
+        size_t next = 0, lo = SIZE_MAX, hi = 0;
+        for (size_t k = 0; k < chunks; ++k) {
+            const ChunkRange c = chunk_range(order.size(), chunks, k);
+            EXPECT_EQ(c.begin, next);
+            next = c.end;
+            lo = std::min(lo, c.end - c.begin);
+            hi = std::max(hi, c.end - c.begin);
+        }
+        EXPECT_EQ(next, order.size());
+        EXPECT_LE(hi - lo, 1u);
+    }
 }
