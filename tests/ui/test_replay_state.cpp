@@ -5,6 +5,7 @@
 #include "assets/procedural.h"
 #include "core/bvh/build.h"
 #include "ui/replay_state.h"
+#include "core/bvh/incremental_recording.h"
 
 using namespace accelscope;
 
@@ -59,4 +60,30 @@ TEST(ReplayState, MovesFollowTheRecordedUpdatesAndPasses) {
     EXPECT_EQ(s.position, r.events.size());
     replay_move(s, ReplayMove::Start);
     EXPECT_EQ(s.position, 0u);
+}
+
+TEST(ReplayState, IncrementalMovesFollowTheInsertionsAndGlobalUpdates) {
+    const Scene scene = make_random_soup(700, 5);
+    const BuildPrims prims = make_build_prims(scene);
+    ReplayState s;
+    s.rec = std::make_shared<InsertionRecording>(
+        record_incremental_build(prims, IncrementalParams{}, InsertionOptParams{}, SahCost{}, true));
+    const InsertionRecording& r = *s.rec;
+    ASSERT_TRUE(s.incremental());
+    ASSERT_EQ(r.insertions.size(), 700u);
+    ASSERT_GE(r.global_updates.size(), 2u);
+    replay_move(s, ReplayMove::NextInsertion);
+    EXPECT_EQ(s.position, r.insertions[0].inserted + 1) << "the first triangle: the root";
+    replay_move(s, ReplayMove::NextInsertion);
+    EXPECT_EQ(s.position, r.insertions[1].inserted + 1);
+    s.playing = true;
+    replay_move(s, ReplayMove::NextGlobalUpdate);
+    EXPECT_EQ(s.position, r.global_updates[0].end);
+    EXPECT_FALSE(s.playing);
+    EXPECT_EQ(r.events[s.position].type, EventType::LeafAdded) << "the next insertion follows the update";
+    replay_move(s, ReplayMove::NextGlobalUpdate);
+    EXPECT_EQ(s.position, r.global_updates[1].end);
+    replay_move(s, ReplayMove::End);
+    replay_move(s, ReplayMove::NextInsertion);
+    EXPECT_EQ(s.position, r.events.size());
 }
