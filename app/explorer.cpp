@@ -259,7 +259,7 @@ int run_explorer(const ExplorerOptions& o) {
     bool stepper_pending = o.stepper.enabled;  // picked once the first frame has the active tree
     bool stepper_position_pending = false;
     bool replay_pending = o.replay.enabled;    // recorded once the first frame has the active tree
-    if (o.stepper.enabled || o.replay.enabled) {
+    if (o.stepper.enabled || o.replay.enabled || o.replay.stream) {
         // Stepping or replaying: the panel takes the right column, the 3D view keeps the middle.
         for (const char* name : {"Statistics", "View", "Tree", "Node inspector"})
             for (size_t i = 0; i < kPanelCount; ++i)

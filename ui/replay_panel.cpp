@@ -287,7 +287,7 @@ void draw_replay_panel(ExplorerState& state) {
     }
     const InsertionRecording& r = *s.rec;
     const bool incremental = s.incremental();
-    ImGui::SameLine();
+    if (!incremental_source) ImGui::SameLine();  // beside Record (incremental: below the streaming preview)
     if (ImGui::Button("Add result as a structure")) s.add_structure_requested = true;
     if (ImGui::IsItemHovered())
         ImGui::SetTooltip(incremental ? "put the built (compacted) tree into the Structures list"
