@@ -86,6 +86,7 @@ void ExplorerReplay::start_incremental(ExplorerState& state) {
     pending_ = std::make_shared<Pending>();
     pending_params_ = state.params;
     pending_params_.builder = BvhBuilder::Incremental;
+    pending_params_.incremental.parallel = false;  // the sequential variant is what is recorded
     const BuildPrims& p = prims();
     worker_ = std::jthread([pending = pending_, &p, params = pending_params_,
                             search](std::stop_token stop) {
