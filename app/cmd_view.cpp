@@ -1,10 +1,11 @@
-// `accelscope view [SCENE] [build options] [--build B1,B2,...] [--frames N --screenshot OUT.png]
+// `accelscope view [SCENE] [build options] [--structure bvh|kdtree|grid, kd-tree / grid options] [--build B1,B2,...] [--frames N --screenshot OUT.png]
 //  [--depth-min A --depth-max B] [--leaves-only] [--wireframe] [--select-node N] [--raytrace MODE]
 //  [--stepper-pixel X,Y [--stepper-traversal T] [--stepper-compare T] [--stepper-position N|end]
 //   [--stepper-any-hit]] [--replay [--replay-position N|end]] [--width W --height H] [--headless] [--no-settings]`:
 // (with no SCENE, the last scene of the saved settings, when it still loads)
 // the explorer window (or, with --headless, the same frames rendered offscreen through EGL).
 #include "app/cli_common.h"
+#include "app/cli_structure.h"
 #include "app/commands.h"
 #include "app/explorer.h"
 #include "ui/hybrid_state.h"
@@ -24,6 +25,7 @@ namespace {
 struct ViewCommandOptions {
     std::string scene;
     BuildOptions build;
+    StructureOptions structure;       // --structure kdtree|grid and their parameters
     std::vector<std::string> builds;  // --build: builder names, one structure each
     unsigned threads = 0;
     ExplorerOptions explorer;
@@ -87,6 +89,7 @@ void add_view_command(CLI::App& app, CommandResult& result) {
         "view", "open the explorer: the scene, its BVH node boxes and the structure panels");
     add_scene_argument(*cmd, opts->scene);
     add_build_options(*cmd, opts->build);
+    add_structure_options(*cmd, opts->structure, false);
     add_threads_option(*cmd, opts->threads);
     cmd->add_option("--build", opts->builds,
                     "build one structure per builder named (comma-separated: " + builder_names() +
@@ -198,9 +201,15 @@ void add_view_command(CLI::App& app, CommandResult& result) {
             result.exit_code = kExitUsage;
             return;
         }
+        AccelBuildParams structure;
+        if (const int rc = resolve_structure_options(opts->structure, opts->build, structure)) {
+            result.exit_code = rc;
+            return;
+        }
         const ThreadLimit limit(opts->threads);
         e.scene = opts->scene;
         e.params = opts->build.params;
+        e.structure = structure;
         for (const std::string& name : opts->builds) {
             const std::optional<BvhBuilder> b = parse_builder(name);
             if (!b) {

@@ -1,10 +1,12 @@
 #include "app/explorer.h"
 
+#include "app/active_overlay.h"
 #include "app/cli_common.h"
 #include "app/explorer_hybrid.h"
 #include "app/explorer_inspection.h"
 #include "app/explorer_settings.h"
 #include "app/explorer_replay.h"
+#include "app/replay_guard.h"
 #include "app/explorer_stepper.h"
 #include "app/scene_loader.h"
 #include "assets/load_scene.h"
@@ -16,6 +18,7 @@
 #include "render/gl_debug.h"
 #include "render/offscreen_target.h"
 #include "render/readback.h"
+#include "ui/active_structure.h"
 #include "ui/build_controller.h"
 #include "ui/imgui_include.h"
 #include "ui/imgui_layer.h"
@@ -63,16 +66,6 @@ struct Gpu {
         debug.reset();
     }
 };
-
-// The box overlay shows the active structure (none: no boxes).
-void show_active(const ExplorerState& state, SceneView& view, uint32_t& tree_depth) {
-    const BuiltStructure* active = state.structures.active();
-    if (active)
-        view.boxes().set_tree(active->bvh, active->params.cost);
-    else
-        view.boxes().set_tree(Bvh{});
-    tree_depth = view.boxes().tree_depth();
-}
 
 // Interactive camera: mouse input that ImGui does not claim (it is not over a panel).
 // Fly mode: WASD moves, Q/E go down/up, right drag looks around; the wheel still zooms.
@@ -216,6 +209,11 @@ int run_explorer(const ExplorerOptions& o) {
     if (!restore_error.empty()) state.log.error(restore_error);
     state.log.info("loaded " + state.scene_name + ", " + std::to_string(scene->size()) + " triangles");
     state.params = o.params;
+    if (o.structure) {
+        state.kind = o.structure->kind;
+        state.kd_params = o.structure->kd;
+        state.grid_params = o.structure->grid;
+    }
     state.boxes = o.boxes;
     state.view = o.view;
     if (settings.box_color) state.boxes.color = *settings.box_color;
@@ -224,7 +222,10 @@ int run_explorer(const ExplorerOptions& o) {
     // The structures asked for up front are built before the first frame (a headless run's
     // screenshot shows them); later builds run on the controller's background job.
     auto builds = std::make_unique<BuildController>(*scene);
-    if (o.builds.empty()) builds->build_now(state, o.params);
+    if (o.structure && o.structure->kind != StructureKind::Bvh)
+        builds->build_now(state, *o.structure);
+    else if (o.builds.empty())
+        builds->build_now(state, o.params);
     for (const BvhBuildParams& p : o.builds) builds->build_now(state, p);
     state.structures.set_active(0);
     builds->update(state);
@@ -397,8 +398,8 @@ int run_explorer(const ExplorerOptions& o) {
         }
         if (state.frame_selection_requested) {
             state.frame_selection_requested = false;
-            if (state.tree && state.selected_node < state.tree->nodes.size())
-                view.camera().frame(state.tree->nodes[state.selected_node].box(), h ? float(w) / float(h) : 1.0f);
+            if (const std::optional<Aabb> box = selected_box(state))
+                view.camera().frame(*box, h ? float(w) / float(h) : 1.0f);
         }
         view.boxes().select(state.boxes);
         state.boxes_drawn = view.boxes().instance_count();
@@ -418,11 +419,14 @@ int run_explorer(const ExplorerOptions& o) {
             stepper_position_pending = false;
             state.stepper.position = std::min(o.stepper.position, state.stepper.end_position());
         }
-        if (replay_pending && state.tree) {
+        if (replay_pending && state.structures.active()) {
             replay_pending = false;
-            gpu.replay->record(state);
-            state.replay.position = std::min(o.replay.position, state.replay.end_position());
+            if (!replay_refused(state)) {
+                gpu.replay->record(state);
+                state.replay.position = std::min(o.replay.position, state.replay.end_position());
+            }
         }
+        if (state.replay.record_requested && replay_refused(state)) state.replay.record_requested = false;
         gpu.replay->update(state, ImGui::GetIO().DeltaTime);
         hybrid->update(state.hybrid, o.headless);
         gpu.inspection->draw(state, view, w, h);
@@ -459,10 +463,16 @@ int run_explorer(const ExplorerOptions& o) {
         }
     }
 
-    std::printf("view       %s (%zu triangles), %s BVH of %llu nodes, depth %u, built in %.3f s\n",
-                state.scene_name.c_str(), scene->size(), builder_name(state.built_params.builder),
-                static_cast<unsigned long long>(state.stats.nodes), state.stats.depth_max,
-                state.build_seconds);
+    if (const BuiltStructure* a = state.structures.active(); a && a->kind != StructureKind::Bvh)
+        std::printf("view       %s (%zu triangles), %s of %llu %s, depth %u, built in %.3f s\n",
+                    state.scene_name.c_str(), scene->size(), structure_title(a->build_params()).c_str(),
+                    static_cast<unsigned long long>(a->summary.nodes),
+                    a->kind == StructureKind::Grid ? "cells" : "nodes", a->summary.depth_max, a->seconds);
+    else
+        std::printf("view       %s (%zu triangles), %s BVH of %llu nodes, depth %u, built in %.3f s\n",
+                    state.scene_name.c_str(), scene->size(), builder_name(state.built_params.builder),
+                    static_cast<unsigned long long>(state.stats.nodes), state.stats.depth_max,
+                    state.build_seconds);
     std::printf("structures %zu, active %s\n", state.structures.size(),
                 state.structures.active() ? state.structures.active()->name.c_str() : "none");
     std::printf("context    %s, %s\n", o.headless ? "headless EGL" : "GLFW window",
@@ -483,6 +493,9 @@ int run_explorer(const ExplorerOptions& o) {
     gpu.stepper->report(state);
     gpu.replay->report(state);
     hybrid->report(state.hybrid);
+    // The errors the Messages panel showed (a headless run has no panel).
+    for (const MessageLog::Entry& m : state.log.entries())
+        if (m.level == MessageLog::Level::Error) std::printf("error      %s\n", m.text.c_str());
     std::printf("gl errors  %llu\n", static_cast<unsigned long long>(gpu.debug->errors()));
     for (const std::string& m : gpu.debug->messages()) std::fprintf(stderr, "gl error: %s\n", m.c_str());
     if (!settings_folder.empty()) {

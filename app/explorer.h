@@ -1,6 +1,7 @@
 #pragma once
 // The explorer: loads a scene, builds its BVH, and runs the frame loop of the 3D view and the UI
 // panels, in a GLFW window or headless (EGL surfaceless into an offscreen framebuffer).
+#include "core/accel/accel_build.h"
 #include "core/bvh/build_params.h"
 #include "core/accel/traversal.h"
 #include "core/render/render_modes.h"
@@ -45,6 +46,9 @@ struct ExplorerOptions {
     BvhBuildParams params;
     // Structures built before the first frame, the first one active; empty: one of params.
     std::vector<BvhBuildParams> builds;
+    // `view --structure kdtree|grid`: this kd-tree / grid is built first (and is active), and the
+    // Structure panel starts with its kind and parameters.
+    std::optional<AccelBuildParams> structure;
     BoxSelection boxes;
     ViewSettings view;
     uint32_t width = 1280, height = 800;

@@ -1,8 +1,10 @@
 #pragma once
-// The explorer's inspection of the active structure, between the panels and the 3D view: follows
-// the active structure (a shared copy of its tree and lookups in the state, once per structure),
-// shows the selected node's subtree in the box overlay, selects the leaf under a click, and runs
-// the ray-traced view (a background RaytraceJob whose image is drawn in place of the raster one).
+// The explorer's inspection of the active structure of any kind, between the panels and the 3D
+// view: follows the active structure (a shared copy of it and its lookups in the state, once per
+// structure: state.tree for a BVH, state.accel for every kind), shows the selected node's subtree
+// in the box overlay, selects what a click hits (a BVH's leaf holding the triangle, the kd leaf or
+// grid cell containing the hit point), and runs the ray-traced view over the active structure (a
+// background RaytraceJob whose image is drawn in place of the raster one).
 #include "core/scene/scene.h"
 #include "render/image_quad.h"
 #include "render/raytrace_job.h"
@@ -25,9 +27,9 @@ class ExplorerInspection {
     // image of this frame's camera is done (headless screenshots).
     void update(ExplorerState& state, SceneView& view, uint32_t width, uint32_t height, bool wait_for_image);
     // A left click (press and release without dragging) on the 3D view, not over a panel, selects
-    // the leaf holding the triangle under it; a click on the background clears the selection.
+    // the leaf (grid: cell) the triangle under it picks; a click on the background clears it.
     void handle_click(ExplorerState& state, const SceneView& view, uint32_t width, uint32_t height) const;
-    // Selects the leaf under pixel (x, y), y = 0 at the top; returns it (kInvalidId: none).
+    // Selects the leaf / cell under pixel (x, y), y = 0 at the top; returns it (kInvalidId: none).
     uint32_t pick(ExplorerState& state, const SceneView& view, uint32_t x, uint32_t y, uint32_t width,
                   uint32_t height) const;
     // The frame's 3D view: the ray-traced image with the boxes over it, or the raster view.

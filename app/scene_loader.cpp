@@ -60,6 +60,9 @@ std::unique_ptr<Scene> apply_load(ExplorerState& state, const std::string& spec,
     state.build_seconds = 0.0;
     state.tree.reset();
     state.tree_index.reset();
+    state.accel = Accel{};
+    state.kd_index.reset();
+    state.grid_cells.reset();
     state.selected_node = kInvalidId;
     state.tree_open.clear();
     state.reveal_selected = false;

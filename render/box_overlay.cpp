@@ -73,19 +73,23 @@ double BoxOverlay::node_value(uint32_t n, BoxColorMode mode) const {
 
 std::string BoxOverlay::init() { return batch_.init(); }
 
-void BoxOverlay::set_tree(const Bvh& bvh, const SahCost& cost) {
-    const BvhIndex index = index_bvh(bvh, 0);
-    const std::vector<uint32_t>& depth = index.depth;
-    nodes_.resize(bvh.nodes.size());
+void BoxOverlay::set_tree(const Bvh& bvh, const SahCost& cost) { set_nodes(overlay_nodes(bvh, cost)); }
+
+void BoxOverlay::set_nodes(std::vector<OverlayNode> nodes, std::optional<BoxColorMode> forced_mode) {
+    nodes_ = std::move(nodes);
+    forced_mode_ = forced_mode;
     tree_depth_ = 0;
-    highlight_ = kInvalidId;  // node ids of the previous tree mean nothing in this one
-    for (size_t i = 0; i < bvh.nodes.size(); ++i) {
-        const BvhNode& n = bvh.nodes[i];
-        nodes_[i] = Node{n.bmin, n.bmax, depth[i], n.is_leaf() ? kInvalidId : n.left(), index.prims[i],
-                         sah_contribution(bvh, uint32_t(i), cost)};
-        tree_depth_ = std::max(tree_depth_, depth[i]);
-    }
+    highlight_ = kInvalidId;  // node ids of the previous structure mean nothing in this one
+    for (const OverlayNode& n : nodes_) tree_depth_ = std::max(tree_depth_, n.depth);
     upload_instances();
+}
+
+uint32_t BoxOverlay::index_of(uint32_t id) const {
+    // Ids increase along the table (overlay_nodes.h); BVH and kd-tree tables have id = index.
+    if (id < nodes_.size() && nodes_[id].id == id) return id;
+    const auto it = std::lower_bound(nodes_.begin(), nodes_.end(), id,
+                                     [](const OverlayNode& n, uint32_t v) { return n.id < v; });
+    return it != nodes_.end() && it->id == id ? uint32_t(it - nodes_.begin()) : kInvalidId;
 }
 
 void BoxOverlay::select(const BoxSelection& selection) {
@@ -95,7 +99,7 @@ void BoxOverlay::select(const BoxSelection& selection) {
 }
 
 void BoxOverlay::highlight(uint32_t node) {
-    if (node >= nodes_.size()) node = kInvalidId;
+    if (index_of(node) == kInvalidId) node = kInvalidId;
     if (node == highlight_) return;
     highlight_ = node;
     upload_instances();
@@ -103,32 +107,33 @@ void BoxOverlay::highlight(uint32_t node) {
 
 void BoxOverlay::upload_instances() {
     // With a highlighted node: 1 for the boxes of its subtree, found by walking the child links.
+    const uint32_t highlighted = index_of(highlight_);
     std::vector<uint8_t> lit;
-    if (highlight_ != kInvalidId) {
+    if (highlighted != kInvalidId) {
         lit.assign(nodes_.size(), 0);
-        std::vector<uint32_t> stack{highlight_};
+        std::vector<uint32_t> stack{highlighted};
         while (!stack.empty()) {
             const uint32_t n = stack.back();
             stack.pop_back();
             lit[n] = 1;
-            if (nodes_[n].left != kInvalidId) {
-                stack.push_back(nodes_[n].left);
-                stack.push_back(nodes_[n].left + 1);
-            }
+            if (!nodes_[n].is_leaf()) stack.insert(stack.end(), nodes_[n].child.begin(), nodes_[n].child.end());
         }
     }
-    const auto drawn = [&](const Node& n) {
+    const auto drawn = [&](const OverlayNode& n) {
+        if (forced_mode_) return true;  // a grid's cells: no depths or inner nodes to select by
         if (n.depth < selection_.depth_min || n.depth > selection_.depth_max) return false;
-        return !(selection_.leaves_only && n.left != kInvalidId);
+        return !(selection_.leaves_only && !n.is_leaf());
     };
     // The value modes' range over the drawn boxes (positive values only: the map is logarithmic).
-    const bool by_value = selection_.color_by_depth && selection_.mode != BoxColorMode::Depth;
+    const BoxColorMode mode = forced_mode_.value_or(selection_.mode);
+    const bool by_value = forced_mode_ ? *forced_mode_ != BoxColorMode::Depth
+                                       : selection_.color_by_depth && mode != BoxColorMode::Depth;
     range_ = BoxValueRange{};
     if (by_value) {
         double lo = INFINITY, hi = 0.0;
         for (uint32_t i = 0; i < nodes_.size(); ++i) {
             if (!drawn(nodes_[i])) continue;
-            const double v = node_value(i, selection_.mode);
+            const double v = node_value(i, mode);
             if (v > 0.0) lo = std::min(lo, v), hi = std::max(hi, v);
         }
         if (hi > 0.0) range_ = BoxValueRange{lo, hi};
@@ -143,10 +148,10 @@ void BoxOverlay::upload_instances() {
                      [&](uint32_t a, uint32_t b) { return nodes_[a].depth < nodes_[b].depth; });
     std::vector<BoxInstance> boxes;
     for (const uint32_t i : order) {
-        const Node& n = nodes_[i];
-        Rgba8 c = by_value ? box_value_color(node_value(i, selection_.mode), range_) : box_color(selection_, n.depth);
+        const OverlayNode& n = nodes_[i];
+        Rgba8 c = by_value ? box_value_color(node_value(i, mode), range_) : box_color(selection_, n.depth);
         colors_[i] = c;
-        if (i == highlight_) {
+        if (i == highlighted) {
             c = kHighlightColor;
         } else if (!lit.empty() && !lit[i]) {
             c = Rgba8{uint8_t(c.r * kDim), uint8_t(c.g * kDim), uint8_t(c.b * kDim), 255};

@@ -1,15 +1,18 @@
 #pragma once
-// The node boxes of a BVH as wire cubes: one instance per box, all drawn with ONE instanced draw
-// call (24 line vertices generated in the vertex shader), depth-tested against the mesh. Which
-// boxes are drawn is a BoxSelection: a depth range, or only the leaves within it, coloured by
-// depth through the viridis map over the selected range, or in one colour.
+// The boxes of a structure's node table (render/overlay_nodes.h: BVH node boxes, kd-tree split
+// planes and leaf voxels, grid cells) as wire cubes: one instance per box, all drawn with ONE
+// instanced draw call (24 line vertices generated in the vertex shader), depth-tested against the
+// mesh. Which boxes are drawn is a BoxSelection: a depth range, or only the leaves within it,
+// coloured by depth through the viridis map over the selected range, by a value, or in one colour.
 #include "core/bvh/build_params.h"
 #include "core/bvh/bvh.h"
 #include "core/render/image.h"
 #include "render/box_batch.h"
+#include "render/overlay_nodes.h"
 
 #include <cstdint>
 #include <glm/glm.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -58,10 +61,14 @@ class BoxOverlay {
     // re-applies the current selection.
     // `cost` gives the SahCost mode's per-node terms (sah_contribution).
     void set_tree(const Bvh& bvh, const SahCost& cost = {});
+    // Takes any structure's node table. `forced_mode`: every entry is drawn, coloured by this
+    // value whatever the selection says (the grid's cells: by reference count).
+    void set_nodes(std::vector<OverlayNode> nodes, std::optional<BoxColorMode> forced_mode = {});
     // Rebuilds the instance buffer when the selection changed.
     void select(const BoxSelection& selection);
-    // Highlights node `node`'s subtree: its boxes keep their colours (the node itself is drawn
-    // white), every other box is dimmed. kInvalidId (the default) highlights nothing.
+    // Highlights the subtree of the node with id `node`: its boxes keep their colours (the node
+    // itself is drawn white), every other box is dimmed. kInvalidId (the default), or an id not in
+    // the table, highlights nothing.
     void highlight(uint32_t node);
     // At most max_instances boxes: the shallowest first (instances are ordered by depth).
     void draw(const glm::mat4& view_projection, size_t max_instances = ~size_t(0)) const;
@@ -74,31 +81,28 @@ class BoxOverlay {
     uint32_t highlighted() const { return highlight_; }
     // The SahCost / PrimCount value range of the drawn boxes (the legend's ends).
     const BoxValueRange& value_range() const { return range_; }
-    // The colour each node gets under the current selection (before highlighting), by node id;
+    // The colour each node gets under the current selection (before highlighting), by table index;
     // nodes the selection does not draw have alpha 0. Computed on the CPU once per tree/selection.
     const std::vector<Rgba8>& node_colors() const { return colors_; }
-    // The value of node `n` under `mode` (depth, SAH term, primitive count).
+    // The value of table entry `n` under `mode` (depth, SAH term, primitive count).
     double node_value(uint32_t n, BoxColorMode mode) const;
+    const std::vector<OverlayNode>& nodes() const { return nodes_; }
+    const std::optional<BoxColorMode>& forced_mode() const { return forced_mode_; }
 
   private:
-    struct Node {
-        glm::vec3 bmin, bmax;
-        uint32_t depth;
-        uint32_t left;  // kInvalidId for a leaf; the right child is left + 1
-        uint32_t prims;  // primitives in the subtree
-        double sah;      // the node's SAH term
-    };
     void upload_instances();
+    uint32_t index_of(uint32_t id) const;  // table index of a node id; kInvalidId: not in it
 
     BoxBatch batch_;
-    std::vector<Node> nodes_;
+    std::vector<OverlayNode> nodes_;
+    std::optional<BoxColorMode> forced_mode_;
     BoxSelection selection_;
     std::vector<Rgba8> colors_;
     BoxValueRange range_;
     size_t instances_ = 0;
     uint64_t generation_ = 0;
     uint32_t tree_depth_ = 0;
-    uint32_t highlight_ = kInvalidId;
+    uint32_t highlight_ = kInvalidId;  // node id
 };
 
 }  // namespace accelscope

@@ -21,11 +21,24 @@ bool same_settings(const RenderSettings& a, const RenderSettings& b) {
 
 }  // namespace
 
-bool RaytraceJob::request(const Scene& scene, std::shared_ptr<const Bvh> bvh, const RenderSettings& settings) {
-    if (last_ && last_bvh_ == bvh.get() && same_settings(*last_, settings)) return false;
+namespace {
+
+const void* structure_ptr(const Accel& a) {
+    switch (a.kind) {
+        case StructureKind::Bvh: return a.bvh.get();
+        case StructureKind::Kdtree: return a.kd.get();
+        case StructureKind::Grid: return a.grid.get();
+    }
+    return nullptr;
+}
+
+}  // namespace
+
+bool RaytraceJob::request(const Scene& scene, Accel accel, const RenderSettings& settings) {
+    if (last_ && last_structure_ == structure_ptr(accel) && same_settings(*last_, settings)) return false;
     cancel();
     last_ = settings;
-    last_bvh_ = bvh.get();
+    last_structure_ = structure_ptr(accel);
     progress_ = 0.0;
     passes_done_ = 0;
     running_ = true;
@@ -33,7 +46,7 @@ bool RaytraceJob::request(const Scene& scene, std::shared_ptr<const Bvh> bvh, co
     for (uint32_t scale : kPassScales)
         if (scale == 1 || (progressive_ && settings.width >= scale && settings.height >= scale))
             scales.push_back(scale);
-    worker_ = std::jthread([this, &scene, bvh = std::move(bvh), settings, scales](std::stop_token stop) {
+    worker_ = std::jthread([this, &scene, accel = std::move(accel), settings, scales](std::stop_token stop) {
         // Progress over all passes, weighted by their ray counts.
         double total = 0.0, before = 0.0;
         for (uint32_t s : scales) total += 1.0 / double(s * s);
@@ -45,7 +58,7 @@ bool RaytraceJob::request(const Scene& scene, std::shared_ptr<const Bvh> bvh, co
             JobControl job;
             job.stop = stop;
             job.progress = [this, before, weight, total](double f) { progress_ = (before + f * weight) / total; };
-            RenderResult result = render(scene, *bvh, pass, job);
+            RenderResult result = render(scene, accel, pass, job);
             if (!result.complete) break;
             before += weight;
             RaytracePass finished{std::move(result), scale};
@@ -68,7 +81,7 @@ void RaytraceJob::cancel() {
     }
     running_ = false;
     last_.reset();
-    last_bvh_ = nullptr;
+    last_structure_ = nullptr;
     const std::lock_guard lock(mutex_);
     done_.reset();
 }

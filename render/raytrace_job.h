@@ -7,6 +7,7 @@
 // size (1/64 + 1/4 + 1 of the rays: 27% more work in all), and each finished pass is handed out
 // as soon as it is done, so a moved camera shows a coarse image after a few milliseconds instead
 // of a stale one until the full image is ready. The viewport draws any pass stretched over it.
+#include "core/accel/accel.h"
 #include "core/bvh/bvh.h"
 #include "core/render/render_settings.h"
 #include "core/scene/scene.h"
@@ -36,7 +37,11 @@ class RaytraceJob {
 
     // Renders `settings` of `scene` (which must outlive the job) over `bvh`, unless these are the
     // settings and tree of the render running or last finished. Returns whether it started one.
-    bool request(const Scene& scene, std::shared_ptr<const Bvh> bvh, const RenderSettings& settings);
+    bool request(const Scene& scene, std::shared_ptr<const Bvh> bvh, const RenderSettings& settings) {
+        return request(scene, Accel{StructureKind::Bvh, std::move(bvh), {}, {}}, settings);
+    }
+    // The same over a structure of any kind (shared: the job holds it while rendering).
+    bool request(const Scene& scene, Accel accel, const RenderSettings& settings);
     // Stops the running render (waits for its current tiles) and forgets the last request.
     void cancel();
     // Blocks until the running render has finished (headless screenshots and tests).
@@ -68,7 +73,7 @@ class RaytraceJob {
     std::atomic<bool> running_{false};
     std::atomic<double> progress_{0.0};
     std::optional<RenderSettings> last_;  // what the running / last render was asked
-    const Bvh* last_bvh_ = nullptr;
+    const void* last_structure_ = nullptr;  // the running / last request's structure
 };
 
 }  // namespace accelscope

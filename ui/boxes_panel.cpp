@@ -1,4 +1,6 @@
-// Boxes panel: which node boxes the overlay draws and how they are coloured, with a legend.
+// Boxes panel: which node boxes the overlay draws and how they are coloured, with a legend. For a
+// kd-tree the boxes are its split planes and leaf voxels; a grid's non-empty cells are always
+// coloured by reference count (render/overlay_nodes.h).
 #include "core/render/color_map.h"
 #include "render/box_overlay.h"
 #include "ui/imgui_include.h"
@@ -31,7 +33,8 @@ void draw_depth_legend(const BoxSelection& s) {
 }
 
 // The log-scaled colour map of the SAH-cost / primitive-count modes, with its value range.
-void draw_value_legend(const BoxSelection& s, const BoxValueRange& r) {
+// `count_name`: what the count mode counts ("primitives", "references").
+void draw_value_legend(BoxColorMode mode, const char* count_name, const BoxValueRange& r) {
     constexpr int kSteps = 64;
     const ImVec2 origin = ImGui::GetCursorScreenPos();
     const float width = ImGui::GetContentRegionAvail().x, height = 14.0f;
@@ -42,13 +45,13 @@ void draw_value_legend(const BoxSelection& s, const BoxValueRange& r) {
                           to_imgui(viridis((float(i) + 0.5f) / float(kSteps))));
     }
     ImGui::Dummy(ImVec2(width, height));
-    const bool sah = s.mode == BoxColorMode::SahCost;
+    const bool sah = mode == BoxColorMode::SahCost;
     if (sah)
         ImGui::Text("%.3g", r.lo);
     else
         ImGui::Text("%.0f", r.lo);
     ImGui::SameLine();
-    ImGui::TextDisabled(sah ? "SAH term (log)" : "primitives (log)");
+    ImGui::TextDisabled("%s (log)", sah ? "SAH term" : count_name);
     ImGui::SameLine(std::max(0.0f, width - 60.0f));
     if (sah)
         ImGui::Text("%.3g", r.hi);
@@ -64,6 +67,15 @@ void draw_boxes_panel(ExplorerState& state) {
         return;
     }
     ImGui::Checkbox("show boxes", &state.view.show_boxes);
+    if (state.accel.kind == StructureKind::Grid) {
+        ImGui::TextWrapped("grid: the non-empty cells, coloured by their reference count");
+        draw_value_legend(BoxColorMode::PrimCount, "references", state.box_range);
+        ImGui::Text("%llu cells drawn", static_cast<unsigned long long>(state.boxes_drawn));
+        ImGui::End();
+        return;
+    }
+    const bool kd = state.accel.kind == StructureKind::Kdtree;
+    if (kd) ImGui::TextDisabled("kd-tree: inner nodes as split planes, leaves as voxels");
     BoxSelection& s = state.boxes;
     // The two handles of the depth range: each slider is bounded by the other, so min <= max.
     const int deepest = int(state.tree_depth);
@@ -87,7 +99,8 @@ void draw_boxes_panel(ExplorerState& state) {
     }
     if (!s.color_by_depth) ImGui::ColorEdit3("colour", &s.color.x);
     if (s.color_by_depth && s.mode == BoxColorMode::Depth) draw_depth_legend(s);
-    if (s.color_by_depth && s.mode != BoxColorMode::Depth) draw_value_legend(s, state.box_range);
+    if (s.color_by_depth && s.mode != BoxColorMode::Depth)
+        draw_value_legend(s.mode, kd ? "references" : "primitives", state.box_range);
     ImGui::Text("%llu boxes drawn", static_cast<unsigned long long>(state.boxes_drawn));
     ImGui::End();
 }

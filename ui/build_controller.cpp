@@ -1,6 +1,6 @@
 #include "ui/build_controller.h"
 
-#include "core/bvh/build.h"
+#include "ui/build_structure.h"
 
 #include <chrono>
 #include <cstdio>
@@ -9,10 +9,32 @@ namespace accelscope {
 
 namespace {
 
+bool same_cost(const SahCost& a, const SahCost& b) { return a.kt == b.kt && a.ki == b.ki; }
+
 bool same_params(const BvhBuildParams& a, const BvhBuildParams& b) {
-    return a.builder == b.builder && a.cost.kt == b.cost.kt && a.cost.ki == b.cost.ki &&
-           a.max_leaf == b.max_leaf && a.min_leaf == b.min_leaf && a.bins == b.bins &&
-           a.max_depth == b.max_depth && a.parallel == b.parallel;
+    return a.builder == b.builder && same_cost(a.cost, b.cost) && a.max_leaf == b.max_leaf &&
+           a.min_leaf == b.min_leaf && a.bins == b.bins && a.max_depth == b.max_depth && a.parallel == b.parallel;
+}
+
+bool same_params(const KdBuildParams& a, const KdBuildParams& b) {
+    return same_cost(a.cost, b.cost) && a.empty_bonus == b.empty_bonus && a.max_depth == b.max_depth &&
+           a.min_leaf == b.min_leaf && a.ropes == b.ropes;
+}
+
+bool same_params(const GridBuildParams& a, const GridBuildParams& b) {
+    return a.lambda == b.lambda && a.exact_overlap == b.exact_overlap && a.max_resolution == b.max_resolution &&
+           a.parallel == b.parallel;
+}
+
+// Only the parameters of the kind built count (another kind's edits do not rebuild).
+bool same_params(const AccelBuildParams& a, const AccelBuildParams& b) {
+    if (a.kind != b.kind) return false;
+    switch (a.kind) {
+        case StructureKind::Bvh: return same_params(a.bvh, b.bvh);
+        case StructureKind::Kdtree: return same_params(a.kd, b.kd);
+        case StructureKind::Grid: return same_params(a.grid, b.grid);
+    }
+    return true;
 }
 
 std::string seconds_text(double s) {
@@ -21,24 +43,21 @@ std::string seconds_text(double s) {
     return buf;
 }
 
+std::string built_text(const BuiltStructure& s) {
+    return "built " + s.name + " in " + seconds_text(s.seconds) + ", " + std::to_string(s.summary.nodes) +
+           (s.kind == StructureKind::Grid ? " cells" : " nodes");
+}
+
 }  // namespace
 
-void BuildController::build_now(ExplorerState& state, const BvhBuildParams& params) {
-    const auto t0 = Clock::now();
-    BuiltStructure s;
-    s.params = params;
-    s.bvh = build_bvh(scene_, params);
-    s.stats = compute_stats(s.bvh, params.cost);
-    s.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
-    const BuiltStructure& added = state.structures.add(std::move(s));
-    state.log.info("built " + added.name + " in " + seconds_text(added.seconds) + ", " +
-                   std::to_string(added.stats.nodes) + " nodes");
+void BuildController::build_now(ExplorerState& state, const AccelBuildParams& params) {
+    const BuiltStructure& added = state.structures.add(build_structure(scene_, params));
+    state.log.info(built_text(added));
     sync_active(state);
 }
 
-void BuildController::start(ExplorerState& state, const BvhBuildParams& params, bool replace_active) {
-    if (job_.running()) state.log.info(std::string("BVH ") + builder_name(job_.params().builder) +
-                                       " build cancelled: replaced by a new build");
+void BuildController::start(ExplorerState& state, const AccelBuildParams& params, bool replace_active) {
+    if (job_.running()) state.log.info(structure_title(job_.params()) + " build cancelled: replaced by a new build");
     job_.start(scene_, params);
     replace_active_ = replace_active;
     replace_serial_ = state.structures.active_serial();
@@ -47,19 +66,18 @@ void BuildController::start(ExplorerState& state, const BvhBuildParams& params, 
 void BuildController::take_outcome(ExplorerState& state) {
     std::optional<BuildOutcome> out = job_.take_outcome();
     if (!out) return;
-    const std::string what = std::string("BVH ") + builder_name(out->structure.params.builder);
+    const std::string what = structure_title(out->structure.build_params());
     if (out->cancelled) {
         state.log.info(what + " build cancelled after " + seconds_text(out->seconds));
         return;
     }
-    if (out->structure.bvh.empty()) {
-        state.log.error(what + " build gave an empty tree (no triangles)");
+    if (out->structure.empty()) {
+        state.log.error(what + " build gave an empty structure (no triangles)");
         return;
     }
     const BuiltStructure& s = replace_active_ ? state.structures.replace(replace_serial_, std::move(out->structure))
                                               : state.structures.add(std::move(out->structure));
-    state.log.info("built " + s.name + " in " + seconds_text(s.seconds) + ", " +
-                   std::to_string(s.stats.nodes) + " nodes" + (replace_active_ ? " (auto-rebuild)" : ""));
+    state.log.info(built_text(s) + (replace_active_ ? " (auto-rebuild)" : ""));
 }
 
 bool BuildController::sync_active(ExplorerState& state) {
@@ -67,9 +85,10 @@ bool BuildController::sync_active(ExplorerState& state) {
     if (serial == synced_serial_) return false;
     synced_serial_ = serial;
     const BuiltStructure* a = state.structures.active();
-    state.has_bvh = a != nullptr;
-    state.built_params = a ? a->params : BvhBuildParams{};
-    state.stats = a ? a->stats : BvhStats{};
+    const bool bvh = a && a->kind == StructureKind::Bvh;
+    state.has_bvh = bvh;
+    state.built_params = bvh ? a->params : BvhBuildParams{};
+    state.stats = bvh ? a->stats : BvhStats{};
     state.build_seconds = a ? a->seconds : 0.0;
     return true;
 }
@@ -83,20 +102,21 @@ bool BuildController::update(ExplorerState& state, Clock::time_point now) {
     if (state.build_requested) {
         state.build_requested = false;
         change_pending_ = false;
-        if (validate(state.params).empty()) start(state, state.params, false);
+        if (validate(next_build_params(state)).empty()) start(state, next_build_params(state), false);
     }
-    if (!params_seen_ || !same_params(last_params_, state.params)) {
+    const AccelBuildParams params = next_build_params(state);
+    if (!params_seen_ || !same_params(last_params_, params)) {
         if (params_seen_ && state.auto_rebuild) {
             change_pending_ = true;
             changed_at_ = now;
         }
-        last_params_ = state.params;
+        last_params_ = params;
         params_seen_ = true;
     }
     if (!state.auto_rebuild) change_pending_ = false;
     if (change_pending_ && now - changed_at_ >= kAutoRebuildDelay) {
         change_pending_ = false;
-        if (validate(state.params).empty()) start(state, state.params, true);
+        if (validate(params).empty()) start(state, params, true);
     }
     take_outcome(state);
     state.build_running = job_.running();

@@ -1,5 +1,6 @@
 #pragma once
-// Acts on the Structure panel's requests between UI and drawing: starts builds on the BuildJob
+// Acts on the Structure panel's requests between UI and drawing: starts builds (any structure
+// kind) on the BuildJob
 // (Build button; auto-rebuild a short while after the last parameter change, cancelling a running
 // build), cancels, moves finished builds into the structure list, logs what happened, and keeps
 // the state's view of the active structure (stats, has_bvh, ...) in step with the list.
@@ -21,7 +22,10 @@ class BuildController {
     explicit BuildController(const Scene& scene) : scene_(scene) {}
 
     // Builds on the calling thread and adds the result (start-up builds, `view --build`).
-    void build_now(ExplorerState& state, const BvhBuildParams& params);
+    void build_now(ExplorerState& state, const AccelBuildParams& params);
+    void build_now(ExplorerState& state, const BvhBuildParams& params) {
+        build_now(state, AccelBuildParams{StructureKind::Bvh, params, {}, {}});
+    }
 
     // Once a frame, after the panels. Returns true when the active structure changed (built,
     // replaced, switched or deleted): the caller then re-uploads the box overlay.
@@ -30,7 +34,7 @@ class BuildController {
     BuildJob& job() { return job_; }
 
   private:
-    void start(ExplorerState& state, const BvhBuildParams& params, bool replace_active);
+    void start(ExplorerState& state, const AccelBuildParams& params, bool replace_active);
     void take_outcome(ExplorerState& state);
     bool sync_active(ExplorerState& state);
 
@@ -39,7 +43,7 @@ class BuildController {
     bool replace_active_ = false;    // the running build replaces the structure active at its start
     uint32_t replace_serial_ = 0;    // that structure (0: none, the result is added)
     bool params_seen_ = false;       // last_params_ holds a value
-    BvhBuildParams last_params_;     // the parameters the last update saw
+    AccelBuildParams last_params_;   // the parameters the last update saw
     bool change_pending_ = false;    // auto-rebuild: a change waits for the delay
     Clock::time_point changed_at_;
     uint32_t synced_serial_ = 0;     // the active structure the state shows (0: none)

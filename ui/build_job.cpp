@@ -1,6 +1,6 @@
 #include "ui/build_job.h"
 
-#include "core/bvh/build.h"
+#include "ui/build_structure.h"
 
 #include <chrono>
 
@@ -15,7 +15,7 @@ void BuildJob::join_returned() {
     std::erase_if(stopping_, [](const Stopping& s) { return s.shared->done.load(std::memory_order_acquire); });
 }
 
-void BuildJob::start(const Scene& scene, const BvhBuildParams& params) {
+void BuildJob::start(const Scene& scene, const AccelBuildParams& params) {
     join_returned();
     if (thread_.joinable()) {
         thread_.request_stop();
@@ -35,15 +35,9 @@ void BuildJob::start(const Scene& scene, const BvhBuildParams& params) {
             }
         };
         BuildOutcome out;
-        out.structure.params = params;
-        out.structure.bvh = build_bvh(scene, params, job);
+        out.structure = build_structure(scene, params, job);
         out.cancelled = stop.stop_requested();
-        if (out.cancelled)
-            out.structure.bvh = Bvh{};
-        else
-            out.structure.stats = compute_stats(out.structure.bvh, params.cost);
         out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        out.structure.seconds = out.seconds;
         {
             const std::lock_guard lock(shared->mutex);
             shared->outcome = std::move(out);

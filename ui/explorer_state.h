@@ -2,10 +2,13 @@
 // What the explorer's panels read and edit. Panels never run algorithms (ARCHITECTURE.md): they
 // edit parameters and raise requests; the app acts on them between UI and drawing, so one build
 // function serves the panel, the CLI and the tests alike.
+#include "core/accel/accel.h"
+#include "core/accel/accel_build.h"
 #include "core/bvh/build_params.h"
 #include "core/bvh/bvh_stats.h"
 #include "core/render/render_modes.h"
 #include "render/box_overlay.h"
+#include "render/kd_queries.h"
 #include "render/node_queries.h"
 #include "render/scene_view.h"
 #include "ui/hybrid_state.h"
@@ -45,12 +48,16 @@ struct ExplorerState {
     std::string scene_name;
     uint64_t scene_triangles = 0;
 
-    // Structure: the parameters of the next build, and what the last build gave.
+    // Structure: the kind and parameters of the next build (params: a BVH's; kd_params, grid_params:
+    // ALGORITHMS.md sections 3 and 2), and what the last build gave.
+    StructureKind kind = StructureKind::Bvh;
     BvhBuildParams params;
+    KdBuildParams kd_params;
+    GridBuildParams grid_params;
     bool build_requested = false;  // set by the Build button; the app clears it when it rebuilds
-    bool has_bvh = false;
-    BvhBuildParams built_params;  // what the current tree was built with
-    BvhStats stats;
+    bool has_bvh = false;          // the active structure is a BVH
+    BvhBuildParams built_params;   // what the active BVH was built with
+    BvhStats stats;                // of the active BVH
     double build_seconds = 0.0;
 
     // Built structures side by side, one active (the fields above mirror the active one); the
@@ -76,11 +83,16 @@ struct ExplorerState {
     uint64_t boxes_drawn = 0;  // instances in the overlay after the last selection
     BoxValueRange box_range;   // the overlay's SAH-cost / primitive-count range (legend)
 
-    // Inspection of the active structure: a shared copy of its tree and lookups (set by the app
+    // Inspection of the active structure: a shared copy of it and its lookups (set by the app
     // whenever the active structure changes; the ray-traced view's job holds it while rendering),
-    // the selected node (tree view, inspector links, picking) and the tree view's open nodes.
+    // the selected node (tree view, inspector links, picking; a grid: the cell index) and the tree
+    // view's open nodes. `tree` is the active structure's BVH, null when it is not a BVH (the
+    // stepper and the BHH13 replay read it); `accel` is the active structure of any kind.
     std::shared_ptr<const Bvh> tree;
     std::shared_ptr<const BvhIndex> tree_index;
+    Accel accel;                              // empty kind-less default: Bvh with no tree
+    std::shared_ptr<const KdIndex> kd_index;  // accel is a kd-tree
+    std::shared_ptr<const std::vector<uint32_t>> grid_cells;  // accel is a grid: its non-empty cells, increasing
     uint32_t selected_node = kInvalidId;
     bool reveal_selected = false;  // tree view: open the selected node's ancestors and scroll to it
     std::unordered_set<uint32_t> tree_open;
@@ -119,6 +131,11 @@ struct ExplorerState {
     bool screenshot_requested = false;  // File > Screenshot (as F12)
     bool quit_requested = false;        // File > Quit
 };
+
+// The parameters of the next build (Structure panel).
+inline AccelBuildParams next_build_params(const ExplorerState& s) {
+    return AccelBuildParams{s.kind, s.params, s.kd_params, s.grid_params};
+}
 
 // The stepper's overlay is shown: its panel is open and it has a traced ray.
 inline bool stepper_shown(const ExplorerState& s) { return s.panel_open[kStepperPanel] && s.stepper.has_trace(); }

@@ -1,43 +1,66 @@
-// Node inspector: the selected node of the active BVH: box, depth, primitives, its term of the
-// SAH cost, an inner node's BHH13 inefficiency measures (ALGORITHMS.md section 5 step 1), links to its relatives (clicking one selects it), and its bytes as laid out in memory.
+// Node inspector: the selected node of the active structure. A BVH node: box, depth, primitives,
+// its term of the SAH cost, an inner node's BHH13 inefficiency measures (ALGORITHMS.md section 5
+// step 1), links to its relatives (clicking one selects it), and its bytes as laid out in memory.
+// A kd-tree node: the same with its 8 bytes decoded field by field; a grid cell: its box and
+// references.
 #include "core/bvh/insertion_replay.h"
+#include "ui/active_structure.h"
+#include "ui/grid_cell_view.h"
 #include "ui/imgui_include.h"
+#include "ui/inspector_widgets.h"
+#include "ui/kd_node_view.h"
 #include "ui/panels.h"
 
+#include <algorithm>
 #include <cstring>
+#include <vector>
 
 namespace accelscope {
 
 namespace {
 
-constexpr uint32_t kShownPrims = 8;  // primitive ids listed before "... and k more"
-
-// A relative's link; `label` = "parent" etc. Disabled when the node has no such relative.
-void link(ExplorerState& state, const char* label, uint32_t node, size_t nodes) {
-    const bool valid = node < nodes;
-    ImGui::BeginDisabled(!valid);
-    char text[64];
-    if (valid)
-        std::snprintf(text, sizeof text, "%s %u", label, node);
+// The selected node of the active kd-tree: its 8 bytes decoded field by field (ALGORITHMS.md
+// section 3), voxel, depth, primitives, SAH term and links.
+void draw_kd_node(ExplorerState& state) {
+    const BuiltStructure* active = state.structures.active();
+    const KdTree& tree = *state.accel.kd;
+    const KdNodeView v = kd_node_view(tree, *state.kd_index, state.selected_node,
+                                      active ? active->cost() : SahCost{}, kShownPrims);
+    ImGui::Text("node %u: %s, depth %u", v.node, v.leaf ? "leaf" : "inner", v.depth);
+    ImGui::Text("voxel min  %.4g %.4g %.4g", v.voxel.min.x, v.voxel.min.y, v.voxel.min.z);
+    ImGui::Text("voxel max  %.4g %.4g %.4g", v.voxel.max.x, v.voxel.max.y, v.voxel.max.z);
+    ImGui::Text("surface area %.4g", double(v.voxel.area()));
+    if (v.leaf)
+        prim_list(v.raw.count(), v.prims);
     else
-        std::snprintf(text, sizeof text, "%s -", label);
-    if (ImGui::SmallButton(text) && valid) {
-        state.selected_node = node;
-        state.reveal_selected = true;
+        ImGui::Text("%u references in its subtree, split %c = %.6g", v.refs, "xyz"[v.raw.axis()], double(v.raw.split()));
+    const double total = active ? active->summary.cost : 0.0;
+    ImGui::Text("SAH contribution %.5f (%.2f%% of %.3f)", v.sah, total > 0.0 ? 100.0 * v.sah / total : 0.0, total);
+    const size_t count = tree.nodes.size();
+    inspector_link(state, "parent", v.parent, count);
+    ImGui::SameLine();
+    inspector_link(state, "left", v.left, count);
+    ImGui::SameLine();
+    inspector_link(state, "right", v.right, count);
+
+    ImGui::Separator();
+    ImGui::Text("nodes[%u]: 8 bytes at offset %zu", v.node, size_t(v.node) * sizeof(KdNode));
+    hex_dump(v.bytes.data(), v.bytes.size(), size_t(v.node) * sizeof(KdNode));
+    // Field by field (core decode_kd_node): where the bits sit, what they mean, then the bits.
+    for (const KdNodeField& f : v.fields) {
+        ImGui::Text("%-15s word %u [%u:%u] -> %s", f.name.c_str(), f.word, f.hi, f.lo, f.meaning.c_str());
+        ImGui::TextDisabled("  %s", f.bits.c_str());
     }
-    ImGui::EndDisabled();
 }
 
-// `size` bytes at `p` in hex, offset first; 16 per line.
-void hex_dump(const void* p, size_t size, size_t offset) {
-    const auto* b = static_cast<const unsigned char*>(p);
-    for (size_t line = 0; line < size; line += 16) {
-        char text[128];
-        int len = std::snprintf(text, sizeof text, "%08zx ", offset + line);
-        for (size_t i = line; i < size && i < line + 16; ++i)
-            len += std::snprintf(text + len, sizeof text - size_t(len), "%s%02x", (i % 4 == 0) ? " " : "", b[i]);
-        ImGui::TextUnformatted(text);
-    }
+// The selected cell of the active grid (ALGORITHMS.md section 2).
+void draw_grid_cell(const ExplorerState& state) {
+    const GridCellView v = grid_cell_view(*state.accel.grid, state.selected_node, kShownPrims);
+    ImGui::Text("cell %u: (%u, %u, %u)", v.cell, v.xyz.x, v.xyz.y, v.xyz.z);
+    ImGui::Text("min  %.4g %.4g %.4g", v.box.min.x, v.box.min.y, v.box.min.z);
+    ImGui::Text("max  %.4g %.4g %.4g", v.box.max.x, v.box.max.y, v.box.max.z);
+    prim_list(v.refs, v.prims);
+    ImGui::TextDisabled("a grid has no hierarchy: no parent or children");
 }
 
 }  // namespace
@@ -47,9 +70,25 @@ void draw_node_inspector_panel(ExplorerState& state) {
         ImGui::End();
         return;
     }
+    if (!has_selection(state)) {
+        ImGui::TextDisabled(state.accel.kind == StructureKind::Grid
+                                ? "no cell selected: pick one in the tree view or click the mesh"
+                                : "no node selected: pick one in the tree or click the mesh");
+        ImGui::End();
+        return;
+    }
+    if (state.accel.kind == StructureKind::Kdtree && state.kd_index) {
+        draw_kd_node(state);
+        ImGui::End();
+        return;
+    }
+    if (state.accel.kind == StructureKind::Grid) {
+        draw_grid_cell(state);
+        ImGui::End();
+        return;
+    }
     const Bvh* bvh = state.tree.get();
-    if (!bvh || !state.tree_index || state.selected_node >= bvh->nodes.size()) {
-        ImGui::TextDisabled("no node selected: pick one in the tree or click the mesh");
+    if (!bvh || !state.tree_index) {
         ImGui::End();
         return;
     }
@@ -61,15 +100,8 @@ void draw_node_inspector_panel(ExplorerState& state) {
     ImGui::Text("max  %.4g %.4g %.4g", node.bmax.x, node.bmax.y, node.bmax.z);
     ImGui::Text("surface area %.4g", double(node.box().area()));
     if (node.is_leaf()) {
-        ImGui::Text("%u primitives:", node.count());
-        for (uint32_t i = 0; i < node.count() && i < kShownPrims; ++i) {
-            ImGui::SameLine();
-            ImGui::Text("%u", bvh->prim_index[node.first + i]);
-        }
-        if (node.count() > kShownPrims) {
-            ImGui::SameLine();
-            ImGui::Text("... and %u more", node.count() - kShownPrims);
-        }
+        const auto first = bvh->prim_index.begin() + node.first;
+        prim_list(node.count(), std::vector<uint32_t>(first, first + std::min(node.count(), kShownPrims)));
     } else {
         ImGui::Text("%u primitives in its subtree, split axis %c", index.prims[n], "xyz?"[node.axis()]);
     }
@@ -101,12 +133,12 @@ void draw_node_inspector_panel(ExplorerState& state) {
 
     const size_t count = bvh->nodes.size();
     const uint32_t parent = n < bvh->parents.size() ? bvh->parents[n] : kInvalidId;
-    link(state, "parent", parent, count);
+    inspector_link(state, "parent", parent, count);
     ImGui::SameLine();
-    link(state, "sibling", n == 0 ? kInvalidId : Bvh::sibling(n), count);
-    link(state, "left", node.is_leaf() ? kInvalidId : node.left(), count);
+    inspector_link(state, "sibling", n == 0 ? kInvalidId : Bvh::sibling(n), count);
+    inspector_link(state, "left", node.is_leaf() ? kInvalidId : node.left(), count);
     ImGui::SameLine();
-    link(state, "right", node.is_leaf() ? kInvalidId : node.right(), count);
+    inspector_link(state, "right", node.is_leaf() ? kInvalidId : node.right(), count);
 
     ImGui::Separator();
     ImGui::Text("nodes[%u]: 32 bytes at offset %zu", n, size_t(n) * sizeof(BvhNode));

@@ -10,8 +10,8 @@ void draw_view_panel(ExplorerState& state);
 void draw_statistics_panel(const ExplorerState& state);
 void draw_structures_panel(ExplorerState& state);  // comparison table of the built structures
 void draw_messages_panel(ExplorerState& state);
-void draw_tree_panel(ExplorerState& state);  // lazily expanded tree of the active BVH
-void draw_node_inspector_panel(ExplorerState& state);  // the selected node
+void draw_tree_panel(ExplorerState& state);  // lazily expanded tree of the active BVH / kd-tree; a grid's cells
+void draw_node_inspector_panel(ExplorerState& state);  // the selected node (a grid: cell)
 void draw_stepper_panel(ExplorerState& state);  // traversal stepper (ui/stepper_state.h)
 void draw_replay_panel(ExplorerState& state);   // BHH13 optimisation replay (ui/replay_state.h)
 void draw_hybrid_panel(ExplorerState& state);   // HKH11 grid-or-hierarchy decision (ui/hybrid_state.h)

@@ -1,6 +1,9 @@
-// Statistics panel: the scene, the active BVH (core compute_stats) and the frame time.
+// Statistics panel: the scene, the active structure of any kind (core compute_accel_stats: the
+// common figures, then the kind's own) and the frame time.
 #include "ui/imgui_include.h"
 #include "ui/panels.h"
+
+#include <string>
 
 namespace accelscope {
 
@@ -25,16 +28,35 @@ void draw_statistics_panel(const ExplorerState& state) {
         using ull = unsigned long long;
         row("scene", "%s", state.scene_name.c_str());
         row("triangles", "%llu", ull(state.scene_triangles));
-        if (state.has_bvh) {
-            const BvhStats& s = state.stats;
-            row("builder", "%s", builder_name(state.built_params.builder));
-            row("nodes", "%llu", ull(s.nodes));
-            row("leaves", "%llu", ull(s.leaves));
-            row("depth", "%u", s.depth_max);
-            row("mean leaf depth", "%.2f", s.depth_avg);
-            row("SAH cost", "%.3f", s.sah_cost);
-            row("memory", "%.2f MiB", double(s.memory_bytes) / (1024.0 * 1024.0));
-            row("build", "%.3f s", state.build_seconds);
+        if (const BuiltStructure* active = state.structures.active()) {
+            const AccelStats& a = active->summary;
+            row("structure", "%s", active->name.c_str());
+            if (active->kind == StructureKind::Bvh) row("builder", "%s", builder_name(active->params.builder));
+            if (a.grid) {
+                row("resolution", "%s", (std::to_string(a.grid->res.x) + "x" + std::to_string(a.grid->res.y) + "x" +
+                                         std::to_string(a.grid->res.z)).c_str());
+                row("cells", "%llu", ull(a.nodes));
+                row("non-empty cells", "%llu", ull(a.leaves));
+                row("references", "%llu", ull(a.grid->references));
+                row("refs / triangle", "%.2f", a.grid->refs_per_triangle);
+                row("max refs in a cell", "%u", a.grid->max_refs);
+                row("expected cost", "%.3f", a.cost);
+            } else {
+                row("nodes", "%llu", ull(a.nodes));
+                row("leaves", "%llu", ull(a.leaves));
+                row("depth", "%u", a.depth_max);
+                if (a.bvh) row("mean leaf depth", "%.2f", a.bvh->depth_avg);
+                if (a.kd) {
+                    row("mean leaf depth", "%.2f", a.kd->depth_avg);
+                    row("empty leaves", "%llu", ull(a.kd->empty_leaves));
+                    row("references", "%llu", ull(a.kd->references));
+                    row("duplicated refs", "%llu", ull(a.kd->duplicated_refs));
+                    row("ropes", "%.2f MiB", double(a.kd->ropes_bytes) / (1024.0 * 1024.0));
+                }
+                row("SAH cost", "%.3f", a.cost);
+            }
+            row("memory", "%.2f MiB", double(a.memory_bytes) / (1024.0 * 1024.0));
+            row("build", "%.3f s", active->seconds);
         }
         row("frame", "%.2f ms", state.frame_ms);
         ImGui::EndTable();

@@ -178,7 +178,9 @@ void draw_stepper_panel(ExplorerState& state) {
     }
     StepperState& s = state.stepper;
     if (!state.tree) {
-        ImGui::TextDisabled("build a structure first");
+        // It steps through a BVH's traversals and builds its own kd-tree and grid for theirs.
+        ImGui::TextDisabled(state.structures.empty() ? "build a structure first"
+                                                     : "make a BVH the active structure to step through traversals");
         ImGui::End();
         return;
     }

@@ -4,9 +4,30 @@
 
 namespace accelscope {
 
+AccelBuildParams BuiltStructure::build_params() const { return AccelBuildParams{kind, params, kd_params, grid_params}; }
+
+bool BuiltStructure::empty() const {
+    switch (kind) {
+        case StructureKind::Bvh: return bvh.empty();
+        case StructureKind::Kdtree: return !kd || kd->empty();
+        case StructureKind::Grid: return !grid || grid->empty();
+    }
+    return true;
+}
+
+std::string structure_title(const AccelBuildParams& p) {
+    switch (p.kind) {
+        case StructureKind::Bvh: return std::string("BVH ") + builder_name(p.bvh.builder);
+        case StructureKind::Kdtree: return "kd-tree SAH";
+        case StructureKind::Grid: return "grid";
+    }
+    return "?";
+}
+
 void StructureList::name(BuiltStructure& s) {
     s.serial = next_serial_++;
-    s.name = std::string("BVH ") + builder_name(s.params.builder) + " #" + std::to_string(s.serial);
+    s.name = structure_title(s.build_params()) + " #" + std::to_string(s.serial);
+    if (s.kind == StructureKind::Bvh && !s.summary.bvh) s.summary = accel_stats_of(s.stats);
 }
 
 const BuiltStructure& StructureList::add(BuiltStructure s) {

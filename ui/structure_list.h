@@ -1,12 +1,15 @@
 #pragma once
-// The built structures kept side by side, each named "BVH <builder> #<serial>", one of them
-// active: the box overlay, the statistics and the tree view show the active one.
+// The built structures kept side by side, each named by its kind and serial ("BVH <builder> #2",
+// "kd-tree SAH #3", "grid #4"), one of them active: the box overlay, the statistics and the tree
+// view show the active one.
+#include "core/accel/accel_build.h"
 #include "core/bvh/build_params.h"
 #include "core/bvh/bvh.h"
 #include "core/bvh/bvh_stats.h"
 
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -15,11 +18,29 @@ namespace accelscope {
 struct BuiltStructure {
     uint32_t serial = 0;  // unique in the list's lifetime, never reused; set by StructureList
     std::string name;     // "BVH binned-sah #2"; set by StructureList
+    StructureKind kind = StructureKind::Bvh;
+    // kind == Bvh (the BVH panels and the BHH13 replay read these).
     BvhBuildParams params;
     Bvh bvh;
     BvhStats stats;
+    // kind == Kdtree.
+    KdBuildParams kd_params;
+    std::shared_ptr<const KdTree> kd;
+    // kind == Grid.
+    GridBuildParams grid_params;
+    std::shared_ptr<const Grid> grid;
+    // Every kind's figures (ALGORITHMS.md section 1 cost per kind); set by StructureList from
+    // `stats` for a BVH added without them.
+    AccelStats summary;
     double seconds = 0.0;  // build wall time
+
+    AccelBuildParams build_params() const;  // kind and its parameters
+    SahCost cost() const { return build_params().cost(); }
+    bool empty() const;
 };
+
+// "BVH binned-sah", "kd-tree SAH", "grid": what was or is being built, in names and messages.
+std::string structure_title(const AccelBuildParams& p);
 
 class StructureList {
   public:

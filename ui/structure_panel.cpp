@@ -1,7 +1,9 @@
-// Structure panel: the builder (the four top-down ones, BHH13 insertion-opt, BHH15 incremental)
-// and every BvhBuildParams field, each limited to the range core
-// validate() accepts, the Build button, the running build's progress bar and Cancel button, and
-// the auto-rebuild option.
+// Structure panel: the structure kind (BVH, kd-tree, grid) and its parameters: for a BVH the
+// builder (the four top-down ones, BHH13 insertion-opt, BHH15 incremental) and every
+// BvhBuildParams field, for a kd-tree K_T, K_I, empty bonus, max depth, min leaf and ropes
+// (ALGORITHMS.md section 3), for a grid lambda, max resolution and the overlap test (section 2);
+// each limited to the range core validate() accepts. Then the Build button, the running build's
+// progress bar and Cancel button, and the auto-rebuild option.
 #include "core/bvh/build_params.h"
 #include "ui/imgui_include.h"
 #include "ui/panels.h"
@@ -66,23 +68,42 @@ void insertion_parameters(BvhBuildParams& p) {
 }
 
 
-}  // namespace
+// K_T and K_I of the SAH (ALGORITHMS.md section 1).
+void cost_parameters(SahCost& c) {
+    ImGui::DragFloat("K_T", &c.kt, 0.01f, 0.0f, 1e6f, "%.3f", ImGuiSliderFlags_AlwaysClamp);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("SAH cost of one traversal step (0..1e6)");
+    ImGui::DragFloat("K_I", &c.ki, 0.01f, 1e-6f, 1e6f, "%.3f", ImGuiSliderFlags_AlwaysClamp);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("SAH cost of one ray/triangle test (1e-6..1e6)");
+}
 
-void draw_structure_panel(ExplorerState& state) {
-    if (!ImGui::Begin("Structure")) {
-        ImGui::End();
-        return;
-    }
-    BvhBuildParams& p = state.params;
+void kd_parameters(KdBuildParams& p) {
+    cost_parameters(p.cost);
+    ImGui::DragFloat("empty bonus", &p.empty_bonus, 0.005f, 0.0f, 0.99f, "%.3f", ImGuiSliderFlags_AlwaysClamp);
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("a split with an empty side costs (1 - bonus) times its SAH cost (0..0.99)");
+    input_uint("max depth", p.max_depth, 0, KdBuildParams::kMaxDepth, "deeper nodes become leaves; 0 = 8 + 1.3 log2 N");
+    input_uint("min leaf", p.min_leaf, 1, KdBuildParams::kMaxMinLeaf, "nodes with this many primitives or fewer become leaves");
+    ImGui::Checkbox("ropes", &p.ropes);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("six neighbour links per leaf, for the ropes traversal");
+}
+
+void grid_parameters(GridBuildParams& p) {
+    ImGui::DragFloat("lambda", &p.lambda, 0.05f, 0.01f, GridBuildParams::kMaxLambda, "%.2f", ImGuiSliderFlags_AlwaysClamp);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("density: about lambda * N cells (0.01..%.0f)", GridBuildParams::kMaxLambda);
+    input_uint("max resolution", p.max_resolution, 1, GridBuildParams::kMaxResolution, "cells per axis at most");
+    ImGui::Checkbox("exact overlap", &p.exact_overlap);
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("on: triangle/box SAT test per cell; off: every cell the triangle's bounding box overlaps");
+    ImGui::Checkbox("parallel", &p.parallel);
+}
+
+void bvh_parameters(BvhBuildParams& p) {
     if (ImGui::BeginCombo("builder", builder_name(p.builder))) {
         for (BvhBuilder b : kBuilders)
             if (ImGui::Selectable(builder_name(b), b == p.builder)) p.builder = b;
         ImGui::EndCombo();
     }
-    ImGui::DragFloat("K_T", &p.cost.kt, 0.01f, 0.0f, 1e6f, "%.3f", ImGuiSliderFlags_AlwaysClamp);
-    if (ImGui::IsItemHovered()) ImGui::SetTooltip("SAH cost of one traversal step (0..1e6)");
-    ImGui::DragFloat("K_I", &p.cost.ki, 0.01f, 1e-6f, 1e6f, "%.3f", ImGuiSliderFlags_AlwaysClamp);
-    if (ImGui::IsItemHovered()) ImGui::SetTooltip("SAH cost of one ray/triangle test (1e-6..1e6)");
+    cost_parameters(p.cost);
     input_uint("max leaf", p.max_leaf, 1, BvhBuildParams::kMaxLeafLimit, "most primitives per leaf");
     // min_leaf's upper end is max_leaf, as validate() requires.
     p.min_leaf = std::min(p.min_leaf, p.max_leaf);
@@ -99,8 +120,36 @@ void draw_structure_panel(ExplorerState& state) {
         insertion_parameters(p);
         ImGui::TreePop();
     }
+}
 
-    const std::string err = validate(p);
+const char* kind_title(StructureKind k) {
+    switch (k) {
+        case StructureKind::Bvh: return "BVH";
+        case StructureKind::Kdtree: return "kd-tree";
+        case StructureKind::Grid: return "uniform grid";
+    }
+    return "?";
+}
+
+}  // namespace
+
+void draw_structure_panel(ExplorerState& state) {
+    if (!ImGui::Begin("Structure")) {
+        ImGui::End();
+        return;
+    }
+    if (ImGui::BeginCombo("structure", kind_title(state.kind))) {
+        for (StructureKind k : structure_kinds())
+            if (ImGui::Selectable(kind_title(k), k == state.kind)) state.kind = k;
+        ImGui::EndCombo();
+    }
+    switch (state.kind) {
+        case StructureKind::Bvh: bvh_parameters(state.params); break;
+        case StructureKind::Kdtree: kd_parameters(state.kd_params); break;
+        case StructureKind::Grid: grid_parameters(state.grid_params); break;
+    }
+
+    const std::string err = validate(next_build_params(state));
     ImGui::BeginDisabled(!err.empty() || state.build_running);
     if (ImGui::Button("Build")) state.build_requested = true;
     ImGui::EndDisabled();

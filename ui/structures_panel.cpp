@@ -1,5 +1,8 @@
-// Structures panel: the comparison table of the built structures (nodes, leaves, depth, SAH cost,
-// memory, build time), a radio button per row to make one active and a button to delete one.
+// Structures panel: the comparison table of the built structures of every kind side by side
+// (nodes or cells, leaves or non-empty cells, depth, cost per ALGORITHMS.md section 1 for each
+// kind as AccelStats computes it, memory, build time, and the kind's own figures: duplicated
+// references and empty leaves of a kd-tree, a grid's resolution), a radio button per row to make
+// one active and a button to delete one.
 #include "ui/imgui_include.h"
 #include "ui/panels.h"
 
@@ -7,6 +10,34 @@
 #include <optional>
 
 namespace accelscope {
+
+namespace {
+
+void parameters_tooltip(const BuiltStructure& s) {
+    switch (s.kind) {
+        case StructureKind::Bvh: {
+            const BvhBuildParams& p = s.params;
+            ImGui::SetTooltip("K_T %.3f  K_I %.3f  max leaf %u  min leaf %u  bins %u  max depth %u%s", p.cost.kt,
+                              p.cost.ki, p.max_leaf, p.min_leaf, p.bins, p.max_depth, p.parallel ? "" : "  serial");
+            break;
+        }
+        case StructureKind::Kdtree: {
+            const KdBuildParams& p = s.kd_params;
+            ImGui::SetTooltip("K_T %.3f  K_I %.3f  empty bonus %.3f  max depth %u%s  min leaf %u%s", p.cost.kt,
+                              p.cost.ki, p.empty_bonus, p.max_depth, p.max_depth == 0 ? " (auto)" : "",
+                              p.min_leaf, p.ropes ? "  ropes" : "");
+            break;
+        }
+        case StructureKind::Grid: {
+            const GridBuildParams& p = s.grid_params;
+            ImGui::SetTooltip("lambda %.2f  max resolution %u  %s overlap", p.lambda, p.max_resolution,
+                              p.exact_overlap ? "exact" : "bounding-box");
+            break;
+        }
+    }
+}
+
+}  // namespace
 
 void draw_structures_panel(ExplorerState& state) {
     if (!ImGui::Begin("Structures")) {
@@ -18,15 +49,18 @@ void draw_structures_panel(ExplorerState& state) {
     constexpr ImGuiTableFlags kFlags = ImGuiTableFlags_RowBg | ImGuiTableFlags_Borders |
                                        ImGuiTableFlags_SizingFixedFit;
     std::optional<size_t> remove, activate;
-    if (!list.empty() && ImGui::BeginTable("structures", 9, kFlags)) {
+    if (!list.empty() && ImGui::BeginTable("structures", 12, kFlags | ImGuiTableFlags_ScrollX)) {
         ImGui::TableSetupColumn("active");
         ImGui::TableSetupColumn("name");
-        ImGui::TableSetupColumn("nodes");
+        ImGui::TableSetupColumn("nodes/cells");
         ImGui::TableSetupColumn("leaves");
         ImGui::TableSetupColumn("depth");
         ImGui::TableSetupColumn("SAH cost");
         ImGui::TableSetupColumn("memory");
         ImGui::TableSetupColumn("build");
+        ImGui::TableSetupColumn("dup refs");
+        ImGui::TableSetupColumn("empty leaves");
+        ImGui::TableSetupColumn("grid res");
         ImGui::TableSetupColumn("");
         ImGui::TableHeadersRow();
         using ull = unsigned long long;
@@ -38,23 +72,41 @@ void draw_structures_panel(ExplorerState& state) {
             if (ImGui::RadioButton("##active", i == list.active_index())) activate = i;
             ImGui::TableNextColumn();
             ImGui::TextUnformatted(s.name.c_str());
-            if (ImGui::IsItemHovered())
-                ImGui::SetTooltip("K_T %.3f  K_I %.3f  max leaf %u  min leaf %u  bins %u  max depth %u%s",
-                                  s.params.cost.kt, s.params.cost.ki, s.params.max_leaf,
-                                  s.params.min_leaf, s.params.bins, s.params.max_depth,
-                                  s.params.parallel ? "" : "  serial");
+            if (ImGui::IsItemHovered()) parameters_tooltip(s);
+            const AccelStats& a = s.summary;
             ImGui::TableNextColumn();
-            ImGui::Text("%llu", ull(s.stats.nodes));
+            ImGui::Text("%llu", ull(a.nodes));
             ImGui::TableNextColumn();
-            ImGui::Text("%llu", ull(s.stats.leaves));
+            ImGui::Text("%llu", ull(a.leaves));
+            if (a.grid && ImGui::IsItemHovered()) ImGui::SetTooltip("non-empty cells");
             ImGui::TableNextColumn();
-            ImGui::Text("%u", s.stats.depth_max);
+            if (a.grid)
+                ImGui::TextDisabled("-");
+            else
+                ImGui::Text("%u", a.depth_max);
             ImGui::TableNextColumn();
-            ImGui::Text("%.3f", s.stats.sah_cost);
+            ImGui::Text("%.3f", a.cost);
+            if (a.grid && ImGui::IsItemHovered())
+                ImGui::SetTooltip("expected cost of a random line: K_T * cells + K_I * references stabbed");
             ImGui::TableNextColumn();
-            ImGui::Text("%.2f MiB", double(s.stats.memory_bytes) / (1024.0 * 1024.0));
+            ImGui::Text("%.2f MiB", double(a.memory_bytes) / (1024.0 * 1024.0));
             ImGui::TableNextColumn();
             ImGui::Text("%.3f s", s.seconds);
+            ImGui::TableNextColumn();
+            if (a.kd)
+                ImGui::Text("%llu", ull(a.kd->duplicated_refs));
+            else
+                ImGui::TextDisabled("-");
+            ImGui::TableNextColumn();
+            if (a.kd)
+                ImGui::Text("%llu", ull(a.kd->empty_leaves));
+            else
+                ImGui::TextDisabled("-");
+            ImGui::TableNextColumn();
+            if (a.grid)
+                ImGui::Text("%ux%ux%u", a.grid->res.x, a.grid->res.y, a.grid->res.z);
+            else
+                ImGui::TextDisabled("-");
             ImGui::TableNextColumn();
             if (ImGui::SmallButton("delete")) remove = i;
             ImGui::PopID();

@@ -4,6 +4,7 @@
 #include "core/render/render_modes.h"
 #include "ui/imgui_include.h"
 #include "render/mesh_renderer.h"
+#include "ui/active_structure.h"
 #include "ui/panels.h"
 
 #include <algorithm>
@@ -75,7 +76,7 @@ void draw_view_panel(ExplorerState& state) {
     ImGui::SameLine();
     if (ImGui::Button("Frame all")) state.frame_all_requested = true;
     ImGui::SameLine();
-    ImGui::BeginDisabled(!state.tree || state.selected_node >= state.tree->nodes.size());
+    ImGui::BeginDisabled(!has_selection(state));
     if (ImGui::Button("Frame selection")) state.frame_selection_requested = true;
     ImGui::EndDisabled();
     ImGui::Checkbox("fly camera", &state.fly_camera);

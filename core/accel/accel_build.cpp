@@ -28,26 +28,25 @@ Accel build_accel(const Scene& scene, const AccelBuildParams& p, const JobContro
     return a;
 }
 
+AccelStats accel_stats_of(const BvhStats& b) {
+    return AccelStats{b.nodes, b.leaves, b.depth_max, b.sah_cost, b.memory_bytes, b, {}, {}};
+}
+
+AccelStats accel_stats_of(const KdStats& k) {
+    return AccelStats{k.nodes, k.leaves, k.depth_max, k.sah_cost, k.memory_bytes, {}, k, {}};
+}
+
+AccelStats accel_stats_of(const GridStats& g) {
+    return AccelStats{g.cells, g.nonempty_cells, 0, g.cost, g.memory_bytes, {}, {}, g};
+}
+
 AccelStats compute_accel_stats(const Accel& a, const SahCost& cost) {
-    AccelStats s;
     switch (a.kind) {
-        case StructureKind::Bvh: {
-            const BvhStats b = compute_stats(*a.bvh, cost);
-            s = AccelStats{b.nodes, b.leaves, b.depth_max, b.sah_cost, b.memory_bytes, b, {}, {}};
-            break;
-        }
-        case StructureKind::Kdtree: {
-            const KdStats k = compute_kd_stats(*a.kd, cost);
-            s = AccelStats{k.nodes, k.leaves, k.depth_max, k.sah_cost, k.memory_bytes, {}, k, {}};
-            break;
-        }
-        case StructureKind::Grid: {
-            const GridStats g = compute_grid_stats(*a.grid, cost);
-            s = AccelStats{g.cells, g.nonempty_cells, 0, g.cost, g.memory_bytes, {}, {}, g};
-            break;
-        }
+        case StructureKind::Bvh: return accel_stats_of(compute_stats(*a.bvh, cost));
+        case StructureKind::Kdtree: return accel_stats_of(compute_kd_stats(*a.kd, cost));
+        case StructureKind::Grid: return accel_stats_of(compute_grid_stats(*a.grid, cost));
     }
-    return s;
+    return {};
 }
 
 }  // namespace accelscope

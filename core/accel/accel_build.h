@@ -44,5 +44,9 @@ struct AccelStats {
     std::optional<GridStats> grid;
 };
 AccelStats compute_accel_stats(const Accel& a, const SahCost& cost);
+// The common figures of one kind's statistics (what compute_accel_stats reports for it).
+AccelStats accel_stats_of(const BvhStats& b);
+AccelStats accel_stats_of(const KdStats& k);
+AccelStats accel_stats_of(const GridStats& g);
 
 }  // namespace accelscope
