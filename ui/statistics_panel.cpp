@@ -28,16 +28,14 @@ void draw_statistics_panel(const ExplorerState& state) {
         using ull = unsigned long long;
         row("scene", "%s", state.scene_name.c_str());
         row("triangles", "%llu", ull(state.scene_triangles));
+        // As many rows as the BVH always had, so the View panel placed below does not cover them.
         if (const BuiltStructure* active = state.structures.active()) {
             const AccelStats& a = active->summary;
             row("structure", "%s", active->name.c_str());
-            if (active->kind == StructureKind::Bvh) row("builder", "%s", builder_name(active->params.builder));
             if (a.grid) {
                 row("resolution", "%s", (std::to_string(a.grid->res.x) + "x" + std::to_string(a.grid->res.y) + "x" +
                                          std::to_string(a.grid->res.z)).c_str());
-                row("cells", "%llu", ull(a.nodes));
-                row("non-empty cells", "%llu", ull(a.leaves));
-                row("references", "%llu", ull(a.grid->references));
+                row("non-empty cells", "%s", (std::to_string(a.leaves) + " of " + std::to_string(a.nodes)).c_str());
                 row("refs / triangle", "%.2f", a.grid->refs_per_triangle);
                 row("max refs in a cell", "%u", a.grid->max_refs);
                 row("expected cost", "%.3f", a.cost);
@@ -46,13 +44,9 @@ void draw_statistics_panel(const ExplorerState& state) {
                 row("leaves", "%llu", ull(a.leaves));
                 row("depth", "%u", a.depth_max);
                 if (a.bvh) row("mean leaf depth", "%.2f", a.bvh->depth_avg);
-                if (a.kd) {
-                    row("mean leaf depth", "%.2f", a.kd->depth_avg);
-                    row("empty leaves", "%llu", ull(a.kd->empty_leaves));
-                    row("references", "%llu", ull(a.kd->references));
-                    row("duplicated refs", "%llu", ull(a.kd->duplicated_refs));
-                    row("ropes", "%.2f MiB", double(a.kd->ropes_bytes) / (1024.0 * 1024.0));
-                }
+                if (a.kd)
+                    row("dup refs / empty", "%s",
+                        (std::to_string(a.kd->duplicated_refs) + " / " + std::to_string(a.kd->empty_leaves)).c_str());
                 row("SAH cost", "%.3f", a.cost);
             }
             row("memory", "%.2f MiB", double(a.memory_bytes) / (1024.0 * 1024.0));

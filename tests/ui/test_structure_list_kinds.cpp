@@ -113,6 +113,48 @@ TEST(StructureListKinds, ControllerBuildsTheChosenKind) {
     EXPECT_FALSE(state.build_running);
 }
 
+// Polls like the frame loop until no build runs, at time `now` (past any auto-rebuild delay).
+void poll_until_idle(BuildController& c, ExplorerState& state, BuildController::Clock::time_point now) {
+    using namespace std::chrono_literals;
+    const auto end = std::chrono::steady_clock::now() + 60s;
+    do {
+        std::this_thread::sleep_for(2ms);
+        c.update(state, now);
+    } while (state.build_running && std::chrono::steady_clock::now() < end);
+}
+
+TEST(StructureListKinds, AutoRebuildFollowsTheKindsParameters) {
+    using namespace std::chrono_literals;
+    const Scene scene = make_sphere(3000);
+    ExplorerState state;
+    state.kind = StructureKind::Kdtree;
+    BuildController c(scene);
+    c.build_now(state, next_build_params(state));
+    state.auto_rebuild = true;
+    const auto t0 = BuildController::Clock::now();
+    c.update(state, t0);
+    // A BVH parameter changed while a kd-tree is chosen rebuilds nothing.
+    state.params.max_leaf = 7;
+    c.update(state, t0 + 10ms);
+    EXPECT_FALSE(state.rebuild_pending);
+    // A kd parameter: the active kd-tree is rebuilt in place once the value settles.
+    state.kd_params.empty_bonus = 0.6f;
+    c.update(state, t0 + 20ms);
+    EXPECT_TRUE(state.rebuild_pending);
+    poll_until_idle(c, state, t0 + 20ms + BuildController::kAutoRebuildDelay);
+    ASSERT_EQ(state.structures.size(), 1u);
+    EXPECT_EQ(state.structures.active()->name, "kd-tree SAH #2");
+    EXPECT_EQ(state.structures.active()->kd_params.empty_bonus, 0.6f);
+    // Switching the kind rebuilds the active structure as a grid.
+    state.kind = StructureKind::Grid;
+    const auto t1 = t0 + 1s;
+    c.update(state, t1);
+    poll_until_idle(c, state, t1 + BuildController::kAutoRebuildDelay);
+    ASSERT_EQ(state.structures.size(), 1u);
+    EXPECT_EQ(state.structures.active()->name, "grid #3");
+    EXPECT_TRUE(state.log.contains("built grid #3"));
+}
+
 TEST(KdNodeView, DecodesTheNodeAsCoreDoes) {
     const Scene scene = make_sphere(3000);
     const KdTree tree = build_kdtree(scene, KdBuildParams{});
