@@ -407,7 +407,7 @@ int run_explorer(const ExplorerOptions& o) {
 
         // Headless frames wait for the ray-traced image, so a screenshot shows it.
         gpu.inspection->update(state, view, w, h, o.headless);
-        if (stepper_pending && state.tree) {
+        if (stepper_pending && !state.accel.empty()) {
             stepper_pending = false;
             gpu.stepper->pick_pixel(state, view, o.stepper.x, o.stepper.y, w, h);
             view.camera().orbit_radians(glm::radians(o.stepper.orbit_degrees), 0.0f);

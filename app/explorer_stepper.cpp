@@ -58,13 +58,41 @@ void ExplorerStepper::take_built() {
     const std::lock_guard lock(built_mutex_);
     if (built_.kd && !built_.kd->nodes.empty()) {
         kd_ = std::move(built_.kd);
+        kd_adopted_ = false;
         kd_voxels_ = kd_->voxels.size() == kd_->nodes.size() ? kd_->voxels : kd_voxels(*kd_);
     }
-    if (built_.grid && !built_.grid->empty()) grid_ = std::move(built_.grid);
+    if (built_.grid && !built_.grid->empty()) {
+        grid_ = std::move(built_.grid);
+        grid_adopted_ = false;
+    }
     built_ = Accel{};
 }
 
 Accel ExplorerStepper::structure(StructureKind k, const ExplorerState& state) {
+    // The active structure, when it is of the kind (a kd-tree or grid active is stepped through
+    // itself; its voxels are the state's lookups).
+    if (k != StructureKind::Bvh && state.accel.kind == k && !state.accel.empty()) {
+        if (k == StructureKind::Kdtree && state.kd_index) {
+            kd_ = state.accel.kd;
+            kd_voxels_ = state.kd_index->voxels;
+            kd_adopted_ = true;
+        }
+        if (k == StructureKind::Grid) {
+            grid_ = state.accel.grid;
+            grid_adopted_ = true;
+        }
+        return state.accel;
+    }
+    // An adopted structure no longer active: the stepper's own (default parameters) replaces it.
+    if (kd_adopted_ && kd_ != state.accel.kd) {
+        kd_.reset();
+        kd_voxels_.clear();
+        kd_adopted_ = false;
+    }
+    if (grid_adopted_ && grid_ != state.accel.grid) {
+        grid_.reset();
+        grid_adopted_ = false;
+    }
     switch (k) {
         case StructureKind::Bvh: return Accel{k, state.tree, {}, {}};
         case StructureKind::Kdtree:
@@ -140,13 +168,17 @@ void ExplorerStepper::record(ExplorerState& state) {
     StepperState& s = state.stepper;
     const BuiltStructure* active = state.structures.active();
     serial_ = state.structures.active_serial();
-    if (!state.tree || state.tree->empty() || !active || s.source == StepperRaySource::None) {
+    const StructureKind ka = structure_of(s.traversal), kb = structure_of(s.traversal_b);
+    // A BVH traversal needs the active structure to be a BVH (the stepper builds no BVH of its own).
+    const bool bvh_missing = !state.tree && (ka == StructureKind::Bvh || (s.side_by_side && kb == StructureKind::Bvh));
+    if (state.accel.empty() || !active || bvh_missing || s.source == StepperRaySource::None) {
         s.a.reset();
         s.b.reset();
         s.position = 0;
+        s.waiting_for.clear();
+        record_pending_ = false;
         return;
     }
-    const StructureKind ka = structure_of(s.traversal), kb = structure_of(s.traversal_b);
     const Accel a = structure(ka, state);
     const Accel b = s.side_by_side ? structure(kb, state) : Accel{};
     if (a.empty() || (s.side_by_side && b.empty())) {
@@ -159,8 +191,8 @@ void ExplorerStepper::record(ExplorerState& state) {
     }
     s.waiting_for.clear();
     record_pending_ = false;
-    s.structure_name = ka == StructureKind::Bvh ? active->name
-                                                : std::string(structure_name(ka)) + " of the scene (default parameters)";
+    s.structure_name = ka == active->kind ? active->name
+                                          : std::string(structure_name(ka)) + " of the scene (default parameters)";
     s.a = record_traversal(scene_, a, s.traversal, s.ray, s.any_hit);
     s.b = s.side_by_side ? record_traversal(scene_, b, s.traversal_b, s.ray, s.any_hit) : nullptr;
     s.comparison = s.b ? compare_test_sequences(s.a->events, s.b->events) : SequenceComparison{};

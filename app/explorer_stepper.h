@@ -49,14 +49,17 @@ class ExplorerStepper {
   private:
     void record(ExplorerState& state);
     void rebuild_overlay(const ExplorerState& state);
-    // The structure a traversal of kind k runs on; empty while it is not built yet (then the
-    // background build is started).
+    // The structure a traversal of kind k runs on: the active structure when it is of kind k,
+    // else (kd-tree, grid) the stepper's own, empty while it is not built yet (then the background
+    // build is started); a BVH traversal needs the active structure to be a BVH.
     Accel structure(StructureKind k, const ExplorerState& state);
     std::optional<Aabb> node_box(StructureKind k, uint32_t node, const ExplorerState& state) const;
     void take_built();  // moves a finished background build in
 
     std::shared_ptr<const KdTree> kd_;
     std::vector<Aabb> kd_voxels_;
+    bool kd_adopted_ = false;    // kd_ is the active structure's kd-tree, not the stepper's own
+    bool grid_adopted_ = false;  // grid_ likewise
     std::shared_ptr<const Grid> grid_;
     std::jthread builder_;
     std::atomic<bool> building_{false};

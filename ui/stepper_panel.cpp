@@ -177,10 +177,8 @@ void draw_stepper_panel(ExplorerState& state) {
         return;
     }
     StepperState& s = state.stepper;
-    if (!state.tree) {
-        // It steps through a BVH's traversals and builds its own kd-tree and grid for theirs.
-        ImGui::TextDisabled(state.structures.empty() ? "build a structure first"
-                                                     : "make a BVH the active structure to step through traversals");
+    if (state.accel.empty()) {
+        ImGui::TextDisabled("build a structure first");
         ImGui::End();
         return;
     }
@@ -192,6 +190,11 @@ void draw_stepper_panel(ExplorerState& state) {
     retrace |= ImGui::Checkbox("side by side", &s.side_by_side);
     if (s.side_by_side) retrace |= traversal_combo("with", s.traversal_b);
     if (retrace) s.retrace_requested = true;
+    // BVH traversals step through the active BVH; the kd-tree and grid ones through the active
+    // kd-tree / grid, or one the stepper builds with default parameters.
+    if (!state.tree && (structure_of(s.traversal) == StructureKind::Bvh ||
+                        (s.side_by_side && structure_of(s.traversal_b) == StructureKind::Bvh)))
+        ImGui::TextColored(ImVec4(1, 0.85f, 0.2f, 1), "a BVH traversal needs a BVH as the active structure");
     if (!s.waiting_for.empty()) ImGui::TextColored(ImVec4(1, 0.85f, 0.2f, 1), "building the %s for the stepper ...",
                                                    s.waiting_for.c_str());
 

@@ -1,7 +1,8 @@
 // `accelscope view --structure kdtree|grid`: the kd-tree (split planes and leaf voxels) and the grid
 // (non-empty cells) are built at start-up and drawn where the mesh is, differently from the BVH's
-// boxes; the selection and the summary name the kind; the BHH13 replay refuses a kd-tree. Skips
-// without EGL surfaceless. Holds the x_display ctest lock with the other app tests.
+// boxes; the selection and the summary name the kind; the BHH13 replay refuses a kd-tree; the
+// stepper steps through the active kd-tree. Skips without EGL surfaceless. Holds the x_display
+// ctest lock with the other app tests.
 #include "view_screenshot.h"
 
 #include <algorithm>
@@ -68,6 +69,21 @@ TEST(CliViewStructures, SelectionAndReplayFollowTheKind) {
         "view procedural:sphere:3000 --headless --no-settings --width 320 --height 200 --structure grid --select-node 0");
     ASSERT_EQ(rg.exit_code, 0) << rg.output;
     EXPECT_NE(rg.output.find("selected   grid cell 0 (0, 0, 0)"), std::string::npos) << rg.output;
+    EXPECT_NE(rg.output.find("gl errors  0"), std::string::npos) << rg.output;
+}
+
+TEST(CliViewStructures, StepperStepsThroughTheActiveKdTree) {
+    const std::string common =
+        "view procedural:sphere:3000 --headless --no-settings --width 320 --height 200 --stepper-pixel 160,100 ";
+    const RunResult rk = run_accelscope(common + "--structure kdtree --stepper-traversal recursive");
+    if (no_egl(rk)) GTEST_SKIP() << "no EGL surfaceless context here: " << rk.output;
+    ASSERT_EQ(rk.exit_code, 0) << rk.output;
+    EXPECT_NE(rk.output.find("stepper    recursive, event "), std::string::npos) << rk.output;
+    EXPECT_NE(rk.output.find(", hit prim "), std::string::npos) << rk.output;
+    // A BVH traversal with a grid active: nothing to step through (the panel says why).
+    const RunResult rg = run_accelscope(common + "--structure grid --stepper-traversal stackless");
+    ASSERT_EQ(rg.exit_code, 0) << rg.output;
+    EXPECT_EQ(rg.output.find("stepper    "), std::string::npos) << rg.output;
     EXPECT_NE(rg.output.find("gl errors  0"), std::string::npos) << rg.output;
 }
 
