@@ -26,34 +26,37 @@ struct TreeLinks {
     virtual void label(uint32_t n, char* text, size_t size) const = 0;
 };
 
-struct BvhLinks final : TreeLinks {
-    const Bvh& bvh;
-    const BvhIndex& index;
-    BvhLinks(const Bvh& b, const BvhIndex& i) : bvh(b), index(i) {}
+// A tree and its lookups (both index.depth per node).
+template <class Tree, class Index>
+struct LinksOf : TreeLinks {
+    const Tree& tree;
+    const Index& index;
+    LinksOf(const Tree& t, const Index& i) : tree(t), index(i) {}
+    uint32_t depth(uint32_t n) const override { return index.depth[n]; }
+};
+
+struct BvhLinks final : LinksOf<Bvh, BvhIndex> {
+    using LinksOf::LinksOf;
     std::array<uint32_t, 2> children(uint32_t n) const override {
-        const BvhNode& node = bvh.nodes[n];
+        const BvhNode& node = tree.nodes[n];
         if (node.is_leaf()) return {kInvalidId, kInvalidId};
         return {node.left(), node.right()};
     }
-    uint32_t parent(uint32_t n) const override { return n < bvh.parents.size() ? bvh.parents[n] : kInvalidId; }
-    uint32_t depth(uint32_t n) const override { return index.depth[n]; }
+    uint32_t parent(uint32_t n) const override { return n < tree.parents.size() ? tree.parents[n] : kInvalidId; }
     void label(uint32_t n, char* text, size_t size) const override {
-        std::snprintf(text, size, "node %u: %s, depth %u, %u prims", n, bvh.nodes[n].is_leaf() ? "leaf" : "inner",
+        std::snprintf(text, size, "node %u: %s, depth %u, %u prims", n, tree.nodes[n].is_leaf() ? "leaf" : "inner",
                       index.depth[n], index.prims[n]);
     }
 };
 
-struct KdLinks final : TreeLinks {
-    const KdTree& tree;
-    const KdIndex& index;
-    KdLinks(const KdTree& t, const KdIndex& i) : tree(t), index(i) {}
+struct KdLinks final : LinksOf<KdTree, KdIndex> {
+    using LinksOf::LinksOf;
     std::array<uint32_t, 2> children(uint32_t n) const override {
         const KdNode& node = tree.nodes[n];
         if (node.is_leaf()) return {kInvalidId, kInvalidId};
         return {n + 1, node.right()};  // ALGORITHMS.md section 3: the left child is the next node
     }
     uint32_t parent(uint32_t n) const override { return index.parent[n]; }
-    uint32_t depth(uint32_t n) const override { return index.depth[n]; }
     void label(uint32_t n, char* text, size_t size) const override {
         const KdNode& node = tree.nodes[n];
         if (node.is_leaf())
