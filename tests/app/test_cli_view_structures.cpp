@@ -87,6 +87,16 @@ TEST(CliViewStructures, StepperStepsThroughTheActiveKdTree) {
     EXPECT_NE(rg.output.find("gl errors  0"), std::string::npos) << rg.output;
 }
 
+TEST(CliViewStructures, RaytracedViewRendersTheActiveKind) {
+    for (const char* kind : {"kdtree", "grid"}) {
+        const RunResult r = run_accelscope(std::string("view procedural:sphere:3000 --headless --no-settings --width 320 "
+                                                       "--height 200 --raytrace prim-tests --structure ") + kind);
+        if (no_egl(r)) GTEST_SKIP() << "no EGL surfaceless context here: " << r.output;
+        ASSERT_EQ(r.exit_code, 0) << r.output;
+        EXPECT_NE(r.output.find("raytraced  prim-tests, image shown"), std::string::npos) << kind << r.output;
+    }
+}
+
 TEST(CliViewStructures, BadKindParameterIsAUsageError) {
     const RunResult r = run_accelscope("view --headless --no-settings --structure kdtree --empty-bonus 3");
     EXPECT_EQ(r.exit_code, 2) << r.output;
