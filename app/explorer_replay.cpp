@@ -48,6 +48,12 @@ void ExplorerReplay::record(ExplorerState& state, bool wait) {
 
 void ExplorerReplay::record_optimisation(ExplorerState& state) {
     const BuiltStructure* active = state.structures.active();
+    if (active && active->kind != StructureKind::Bvh) {  // ALGORITHMS.md section 5: BVHs only
+        state.log.error(std::string("replay: the active structure is ") +
+                        (active->kind == StructureKind::Kdtree ? "a kd-tree" : "a grid") +
+                        "; BHH13 optimises BVHs");
+        return;
+    }
     if (!state.tree || state.tree->empty() || !active) {
         state.log.error("replay: no structure to optimise");
         return;

@@ -252,7 +252,10 @@ void draw_replay_panel(ExplorerState& state) {
     s.source = RecordingKind(source);
     const bool incremental_source = s.source == RecordingKind::IncrementalBuild;
     const bool can_record = incremental_source || state.tree;
-    if (!can_record) ImGui::TextDisabled("build a BVH first: BHH13 optimises the active structure");
+    if (!can_record)
+        ImGui::TextDisabled(state.structures.active()
+                                ? "the active structure is not a BVH: BHH13 optimises BVHs (make a BVH active)"
+                                : "build a BVH first: BHH13 optimises the active structure");
     if (ImGui::TreeNode(incremental_source ? "BHH15 parameters" : "BHH13 parameters")) {
         draw_insertion_parameters(state.params, {false, incremental_source, false});
         if (incremental_source) search_events_combo(s);

@@ -1,10 +1,14 @@
-// Structure panel: the builder (the four top-down ones, BHH13 insertion-opt, BHH15 incremental)
-// and every BvhBuildParams field, each limited to the range core
-// validate() accepts, the Build button, the running build's progress bar and Cancel button, and
-// the auto-rebuild option.
+// Structure panel: the structure kind (BVH, kd-tree, grid) and its parameters: for a BVH the
+// builder (the four top-down ones, BHH13 insertion-opt, BHH15 incremental) and every
+// BvhBuildParams field, for a kd-tree K_T, K_I, empty bonus, max depth, min leaf and ropes
+// (ALGORITHMS.md section 3), for a grid lambda, max resolution and the overlap test (section 2);
+// each limited to the range core validate() accepts. Then the Build button, the running build's
+// progress bar and Cancel button, and the auto-rebuild option.
 #include "core/bvh/build_params.h"
 #include "ui/imgui_include.h"
+#include "ui/insertion_parameters.h"
 #include "ui/panels.h"
+#include "ui/param_widgets.h"
 
 #include <algorithm>
 
@@ -14,75 +18,42 @@ namespace {
 
 constexpr BvhBuilder kBuilders[] = {BvhBuilder::MedianSpatial, BvhBuilder::MedianObject, BvhBuilder::SweepSah,
                                     BvhBuilder::BinnedSah,     BvhBuilder::InsertionOpt, BvhBuilder::Incremental};
-constexpr InsertionMeasure kMeasures[] = {InsertionMeasure::Comb, InsertionMeasure::Sum, InsertionMeasure::Min,
-                                          InsertionMeasure::Area, InsertionMeasure::Random};
-constexpr InsertionOrder kOrders[] = {InsertionOrder::Input, InsertionOrder::Random, InsertionOrder::Morton};
-
-// An unsigned field edited as an int, clamped to [lo, hi] (InputInt itself does not clamp).
-void input_uint(const char* label, uint32_t& value, uint32_t lo, uint32_t hi, const char* help) {
-    int v = int(value);
-    if (ImGui::InputInt(label, &v)) value = uint32_t(std::clamp<int64_t>(v, lo, hi));
-    if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s (%u..%u)", help, lo, hi);
+// K_T and K_I of the SAH (ALGORITHMS.md section 1).
+void cost_parameters(SahCost& c) {
+    ImGui::DragFloat("K_T", &c.kt, 0.01f, 0.0f, 1e6f, "%.3f", ImGuiSliderFlags_AlwaysClamp);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("SAH cost of one traversal step (0..1e6)");
+    ImGui::DragFloat("K_I", &c.ki, 0.01f, 1e-6f, 1e6f, "%.3f", ImGuiSliderFlags_AlwaysClamp);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("SAH cost of one ray/triangle test (1e-6..1e6)");
 }
 
-template <class T, size_t N, class Name>
-void enum_combo(const char* label, T& value, const T (&options)[N], Name&& name) {
-    if (ImGui::BeginCombo(label, name(value))) {
-        for (T o : options)
-            if (ImGui::Selectable(name(o), o == value)) value = o;
-        ImGui::EndCombo();
-    }
+void kd_parameters(KdBuildParams& p) {
+    cost_parameters(p.cost);
+    ImGui::DragFloat("empty bonus", &p.empty_bonus, 0.005f, 0.0f, 0.99f, "%.3f", ImGuiSliderFlags_AlwaysClamp);
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("a split with an empty side costs (1 - bonus) times its SAH cost (0..0.99)");
+    input_uint("max depth", p.max_depth, 0, KdBuildParams::kMaxDepth, "deeper nodes become leaves; 0 = 8 + 1.3 log2 N");
+    input_uint("min leaf", p.min_leaf, 1, KdBuildParams::kMaxMinLeaf, "nodes with this many primitives or fewer become leaves");
+    ImGui::Checkbox("ropes", &p.ropes);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("six neighbour links per leaf, for the ropes traversal");
 }
 
-// The BHH13 / BHH15 parameters (ALGORITHMS.md sections 5 and 6) of the two insertion builders.
-void insertion_parameters(BvhBuildParams& p) {
-    if (p.builder == BvhBuilder::InsertionOpt) {
-        if (ImGui::BeginCombo("from", builder_name(p.insertion_from))) {
-            for (BvhBuilder b : kBuilders)
-                if (b != BvhBuilder::InsertionOpt && ImGui::Selectable(builder_name(b), b == p.insertion_from))
-                    p.insertion_from = b;
-            ImGui::EndCombo();
-        }
-        if (ImGui::IsItemHovered()) ImGui::SetTooltip("the builder of the tree the optimisation starts from");
-    }
-    if (p.builder == BvhBuilder::Incremental) {
-        enum_combo("order", p.incremental.order, kOrders, order_name);
-        float growth = float(p.incremental.update_growth);
-        if (ImGui::DragFloat("update growth", &growth, 0.05f, 0.0f, float(IncrementalParams::kMaxGrowth), "%.2f",
-                             ImGuiSliderFlags_AlwaysClamp))
-            p.incremental.update_growth = growth;
-        if (ImGui::IsItemHovered())
-            ImGui::SetTooltip("a global update (BHH13 passes) whenever the inserted count grew by this factor; "
-                              "0 = only at the end");
-        ImGui::Checkbox("parallel insertion", &p.incremental.parallel);
-    }
-    enum_combo("measure", p.insertion.measure, kMeasures, measure_name);
-    if (ImGui::IsItemHovered()) ImGui::SetTooltip("inefficiency measure that picks the nodes to re-insert");
-    float batch = float(p.insertion.batch_fraction * 100.0);
-    if (ImGui::DragFloat("batch %", &batch, 0.05f, 0.001f, 100.0f, "%.3f", ImGuiSliderFlags_AlwaysClamp))
-        p.insertion.batch_fraction = batch / 100.0;
-    if (ImGui::IsItemHovered()) ImGui::SetTooltip("inner nodes re-inserted per pass, in percent");
-    input_uint("max passes", p.insertion.max_passes, 0, InsertionOptParams::kMaxPasses, "pass budget");
+void grid_parameters(GridBuildParams& p) {
+    ImGui::DragFloat("lambda", &p.lambda, 0.05f, 0.01f, GridBuildParams::kMaxLambda, "%.2f", ImGuiSliderFlags_AlwaysClamp);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("density: about lambda * N cells (0.01..%.0f)", GridBuildParams::kMaxLambda);
+    input_uint("max resolution", p.max_resolution, 1, GridBuildParams::kMaxResolution, "cells per axis at most");
+    ImGui::Checkbox("exact overlap", &p.exact_overlap);
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("on: triangle/box SAT test per cell; off: every cell the triangle's bounding box overlaps");
+    ImGui::Checkbox("parallel", &p.parallel);
 }
 
-
-}  // namespace
-
-void draw_structure_panel(ExplorerState& state) {
-    if (!ImGui::Begin("Structure")) {
-        ImGui::End();
-        return;
-    }
-    BvhBuildParams& p = state.params;
+void bvh_parameters(BvhBuildParams& p) {
     if (ImGui::BeginCombo("builder", builder_name(p.builder))) {
         for (BvhBuilder b : kBuilders)
             if (ImGui::Selectable(builder_name(b), b == p.builder)) p.builder = b;
         ImGui::EndCombo();
     }
-    ImGui::DragFloat("K_T", &p.cost.kt, 0.01f, 0.0f, 1e6f, "%.3f", ImGuiSliderFlags_AlwaysClamp);
-    if (ImGui::IsItemHovered()) ImGui::SetTooltip("SAH cost of one traversal step (0..1e6)");
-    ImGui::DragFloat("K_I", &p.cost.ki, 0.01f, 1e-6f, 1e6f, "%.3f", ImGuiSliderFlags_AlwaysClamp);
-    if (ImGui::IsItemHovered()) ImGui::SetTooltip("SAH cost of one ray/triangle test (1e-6..1e6)");
+    cost_parameters(p.cost);
     input_uint("max leaf", p.max_leaf, 1, BvhBuildParams::kMaxLeafLimit, "most primitives per leaf");
     // min_leaf's upper end is max_leaf, as validate() requires.
     p.min_leaf = std::min(p.min_leaf, p.max_leaf);
@@ -96,11 +67,40 @@ void draw_structure_panel(ExplorerState& state) {
     // Folded by default, so the panel keeps its height and the Boxes panel below stays clear of it.
     if ((p.builder == BvhBuilder::InsertionOpt || p.builder == BvhBuilder::Incremental) &&
         ImGui::TreeNode(p.builder == BvhBuilder::InsertionOpt ? "BHH13 parameters" : "BHH15 parameters")) {
-        insertion_parameters(p);
+        draw_insertion_parameters(p, {p.builder == BvhBuilder::InsertionOpt, p.builder == BvhBuilder::Incremental,
+                                      p.builder == BvhBuilder::Incremental});
         ImGui::TreePop();
     }
+}
 
-    const std::string err = validate(p);
+const char* kind_title(StructureKind k) {
+    switch (k) {
+        case StructureKind::Bvh: return "BVH";
+        case StructureKind::Kdtree: return "kd-tree";
+        case StructureKind::Grid: return "uniform grid";
+    }
+    return "?";
+}
+
+}  // namespace
+
+void draw_structure_panel(ExplorerState& state) {
+    if (!ImGui::Begin("Structure")) {
+        ImGui::End();
+        return;
+    }
+    if (ImGui::BeginCombo("structure", kind_title(state.kind))) {
+        for (StructureKind k : structure_kinds())
+            if (ImGui::Selectable(kind_title(k), k == state.kind)) state.kind = k;
+        ImGui::EndCombo();
+    }
+    switch (state.kind) {
+        case StructureKind::Bvh: bvh_parameters(state.params); break;
+        case StructureKind::Kdtree: kd_parameters(state.kd_params); break;
+        case StructureKind::Grid: grid_parameters(state.grid_params); break;
+    }
+
+    const std::string err = validate(next_build_params(state));
     ImGui::BeginDisabled(!err.empty() || state.build_running);
     if (ImGui::Button("Build")) state.build_requested = true;
     ImGui::EndDisabled();
