@@ -110,7 +110,8 @@ void add_build_options(CLI::App& cmd, BuildOptions& opts) {
         ->capture_default_str()
         ->group(ins);
     cmd.add_option("--min-improvement", ip.min_improvement,
-                   "stop when the cost fell by no more than this fraction over --window passes")
+                   "stop when the cost fell by no more than this fraction per sweep (as many nodes "
+                   "selected as inner nodes) over the last --window passes")
         ->capture_default_str()
         ->group(ins);
     cmd.add_option("--window", ip.window, "passes of the termination rule (1.." +

@@ -50,6 +50,7 @@ Bvh build_incremental(const BuildPrims& prims, const IncrementalParams& params,
     if (prims.size() == 0) return {};
     IncrementalBuilder b(prims, params, update_params, cost);
     b.tree().nodes.reserve(2 * prims.size());
+    b.set_relayout(true);
     const std::vector<uint32_t> ids = insertion_order(prims, params.order, params.seed);
     // Progress: insertions take the first half of the bar, the final update the second.
     JobControl insert_job{[&](double f) { job.report(0.5 * f); }, job.stop};

@@ -22,6 +22,7 @@
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 
+#include <algorithm>
 #include <chrono>
 #include <span>
 #include <vector>
@@ -65,10 +66,13 @@ class IncrementalBuilder {
         insert(ids, obs, job);
     }
 
-    // The final global update: BHH13 passes until update_params' termination rule.
+    // The final global update: BHH13 passes until update_params' termination rule, unscaled
+    // (InsertionOptParams::per_sweep = false: stop once a window of passes gains little).
     template <class Observer>
     void finish(Observer& obs, const JobControl& job) {
-        global_update(update_params_, obs, job);
+        InsertionOptParams p = update_params_;
+        p.per_sweep = false;
+        global_update(p, obs, job);
     }
     void finish(const JobControl& job = {}) {
         NullObserver obs;
@@ -82,6 +86,10 @@ class IncrementalBuilder {
     const DynamicBvh& tree() const { return tree_; }
     DynamicBvh& tree() { return tree_; }
     const IncrementalLog& log() const { return log_; }
+    // Before every global update without a recording observer, renumber the tree's nodes in
+    // depth-first order (DynamicBvh::relayout_depth_first): faster searches, but node ids change,
+    // so only for builds whose ids nobody keeps (build_incremental). Off by default.
+    void set_relayout(bool on) { relayout_ = on; }
     uint64_t size() const { return log_.inserted; }
 
   private:
@@ -102,9 +110,13 @@ class IncrementalBuilder {
     template <class Observer>
     void insert_parallel(std::span<const uint32_t> ids, Observer& obs);
 
+    // relayout: renumber the nodes first (set_relayout), which the update's searches gain from.
     template <class Observer>
-    void global_update(const InsertionOptParams& p, Observer& obs, const JobControl& job) {
+    void global_update(const InsertionOptParams& p, Observer& obs, const JobControl& job,
+                       bool relayout = false) {
         const auto t0 = std::chrono::steady_clock::now();
+        if constexpr (!Observer::kEnabled)
+            if (relayout) tree_.relayout_depth_first();
         const InsertionOptLog l = optimize_insertion(tree_, p, cost_, obs, job);
         log_.passes.insert(log_.passes.end(), l.passes.begin(), l.passes.end());
         ++log_.updates;
@@ -117,7 +129,7 @@ class IncrementalBuilder {
         if (params_.update_growth <= 0.0 || log_.inserted < next_update_) return;
         InsertionOptParams p = update_params_;
         p.max_passes = params_.update_passes;
-        global_update(p, obs, JobControl{{}, job.stop});  // progress belongs to insert()
+        global_update(p, obs, JobControl{{}, job.stop}, relayout_);  // progress: insert()
         next_update_ = uint64_t(double(log_.inserted) * params_.update_growth) + 1;
     }
 
@@ -129,6 +141,7 @@ class IncrementalBuilder {
     IncrementalLog log_;
     InsertionSearchScratch scratch_;
     uint64_t next_update_ = kFirstUpdate;
+    bool relayout_ = false;
 };
 
 // Builds the whole BVH incrementally (order, insertions, updates, final update, compaction).

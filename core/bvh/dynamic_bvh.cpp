@@ -48,6 +48,38 @@ void DynamicBvh::refit_all() {
     }
 }
 
+void DynamicBvh::relayout_depth_first() {
+    if (root == kInvalidId) return;
+    // One pass: a visited node gets the ids of its two children at once (adjacent, like the flat
+    // Bvh), so every node is written when it is visited; one read of the old array per node.
+    struct Item {
+        uint32_t old, id, parent;
+    };
+    std::vector<DynNode> out(nodes.size());
+    std::vector<Item> stack{{root, 0, kInvalidId}};
+    uint32_t next = 1;
+    while (!stack.empty()) {
+        const Item it = stack.back();
+        stack.pop_back();
+        DynNode d = nodes[it.old];
+        d.parent = it.parent;
+        if (!d.is_leaf()) {
+            const uint32_t c0 = d.child[0], c1 = d.child[1];
+            __builtin_prefetch(&nodes[c0]);
+            __builtin_prefetch(&nodes[c1]);
+            d.child[0] = next;
+            d.child[1] = next + 1;
+            stack.push_back({c1, next + 1, it.id});
+            stack.push_back({c0, next, it.id});
+            next += 2;
+        }
+        out[it.id] = d;
+    }
+    out.reserve(nodes.capacity());
+    nodes.swap(out);
+    root = 0;
+}
+
 double DynamicBvh::inner_area_sum() const {
     double s = 0.0;
     for (const DynNode& d : nodes)

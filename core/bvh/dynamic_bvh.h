@@ -114,6 +114,13 @@ class DynamicBvh {
     void refit_up(uint32_t n, Observer& obs);
     void refit_all();
 
+    // Renumbers the nodes depth first (root 0, the two children of a node adjacent, a subtree
+    // nearly contiguous), which changes
+    // every node id: the searches then walk short address ranges instead of the whole array
+    // (measured on the 871k dragon in docs/bhh-measurements.md). Only for trees whose ids nobody
+    // keeps; every node must belong to the tree.
+    void relayout_depth_first();
+
     // C(T) of this tree (one primitive per leaf), ALGORITHMS.md section 1.
     double cost(const SahCost& c) const;
     // sum of SA over inner nodes: the part of C(T) * SA(root) that the insertions change.

@@ -22,10 +22,20 @@ struct InsertionOptParams {
     double batch_fraction = 0.01;  // nodes updated per pass, as a fraction of the inner nodes
     uint32_t batch_count = 0;      // > 0: exactly this many nodes per pass (overrides the fraction)
     uint32_t max_passes = 1000;    // pass budget (range 0..kMaxPasses; 0 = no optimisation)
-    // Stop when the cost has not decreased by more than min_improvement (relative) over the last
-    // `window` passes (the paper: 1% over 3 passes).
+    // Stop when the cost has not decreased by more than min_improvement (relative) per sweep over
+    // the last `window` passes, a sweep being as many selected nodes as the tree has inner nodes
+    // (ALGORITHMS.md section 5: 1% over 3 passes). The threshold scales with the share of the
+    // inner nodes the window's batches selected: a pass of a 1% batch improves the cost by far
+    // less than 1% even while the optimisation is still making progress, and comparing it with
+    // the unscaled 1% stopped BHH13 after 3-4 passes (bunny from the spatial median: -8% instead
+    // of -14% at convergence, measured in docs/bhh-measurements.md).
     double min_improvement = 0.01;
     uint32_t window = 3;
+    // false: the threshold is not scaled (min_improvement over the window, whatever the batch):
+    // the early stop BHH15's final update uses (IncrementalBuilder::finish), where running BHH13
+    // to convergence would cost several times the whole build (the 871k dragon: 15 s instead of
+    // 0.3 s for -5% SAH cost, docs/bhh-measurements.md).
+    bool per_sweep = true;
     double time_budget_seconds = 0.0;  // stop starting new passes after this long (0 = no limit)
     uint64_t seed = 1;                 // random measure
     // Roll back an update (removal + two re-insertions) that does not lower the cost, so every

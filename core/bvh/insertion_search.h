@@ -5,7 +5,7 @@
 // Inserting X as the sibling of Y creates a parent with box B(Y) u B(X): the tree's inner-node
 // area grows by  direct(Y) = SA(B(Y) u B(X))  plus the growth of Y's ancestors,
 //   induced(Y) = sum_{A ancestor of Y} ( SA(B(A) u B(X)) - SA(B(A)) ).
-// Branch and bound: a priority queue on induced cost starts with (root, 0); popping Y gives the
+// Branch and bound: a priority queue on induced cost starts with (root, 0); evaluating Y gives the
 // total induced(Y) + direct(Y); children get induced(Y) + direct(Y) - SA(B(Y)); a child is pruned
 // when induced(child) + SA(B(X)) >= best (SA(X) bounds any direct cost from below), and the search
 // ends when the cheapest entry in the queue is pruned.
@@ -24,10 +24,14 @@ struct InsertionCandidate {
 };
 
 // Reusable queue storage (one per thread), so a search allocates nothing in the steady state.
+// An entry is an evaluated inner node whose children are still to be evaluated: `induced` is
+// their induced cost (and, plus SA(X), the lower bound of every position below the node); the
+// child ids are kept in the entry so that expanding it reads only the two children.
 struct InsertionSearchScratch {
     struct Entry {
         float induced;
         uint32_t node;
+        uint32_t child[2];
     };
     std::vector<Entry> heap;
 };
@@ -37,9 +41,20 @@ inline float merged_area(const Aabb& a, const Aabb& b) {
     const glm::vec3 d = glm::max(a.max, b.max) - glm::min(a.min, b.min);
     return 2.0f * (d.x * d.y + d.y * d.z + d.z * d.x);
 }
+inline float valid_area(const Aabb& a) {
+    const glm::vec3 d = a.max - a.min;
+    return 2.0f * (d.x * d.y + d.y * d.z + d.z * d.x);
+}
 
 // Branch-and-bound search over the tree (X must not be in it). The observer sees
 // candidate_popped(node, induced) for every evaluated node.
+//
+// A node is evaluated (its total induced + direct computed) when its parent is expanded, i.e.
+// taken from the queue, rather than when it is itself taken: the same set of positions is
+// bounded the same way (ALGORITHMS.md section 5 step 3), but leaves and inner nodes whose
+// subtree cannot beat the best position never enter the queue, and the children's bound
+// induced(Y) + direct(Y) - SA(Y) + SA(X) uses the node's own box. This roughly halves the queue
+// operations and the dependent loads of an insertion (docs/bhh-measurements.md).
 template <class Observer>
 InsertionCandidate find_best_sibling(const DynamicBvh& t, const Aabb& x,
                                      InsertionSearchScratch& scratch, Observer& obs) {
@@ -52,7 +67,7 @@ InsertionCandidate find_best_sibling(const DynamicBvh& t, const Aabb& x,
     const auto before = [](const Entry& a, const Entry& b) {
         return a.induced < b.induced || (a.induced == b.induced && a.node < b.node);
     };
-    auto push = [&](Entry e) {
+    auto push = [&](const Entry& e) {
         size_t i = heap.size();
         heap.push_back(e);
         while (i > 0) {
@@ -82,28 +97,32 @@ InsertionCandidate find_best_sibling(const DynamicBvh& t, const Aabb& x,
         }
         return top;
     };
-    const float sa_x = x.area();
+    const float sa_x = valid_area(x);
     const DynNode* nodes = t.nodes.data();
-    push({0.0f, t.root});
+    // Evaluates node n at induced cost `induced`; queues it when its subtree may hold a better
+    // position.
+    auto evaluate = [&](uint32_t n, float induced) {
+        obs.candidate_popped(n, induced);
+        const DynNode& y = nodes[n];
+        const float total = induced + merged_area(y.box, x);
+        if (total < best.cost) {
+            best.cost = total;
+            best.sibling = n;
+        }
+        if (y.is_leaf()) return;
+        const float child_induced = total - valid_area(y.box);
+        if (child_induced + sa_x >= best.cost) return;
+        // The children are read when the entry is expanded: start loading them now.
+        __builtin_prefetch(&nodes[y.child[0]]);
+        __builtin_prefetch(&nodes[y.child[1]]);
+        push({child_induced, n, {y.child[0], y.child[1]}});
+    };
+    evaluate(t.root, 0.0f);
     while (!heap.empty()) {
         const Entry e = pop();
         if (e.induced + sa_x >= best.cost) break;  // every remaining entry is pruned too
-        obs.candidate_popped(e.node, e.induced);
-        const DynNode& y = nodes[e.node];
-        const float direct = merged_area(y.box, x);
-        const float total = e.induced + direct;
-        if (total < best.cost) {
-            best.cost = total;
-            best.sibling = e.node;
-        }
-        if (y.is_leaf()) continue;
-        const float child_induced = total - y.box.area();
-        if (child_induced + sa_x >= best.cost) continue;
-        // The children are read when popped: start loading them now.
-        __builtin_prefetch(&nodes[y.child[0]]);
-        __builtin_prefetch(&nodes[y.child[1]]);
-        push({child_induced, y.child[0]});
-        push({child_induced, y.child[1]});
+        evaluate(e.child[0], e.induced);
+        evaluate(e.child[1], e.induced);
     }
     return best;
 }

@@ -8,8 +8,9 @@
 //   3./4. re-inserts N's two children, the larger first, each at the position of least cost found
 //      by the branch-and-bound search (insertion_search.h), reusing the freed nodes N, P as the
 //      new parents (in that order).
-// Passes repeat until the cost has not decreased by more than min_improvement over the last
-// `window` passes, the pass budget or the time budget is spent, or the job is stopped.
+// Passes repeat until the cost has not decreased by more than min_improvement per sweep over the
+// last `window` passes (InsertionOptParams::min_improvement), the pass budget or the time budget is
+// spent, or the job is stopped.
 //
 // Nodes of a batch that cannot be processed when their turn comes are skipped (not counted as
 // updated): the current root (it has no parent to remove), and nodes already removed or reused as
@@ -181,6 +182,8 @@ InsertionOptLog optimize_insertion(DynamicBvh& t, const InsertionOptParams& p, c
     trial.steps = &steps;
     trial.buffer = Observer::kEnabled ? &buffer : nullptr;
     std::vector<double> costs{log.initial_cost};
+    std::vector<double> selected{0.0};  // cumulative batch sizes, for the termination rule
+    const double inner_nodes = double(t.nodes.size() / 2);
     // Only when the whole optimisation can end above its start: keep the initial tree.
     DynamicBvh initial;
     if (!p.reject_worse) initial = t;
@@ -223,10 +226,16 @@ InsertionOptLog optimize_insertion(DynamicBvh& t, const InsertionOptParams& p, c
         pl.seconds = since(t_pass);
         log.passes.push_back(pl);
         costs.push_back(pl.cost_after);
+        selected.push_back(selected.back() + double(batch.size()));
         job.report(double(pass + 1) / p.max_passes);
         if (costs.size() > p.window) {
-            const double ref = costs[costs.size() - 1 - p.window];
-            if (ref - pl.cost_after <= p.min_improvement * ref) break;
+            // min_improvement per sweep, scaled to the window's share of the inner nodes (see
+            // InsertionOptParams::min_improvement).
+            const size_t w = costs.size() - 1 - p.window;
+            const double ref = costs[w];
+            const double sweeps =
+                p.per_sweep ? std::min(1.0, (selected.back() - selected[w]) / inner_nodes) : 1.0;
+            if (ref - pl.cost_after <= p.min_improvement * sweeps * ref) break;
         }
     }
     log.final_cost = costs.back();

@@ -3,6 +3,7 @@
 // start, replay of the recorded events, compaction, hits identical to brute force.
 #include <gtest/gtest.h>
 
+#include <cstring>
 #include <random>
 
 #include "assets/load_scene.h"
@@ -365,8 +366,8 @@ TEST(InsertionOpt, DISABLED_EventCountProbe) {
 }
 
 // The optimisation's purpose: much cheaper trees from a spatial-median start, and no worse than
-// the binned-SAH start (measured on Sponza: median-spatial 89.1 -> 58.1, i.e. -35%; binned SAH
-// 69.2 -> 57.3, i.e. -17%).
+// the binned-SAH start (measured on Sponza with the per-sweep termination rule: median-spatial
+// 89.1 -> 56.6, i.e. -36%; binned SAH 69.2 -> 56.7, i.e. -18%).
 TEST(InsertionOpt, ReducesCostOnSponza) {
     const auto path = shared_scene("architectural/dabrovic-sponza/sponza.obj");
     ACCELSCOPE_REQUIRE_SHARED_SCENE(path);
@@ -440,4 +441,59 @@ TEST(InsertionMeasures, MatchTheFormulas) {
     EXPECT_EQ(plan.detached[0], b);
     EXPECT_EQ(plan.detached[1], c);
     EXPECT_EQ(plan.freed[0], n);
+}
+
+// The termination rule scales min_improvement to the share of the inner nodes the window's
+// batches selected (InsertionOptParams::min_improvement): with 1% batches a pass gains far less
+// than 1%, and the unscaled rule stopped after the first window of passes.
+TEST(InsertionOpt, TerminationScalesToTheBatchShare) {
+    const Scene scene = make_teapot_in_stadium(6000);
+    const BuildPrims prims = make_build_prims(scene);
+    InsertionOptParams p;  // batch 1%, 1% over 3 passes
+    DynamicBvh scaled = dynamic_from(prims, BvhBuilder::MedianSpatial);
+    DynamicBvh unscaled = scaled;
+    const InsertionOptLog a = optimize_insertion(scaled, p, SahCost{});
+    p.per_sweep = false;
+    const InsertionOptLog b = optimize_insertion(unscaled, p, SahCost{});
+    EXPECT_GT(a.passes.size(), 2 * b.passes.size());
+    EXPECT_LT(a.final_cost, b.final_cost);
+    // The scaled rule stopped at the first window below its threshold.
+    const size_t n = a.passes.size();
+    ASSERT_GT(n, size_t(p.window));
+    const double inner = double(scaled.nodes.size() / 2);
+    const double k = std::llround(p.batch_fraction * inner);
+    const double share = std::min(1.0, p.window * k / inner);
+    auto gain = [&](size_t end) {  // over the window of passes ending with pass end - 1
+        const double ref = a.passes[end - p.window].cost_before;
+        return (ref - a.passes[end - 1].cost_after) / ref;
+    };
+    EXPECT_LE(gain(n), p.min_improvement * share * (1 + 1e-9));
+    EXPECT_GT(gain(n - 1), p.min_improvement * share);
+}
+
+// Relayout renumbers the nodes but keeps the tree: the compacted BVH is identical.
+TEST(InsertionDynamicBvh, RelayoutKeepsTheTree) {
+    const Scene scene = make_random_soup(700, 8);
+    const BuildPrims prims = make_build_prims(scene);
+    DynamicBvh t = dynamic_from(prims, BvhBuilder::MedianSpatial);
+    InsertionOptParams p;
+    p.measure = InsertionMeasure::Random;
+    p.max_passes = 5;
+    optimize_insertion(t, p, SahCost{});  // ids no longer in any order
+    const Bvh before = t.to_bvh(SahCost{}, 4, 64);
+    const double cost = t.cost(SahCost{});
+    t.relayout_depth_first();
+    EXPECT_EQ(t.root, 0u);
+    EXPECT_EQ(check_dynamic_bvh(t, prims), scene.size());
+    EXPECT_NEAR(t.cost(SahCost{}), cost, 1e-9 * cost);
+    for (uint32_t i = 0; i < t.nodes.size(); ++i) {
+        if (!t.nodes[i].is_leaf()) {
+            EXPECT_EQ(t.nodes[i].child[1], t.nodes[i].child[0] + 1);
+        }
+    }
+    const Bvh after = t.to_bvh(SahCost{}, 4, 64);
+    EXPECT_EQ(after.prim_index, before.prim_index);
+    ASSERT_EQ(after.nodes.size(), before.nodes.size());
+    for (size_t i = 0; i < after.nodes.size(); ++i)
+        EXPECT_EQ(std::memcmp(&after.nodes[i], &before.nodes[i], sizeof(BvhNode)), 0);
 }
