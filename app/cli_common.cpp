@@ -125,6 +125,11 @@ void add_build_options(CLI::App& cmd, BuildOptions& opts) {
     cmd.add_option("--seed", ip.seed, "seed of the random measure and the random order")
         ->capture_default_str()
         ->group(ins);
+    cmd.add_option("--parallel-round", ip.parallel_round,
+                   "insertion-opt: parallel BHH13, the batch in rounds of this many updates whose positions "
+                   "are searched concurrently (0 = sequential, the paper's order)")
+        ->capture_default_str()
+        ->group(ins);
     cmd.add_flag("--plain-bhh13", opts.plain_bhh13,
                  "keep every update, also those that raise the cost (the paper's rule; by "
                  "default such an update is rolled back)")
@@ -212,7 +217,8 @@ nlohmann::json params_to_json(const BvhBuildParams& p) {
                           {"window", ip.window},
                           {"time_budget", ip.time_budget_seconds},
                           {"seed", ip.seed},
-                          {"reject_worse", ip.reject_worse}};
+                          {"reject_worse", ip.reject_worse},
+                          {"parallel_round", ip.parallel_round}};
         if (opt) j["insertion"]["from"] = builder_name(p.insertion_from);
     }
     if (inc) {

@@ -27,6 +27,7 @@
 #include <span>
 #include <vector>
 
+#include "core/bvh/commit_marking.h"
 #include "core/bvh/dynamic_bvh.h"
 #include "core/bvh/insertion_params.h"
 #include "core/bvh/insertion_search.h"
@@ -179,22 +180,6 @@ void IncrementalBuilder::insert(std::span<const uint32_t> ids, Observer& obs,
 
 template <class Observer>
 void IncrementalBuilder::insert_parallel(std::span<const uint32_t> ids, Observer& obs) {
-    // Marks which nodes a commit of the current round modified (round number + 1).
-    // DynamicBvh::insert reports only refit and node_inserted.
-    struct Marking : NullObserver {
-        Observer* inner;
-        std::vector<uint32_t>* mark;
-        uint32_t round;
-        void refit(uint32_t n) {
-            (*mark)[n] = round;
-            inner->refit(n);
-        }
-        void node_inserted(uint32_t f, uint32_t y) {
-            (*mark)[f] = round;
-            (*mark)[y] = round;
-            inner->node_inserted(f, y);
-        }
-    };
     struct Pending {
         uint32_t leaf, parent;
         InsertionCandidate best;
@@ -234,7 +219,7 @@ void IncrementalBuilder::insert_parallel(std::span<const uint32_t> ids, Observer
         });
         mark.resize(tree_.nodes.size(), 0);
         ++round;
-        Marking m;
+        CommitMarking<Observer> m;  // commit_marking.h
         m.inner = &obs;
         m.mark = &mark;
         m.round = round;

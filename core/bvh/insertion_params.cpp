@@ -62,6 +62,7 @@ std::string validate(const InsertionOptParams& p) {
     check("min-improvement", p.min_improvement, 0.0, 1.0);
     check("window", p.window, 1, InsertionOptParams::kMaxWindow);
     check("time-budget", p.time_budget_seconds, 0.0, 1e9);
+    check("parallel-round", p.parallel_round, 0, InsertionOptParams::kMaxRound);
     return check.err.str();
 }
 

@@ -42,7 +42,13 @@ struct InsertionOptParams {
     // kept update lowers it. Not in the paper's description (there a pass may raise the cost);
     // false: plain BHH13, and an optimisation ending above its start restores the initial tree.
     bool reject_worse = true;
+    // Parallel variant (optimize_insertion_parallel.h): the batch runs in rounds of this many
+    // independent removals whose re-insertion positions are searched concurrently (oneTBB) and
+    // committed with the conflict check of commit_marking.h. 0 = sequential (the paper's order;
+    // the only one recorded for the replay). Range [0, kMaxRound].
+    uint32_t parallel_round = 0;
 
+    static constexpr uint32_t kMaxRound = 1u << 16;
     static constexpr uint32_t kMaxPasses = 1000000;
     static constexpr uint32_t kMaxWindow = 1000;
 };

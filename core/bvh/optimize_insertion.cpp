@@ -1,5 +1,7 @@
 #include "core/bvh/optimize_insertion.h"
 
+#include "core/bvh/optimize_insertion_parallel.h"
+
 #include <bit>
 #include <cmath>
 
@@ -48,6 +50,7 @@ std::vector<uint32_t> select_insertion_batch(const DynamicBvh& t, const Insertio
 
 InsertionOptLog optimize_insertion(DynamicBvh& t, const InsertionOptParams& p, const SahCost& c,
                                    const JobControl& job) {
+    if (p.parallel_round > 0) return optimize_insertion_parallel(t, p, c, job);
     NullObserver obs;
     return optimize_insertion(t, p, c, obs, job);
 }

@@ -134,6 +134,18 @@ void forward_events(const std::vector<Event>& events, Observer& obs) {
     }
 }
 
+// The termination rule after a pass: min_improvement per sweep over the last `window` passes,
+// scaled to the window's share of the inner nodes (see InsertionOptParams::min_improvement).
+// costs[k] / selected[k]: the cost and the nodes selected in all after pass k (index 0: start).
+inline bool converged(const InsertionOptParams& p, const std::vector<double>& costs,
+                      const std::vector<double>& selected, double inner_nodes) {
+    if (costs.size() <= p.window) return false;
+    const size_t w = costs.size() - 1 - p.window;
+    const double ref = costs[w];
+    const double sweeps = p.per_sweep ? std::min(1.0, (selected.back() - selected[w]) / inner_nodes) : 1.0;
+    return ref - costs.back() <= p.min_improvement * sweeps * ref;
+}
+
 // Change of the inner-node area sum made by the trial recorded in `log` (first saved state of
 // each node against its current state).
 inline double trial_area_delta(const DynamicBvh& t, const DynamicBvh::UndoLog& log,
@@ -228,15 +240,7 @@ InsertionOptLog optimize_insertion(DynamicBvh& t, const InsertionOptParams& p, c
         costs.push_back(pl.cost_after);
         selected.push_back(selected.back() + double(batch.size()));
         job.report(double(pass + 1) / p.max_passes);
-        if (costs.size() > p.window) {
-            // min_improvement per sweep, scaled to the window's share of the inner nodes (see
-            // InsertionOptParams::min_improvement).
-            const size_t w = costs.size() - 1 - p.window;
-            const double ref = costs[w];
-            const double sweeps =
-                p.per_sweep ? std::min(1.0, (selected.back() - selected[w]) / inner_nodes) : 1.0;
-            if (ref - pl.cost_after <= p.min_improvement * sweeps * ref) break;
-        }
+        if (detail::converged(p, costs, selected, inner_nodes)) break;
     }
     log.final_cost = costs.back();
     if (!p.reject_worse && log.final_cost > log.initial_cost) {

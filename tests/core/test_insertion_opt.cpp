@@ -497,3 +497,50 @@ TEST(InsertionDynamicBvh, RelayoutKeepsTheTree) {
     for (size_t i = 0; i < after.nodes.size(); ++i)
         EXPECT_EQ(std::memcmp(&after.nodes[i], &before.nodes[i], sizeof(BvhNode)), 0);
 }
+
+// Parallel BHH13 (optimize_insertion_parallel.h): the rounds leave a valid tree holding every
+// primitive once, never end above the start, end near the sequential optimiser's cost, and trace
+// as brute force does; the CLI's build path takes it through InsertionOptParams::parallel_round.
+TEST(InsertionOptParallel, ValidNeverWorseAndCloseToSequential) {
+    for (const Scene& scene : {make_teapot_in_stadium(3000), make_random_soup(2500, 8), make_sphere(2000)}) {
+        SCOPED_TRACE(scene.name);
+        const BuildPrims prims = make_build_prims(scene);
+        for (bool reject : {true, false}) {
+            InsertionOptParams p;
+            p.batch_fraction = 0.05;
+            p.max_passes = 40;
+            p.reject_worse = reject;
+            DynamicBvh seq = dynamic_from(prims, BvhBuilder::MedianSpatial), par = seq;
+            const double start = seq.cost(SahCost{});
+            const InsertionOptLog ls = optimize_insertion(seq, p, SahCost{});
+            p.parallel_round = 16;
+            const InsertionOptLog lp = optimize_insertion(par, p, SahCost{});
+            SCOPED_TRACE(testing::Message() << "reject_worse " << reject << ": start " << start << ", sequential "
+                                            << ls.final_cost << ", parallel " << lp.final_cost << " in "
+                                            << lp.passes.size() << " passes");
+            EXPECT_EQ(check_dynamic_bvh(par, prims), prims.size());
+            EXPECT_LE(lp.final_cost, start * (1.0 + 1e-6));
+            EXPECT_NEAR(lp.final_cost, par.cost(SahCost{}), 1e-6 * lp.final_cost);
+            if (!reject) continue;  // plain rounds stop early (optimize_insertion_parallel.h)
+            EXPECT_LT(lp.final_cost, 0.97 * start) << "the rounds optimise";
+            EXPECT_LT(lp.final_cost, 1.05 * ls.final_cost) << "close to the sequential optimiser";
+            EXPECT_FALSE(lp.passes.empty());
+            for (const InsertionPassLog& pass : lp.passes)
+                EXPECT_LE(pass.cost_after, pass.cost_before * (1.0 + 1e-6)) << "kept rounds lower the cost";
+        }
+    }
+}
+
+TEST(InsertionOptParallel, BuildHitsMatchBruteForceAndRoundsAreValidated) {
+    const Scene scene = make_teapot_in_stadium(4000);
+    BvhBuildParams p = params_for(BvhBuilder::InsertionOpt);
+    p.insertion_from = BvhBuilder::MedianSpatial;
+    p.insertion.parallel_round = 64;
+    BvhBuildLog log;
+    const Bvh bvh = build_bvh(scene, p, {}, &log);
+    expect_valid_bvh(bvh, scene, p.max_leaf);
+    EXPECT_FALSE(log.passes.empty());
+    expect_hits_match(bvh, scene, 20000, 21);
+    p.insertion.parallel_round = InsertionOptParams::kMaxRound + 1;
+    EXPECT_NE(validate(p.insertion).find("parallel-round"), std::string::npos);
+}

@@ -1,0 +1,30 @@
+#pragma once
+// The conflict check of the parallel insertion variants (BHH15's parallel insertion and the
+// parallel BHH13 rounds): positions are searched concurrently on a tree nobody modifies, then the
+// insertions are committed one by one. A commit marks every node it modified (DynamicBvh::insert
+// reports refit for each ancestor whose box grew and node_inserted(F, Y)); a search result whose
+// chosen sibling Y is marked no longer describes the tree and is searched again.
+#include <cstdint>
+#include <vector>
+
+#include "core/observer/events.h"
+
+namespace accelscope {
+
+template <class Observer>
+struct CommitMarking : NullObserver {
+    Observer* inner;
+    std::vector<uint32_t>* mark;
+    uint32_t round;  // the value the marked nodes get
+    void refit(uint32_t n) {
+        (*mark)[n] = round;
+        inner->refit(n);
+    }
+    void node_inserted(uint32_t f, uint32_t y) {
+        (*mark)[f] = round;
+        (*mark)[y] = round;
+        inner->node_inserted(f, y);
+    }
+};
+
+}  // namespace accelscope
