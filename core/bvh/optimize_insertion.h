@@ -134,16 +134,42 @@ void forward_events(const std::vector<Event>& events, Observer& obs) {
     }
 }
 
-// The termination rule after a pass: min_improvement per sweep over the last `window` passes,
-// scaled to the window's share of the inner nodes (see InsertionOptParams::min_improvement).
-// costs[k] / selected[k]: the cost and the nodes selected in all after pass k (index 0: start).
-inline bool converged(const InsertionOptParams& p, const std::vector<double>& costs,
-                      const std::vector<double>& selected, double inner_nodes) {
-    if (costs.size() <= p.window) return false;
-    const size_t w = costs.size() - 1 - p.window;
-    const double ref = costs[w];
-    const double sweeps = p.per_sweep ? std::min(1.0, (selected.back() - selected[w]) / inner_nodes) : 1.0;
-    return ref - costs.back() <= p.min_improvement * sweeps * ref;
+// The passes so far, for the termination rule; shared by the sequential and parallel optimisers.
+struct PassHistory {
+    std::vector<double> costs;            // costs[k]: after pass k (index 0: the start)
+    std::vector<double> selected{0.0};    // nodes selected in all after pass k
+    double inner_nodes = 1.0;
+
+    PassHistory(double initial_cost, double inner) : costs{initial_cost}, inner_nodes(inner) {}
+
+    // Logs the finished pass pl (cost_after set) of a batch of `batch` nodes and reports the
+    // progress; true when the termination rule stops the optimisation: min_improvement per sweep
+    // over the last `window` passes, scaled to the window's share of the inner nodes (see
+    // InsertionOptParams::min_improvement).
+    bool end_pass(const InsertionOptParams& p, const InsertionPassLog& pl, size_t batch, InsertionOptLog& log,
+                  const JobControl& job) {
+        log.passes.push_back(pl);
+        costs.push_back(pl.cost_after);
+        selected.push_back(selected.back() + double(batch));
+        job.report(double(pl.pass + 1) / p.max_passes);
+        if (costs.size() <= p.window) return false;
+        const size_t w = costs.size() - 1 - p.window;
+        const double ref = costs[w];
+        const double sweeps = p.per_sweep ? std::min(1.0, (selected.back() - selected[w]) / inner_nodes) : 1.0;
+        return ref - costs.back() <= p.min_improvement * sweeps * ref;
+    }
+};
+
+// The end of an optimisation: the final cost, and plain BHH13 (no reject_worse) ending above its
+// start restores the initial tree.
+inline void end_optimisation(DynamicBvh& t, DynamicBvh& initial, const InsertionOptParams& p,
+                             const PassHistory& h, InsertionOptLog& log) {
+    log.final_cost = h.costs.back();
+    if (!p.reject_worse && log.final_cost > log.initial_cost) {
+        t = std::move(initial);
+        log.final_cost = log.initial_cost;
+        log.reverted = true;
+    }
 }
 
 // Change of the inner-node area sum made by the trial recorded in `log` (first saved state of
@@ -193,9 +219,7 @@ InsertionOptLog optimize_insertion(DynamicBvh& t, const InsertionOptParams& p, c
     detail::TrialObserver<Observer, StepObserver> trial;
     trial.steps = &steps;
     trial.buffer = Observer::kEnabled ? &buffer : nullptr;
-    std::vector<double> costs{log.initial_cost};
-    std::vector<double> selected{0.0};  // cumulative batch sizes, for the termination rule
-    const double inner_nodes = double(t.nodes.size() / 2);
+    detail::PassHistory history(log.initial_cost, double(t.nodes.size() / 2));
     // Only when the whole optimisation can end above its start: keep the initial tree.
     DynamicBvh initial;
     if (!p.reject_worse) initial = t;
@@ -205,7 +229,7 @@ InsertionOptLog optimize_insertion(DynamicBvh& t, const InsertionOptParams& p, c
         const auto t_pass = clock::now();
         InsertionPassLog pl;
         pl.pass = pass;
-        pl.cost_before = costs.back();
+        pl.cost_before = history.costs.back();
         const std::vector<uint32_t> batch =
             select_insertion_batch(t, p, rng, p.reject_worse ? &rejected : nullptr);
         for (size_t i = 0; i < batch.size(); ++i) {
@@ -236,18 +260,9 @@ InsertionOptLog optimize_insertion(DynamicBvh& t, const InsertionOptParams& p, c
         pl.cost_after = t.cost(c);
         obs.tree_cost(float(pl.cost_after));
         pl.seconds = since(t_pass);
-        log.passes.push_back(pl);
-        costs.push_back(pl.cost_after);
-        selected.push_back(selected.back() + double(batch.size()));
-        job.report(double(pass + 1) / p.max_passes);
-        if (detail::converged(p, costs, selected, inner_nodes)) break;
+        if (history.end_pass(p, pl, batch.size(), log, job)) break;
     }
-    log.final_cost = costs.back();
-    if (!p.reject_worse && log.final_cost > log.initial_cost) {
-        t = std::move(initial);
-        log.final_cost = log.initial_cost;
-        log.reverted = true;
-    }
+    detail::end_optimisation(t, initial, p, history, log);
     log.seconds = since(t_start);
     return log;
 }

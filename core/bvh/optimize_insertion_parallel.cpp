@@ -47,8 +47,7 @@ InsertionOptLog optimize_insertion_parallel(DynamicBvh& t, const InsertionOptPar
     std::vector<uint8_t> rejected(t.nodes.size(), 0);
     uint32_t trial_id = 0, mark_id = 0;
     DynamicBvh::UndoLog undo;
-    std::vector<double> costs{log.initial_cost}, selected{0.0};
-    const double inner_nodes = double(t.nodes.size() / 2);
+    detail::PassHistory history(log.initial_cost, double(t.nodes.size() / 2));
     DynamicBvh initial;
     if (!p.reject_worse) initial = t;
     // With reject_worse: whether the trial since begin_trial lowered the inner-node area sum
@@ -76,7 +75,7 @@ InsertionOptLog optimize_insertion_parallel(DynamicBvh& t, const InsertionOptPar
         const auto t_pass = clock::now();
         pl = InsertionPassLog{};
         pl.pass = pass;
-        pl.cost_before = costs.back();
+        pl.cost_before = history.costs.back();
         std::vector<uint32_t> queue = select_insertion_batch(t, p, rng, p.reject_worse ? &rejected : nullptr);
         const size_t batch_size = queue.size();
         for (size_t i = 0; i < queue.size() && !job.stopped();) {
@@ -150,18 +149,9 @@ InsertionOptLog optimize_insertion_parallel(DynamicBvh& t, const InsertionOptPar
         }
         pl.cost_after = t.cost(c);
         pl.seconds = since(t_pass);
-        log.passes.push_back(pl);
-        costs.push_back(pl.cost_after);
-        selected.push_back(selected.back() + double(batch_size));
-        job.report(double(pass + 1) / p.max_passes);
-        if (detail::converged(p, costs, selected, inner_nodes)) break;
+        if (history.end_pass(p, pl, batch_size, log, job)) break;
     }
-    log.final_cost = costs.back();
-    if (!p.reject_worse && log.final_cost > log.initial_cost) {
-        t = std::move(initial);
-        log.final_cost = log.initial_cost;
-        log.reverted = true;
-    }
+    detail::end_optimisation(t, initial, p, history, log);
     log.seconds = since(t_start);
     return log;
 }
