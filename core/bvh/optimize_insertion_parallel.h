@@ -23,8 +23,12 @@
 // sequential, for a cost of 43.05-43.32 against 42.98, at 1 or 2 threads alike: 3179 of 3246
 // rounds of 256 were rejected as a whole (about half of a batch's updates do not lower the cost,
 // and one bad update spoils a round), so nearly every update ran twice. It stays off by default.
-// The next step: decide each update before its commit from its removal's area change and its two
-// search costs, and put a rejected update's subtrees back where they were.
+// Tried and dropped: deciding each update before its commit from its removal's area change plus
+// its two search costs (a rejected one put back where it was) made it 3.6x faster but kept 17.6k
+// instead of 40.6k updates over 100 passes (cost 45.6 against 44.3): the second child's search
+// does not see the first child's new position, where it often belongs, so the estimate is too
+// pessimistic. A next step: search the second child after the first commit, in a second parallel
+// phase over the round.
 #include "core/bvh/dynamic_bvh.h"
 #include "core/bvh/insertion_params.h"
 #include "core/bvh/optimize_insertion.h"
