@@ -27,8 +27,9 @@
 // its two search costs (a rejected one put back where it was) made it 3.6x faster but kept 17.6k
 // instead of 40.6k updates over 100 passes (cost 45.6 against 44.3): the second child's search
 // does not see the first child's new position, where it often belongs, so the estimate is too
-// pessimistic. A next step: search the second child after the first commit, in a second parallel
-// phase over the round.
+// pessimistic. Searching the second children in a second parallel phase after the first
+// children's commits (tried too) ran as fast as the sequential optimiser (2.7 s) for a worse cost
+// (44.16): with two cores the searches are too small a part of an update for rounds to pay.
 #include "core/bvh/dynamic_bvh.h"
 #include "core/bvh/insertion_params.h"
 #include "core/bvh/optimize_insertion.h"
