@@ -1,5 +1,7 @@
 #include "app/explorer_replay.h"
 
+#include "ui/auto_play.h"
+
 #include <algorithm>
 #include <bit>
 #include <cstdio>
@@ -201,13 +203,7 @@ void ExplorerReplay::update(ExplorerState& state, const SceneView& view, uint32_
         replayer_ = std::make_unique<InsertionReplayer>(*rec_);
         shown_ = ~size_t(0);
     }
-    if (s.playing) {
-        s.play_clock += dt * double(s.speed);
-        const auto advance = size_t(s.play_clock);
-        s.play_clock -= double(advance);
-        s.position = std::min(s.end_position(), s.position + advance);
-        if (s.position == s.end_position()) s.playing = false;
-    }
+    advance_auto_play(s.playing, s.play_clock, s.speed, dt, s.position, s.end_position());
     s.position = std::min(s.position, s.end_position());
     s.tree_depth = std::clamp(s.tree_depth, 0, ReplayState::kMaxTreeDepth);
     if (s.position != shown_ || s.tree_depth != shown_depth_) {

@@ -1,5 +1,7 @@
 #include "app/explorer_stepper.h"
 
+#include "ui/auto_play.h"
+
 #include "app/view_click.h"
 #include "core/observer/event_names.h"
 #include "core/observer/event_recorder.h"
@@ -235,13 +237,7 @@ void ExplorerStepper::update(ExplorerState& state, double dt, bool wait) {
         record(state);
     }
     if (!s.a) return;
-    if (s.playing) {
-        s.play_clock += dt * double(s.speed);
-        const auto advance = size_t(s.play_clock);
-        s.play_clock -= double(advance);
-        s.position = std::min(s.end_position(), s.position + advance);
-        if (s.position == s.end_position()) s.playing = false;
-    }
+    advance_auto_play(s.playing, s.play_clock, s.speed, dt, s.position, s.end_position());
     // Replayed from the start whenever the position moves: a state is a function of the prefix.
     const size_t ea = stepper_events_a(s), eb = stepper_events_b(s);
     if (ea != shown_a_ || eb != shown_b_ || shown_rec_ != s.a.get()) {

@@ -29,10 +29,9 @@ DynRemoval DynamicBvh::removal_plan(uint32_t n) const {
     return r;
 }
 
-void DynamicBvh::refit_all() {
-    if (root == kInvalidId) return;
-    // Pre-order list, then children before parents in reverse.
+std::vector<uint32_t> DynamicBvh::breadth_first() const {
     std::vector<uint32_t> order;
+    if (root == kInvalidId) return order;
     order.reserve(nodes.size());
     order.push_back(root);
     for (size_t i = 0; i < order.size(); ++i) {
@@ -42,6 +41,13 @@ void DynamicBvh::refit_all() {
             order.push_back(d.child[1]);
         }
     }
+    return order;
+}
+
+void DynamicBvh::refit_all() {
+    if (root == kInvalidId) return;
+    // Children before parents: the breadth-first list in reverse.
+    const std::vector<uint32_t> order = breadth_first();
     for (size_t i = order.size(); i-- > 0;) {
         DynNode& d = nodes[order[i]];
         if (!d.is_leaf()) d.box = merge(nodes[d.child[0]].box, nodes[d.child[1]].box);
@@ -184,16 +190,7 @@ Bvh DynamicBvh::to_bvh(const SahCost& c, uint32_t max_leaf, uint32_t max_depth) 
     max_leaf = std::max(1u, max_leaf);
     const size_t n = nodes.size();
     // Bottom-up: primitive count, subtree cost (unnormalised SAH), collapse decision, height.
-    std::vector<uint32_t> order;
-    order.reserve(n);
-    order.push_back(root);
-    for (size_t i = 0; i < order.size(); ++i) {
-        const DynNode& d = nodes[order[i]];
-        if (!d.is_leaf()) {
-            order.push_back(d.child[0]);
-            order.push_back(d.child[1]);
-        }
-    }
+    const std::vector<uint32_t> order = breadth_first();
     std::vector<uint32_t> count(n, 0), height(n, 0);
     std::vector<double> sub_cost(n, 0.0);
     std::vector<uint8_t> collapsed(n, 0);

@@ -125,6 +125,8 @@ class DynamicBvh {
     double cost(const SahCost& c) const;
     // sum of SA over inner nodes: the part of C(T) * SA(root) that the insertions change.
     double inner_area_sum() const;
+    // The nodes reachable from the root, breadth first (parents before their children).
+    std::vector<uint32_t> breadth_first() const;
 
     // Converts a flat BVH; leaves with several primitives become median-split subtrees of
     // one-primitive leaves (boxes from prims).

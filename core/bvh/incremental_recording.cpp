@@ -78,11 +78,7 @@ InsertionRecording record_incremental_build(const BuildPrims& prims, const Incre
     if (!index_insertion_recording(r) || !replay.seek(r.events.size()) ||
         replay.tree().root != built.root || replay.tree().nodes != built.nodes) {
         r.events.clear();
-        r.insertions.clear();
-        r.global_updates.clear();
-        r.updates.clear();
-        r.tree_costs.clear();
-        r.cost_curve.clear();
+        r.clear_index();
     }
     job.report(1.0);
     return r;

@@ -45,11 +45,7 @@ InsertionRecording record_insertion_optimisation(const Bvh& bvh, const BuildPrim
 }
 
 bool index_insertion_recording(InsertionRecording& r) {
-    r.updates.clear();
-    r.tree_costs.clear();
-    r.cost_curve.clear();
-    r.insertions.clear();
-    r.global_updates.clear();
+    r.clear_index();
     const bool incremental = r.kind == RecordingKind::IncrementalBuild;
     if (!incremental && r.initial.empty()) return r.events.empty();
     DynamicBvh t = r.initial;
@@ -86,11 +82,7 @@ bool index_insertion_recording(InsertionRecording& r) {
     bool in_global = false;  // incremental: inside a global update
     InsertionRecording::GlobalUpdate global;
     const auto fail = [&] {
-        r.updates.clear();
-        r.tree_costs.clear();
-        r.cost_curve.clear();
-        r.insertions.clear();
-        r.global_updates.clear();
+        r.clear_index();
         return false;
     };
     for (size_t i = 0; i < r.events.size(); ++i) {
@@ -321,6 +313,11 @@ InsertionStep describe_insertion_step(const InsertionRecording& r, size_t positi
         size_t(std::lower_bound(r.tree_costs.begin(), r.tree_costs.end(), position) -
                r.tree_costs.begin());
     s.pass = costs_seen > 0 ? uint32_t(costs_seen - 1) : 0;
+    // Updates complete: those whose second insertion is before the position.
+    const auto first_open = std::lower_bound(
+        r.updates.begin(), r.updates.end(), position,
+        [](const InsertionRecording::Update& u, size_t p) { return u.inserted[1] < p; });
+    s.updates_done = uint64_t(first_open - r.updates.begin());
     if (r.kind == RecordingKind::IncrementalBuild) {
         // Every global update's first TreeCost is its initial cost, not a pass end.
         const auto g = std::lower_bound(
@@ -333,19 +330,8 @@ InsertionStep describe_insertion_step(const InsertionRecording& r, size_t positi
             r.insertions.begin(), r.insertions.end(), position,
             [](const InsertionRecording::Insertion& q, size_t p) { return q.inserted < p; });
         s.prims_inserted = uint64_t(done - r.insertions.begin());
-        if (position > 0 && describe_incremental_insertion(r, position - 1, s)) {
-            const auto first_open = std::lower_bound(
-                r.updates.begin(), r.updates.end(), position,
-                [](const InsertionRecording::Update& u, size_t p) { return u.inserted[1] < p; });
-            s.updates_done = uint64_t(first_open - r.updates.begin());
-            return s;
-        }
+        if (position > 0 && describe_incremental_insertion(r, position - 1, s)) return s;
     }
-    // Updates complete: those whose second insertion is before the position.
-    const auto first_open = std::lower_bound(
-        r.updates.begin(), r.updates.end(), position,
-        [](const InsertionRecording::Update& u, size_t p) { return u.inserted[1] < p; });
-    s.updates_done = uint64_t(first_open - r.updates.begin());
     if (position == 0) return s;
     const size_t last = position - 1;
     // The update containing the last applied event, if any.

@@ -87,6 +87,14 @@ struct InsertionRecording {
     std::vector<CostPoint> cost_curve;
 
     size_t bytes() const { return events.size() * sizeof(Event); }
+    // Empties what index_insertion_recording fills.
+    void clear_index() {
+        updates.clear();
+        tree_costs.clear();
+        cost_curve.clear();
+        insertions.clear();
+        global_updates.clear();
+    }
 };
 
 // Optimises a copy of `bvh` (DynamicBvh::from_bvh) with p, records the events and indexes them.

@@ -3,6 +3,7 @@
 // tests in the same order (the invariant HDW11 states, ALGORITHMS.md section 7) and report them
 // to the observer the same way.
 #include "core/bvh/bvh.h"
+#include "core/geometry/prim_tests.h"
 #include "core/geometry/triangle.h"
 #include "core/observer/events.h"
 
@@ -32,14 +33,7 @@ inline void test_leaf(const Bvh& bvh, const Triangle* tris, const WatertightRay&
 template <class Observer>
 inline bool test_leaf_any(const Bvh& bvh, const Triangle* tris, const WatertightRay& wr,
                           const BvhNode& leaf, float tmin, float tmax, Observer& obs) {
-    const uint32_t* ids = bvh.prim_index.data() + leaf.first;
-    for (uint32_t i = 0, n = leaf.count(); i < n; ++i) {
-        TriangleHit th;
-        const bool h = intersect_triangle(wr, tris[ids[i]], tmin, tmax, th);
-        obs.prim_test(ids[i], h, h ? th.t : 0.0f);
-        if (h) return true;
-    }
-    return false;
+    return test_prims_any(bvh.prim_index.data() + leaf.first, leaf.count(), tris, wr, tmin, tmax, obs);
 }
 
 }  // namespace accelscope::detail

@@ -32,6 +32,7 @@
 // kd-restart's push-down variant) is entered with VisitState::Root, a rope target with
 // VisitState::FromSibling (the neighbour across a leaf face), a popped node with FromStack and
 // every descent step with FromParent.
+#include "core/geometry/prim_tests.h"
 #include "core/geometry/triangle.h"
 #include "core/kdtree/kd_node.h"
 #include "core/observer/events.h"
@@ -113,14 +114,7 @@ inline void test_leaf(const KdTree& tree, const Triangle* tris, const Watertight
 template <class Observer>
 inline bool test_leaf_any(const KdTree& tree, const Triangle* tris, const WatertightRay& wr,
                           const KdNode& leaf, float tmin, float tmax, Observer& obs) {
-    const uint32_t* ids = tree.prim_index.data() + leaf.offset();
-    for (uint32_t i = 0, n = leaf.count(); i < n; ++i) {
-        TriangleHit th;
-        const bool h = intersect_triangle(wr, tris[ids[i]], tmin, tmax, th);
-        obs.prim_test(ids[i], h, h ? th.t : 0.0f);
-        if (h) return true;
-    }
-    return false;
+    return detail::test_prims_any(tree.prim_index.data() + leaf.offset(), leaf.count(), tris, wr, tmin, tmax, obs);
 }
 
 // After a leaf with exit distance t_exit: whether no later leaf can hold a closer hit.
@@ -272,6 +266,20 @@ struct KdLeafStep {
     float t_exit = 0.0f;
     int exit_face = -1;
 };
+
+// Point location from the root (Kaplan's sequential step, and the ropes' fallback): the leaf
+// holding the ray just after t (at t when first), its voxel and where the ray leaves it; t_end is
+// the walk's end distance.
+template <class Observer>
+KdLeafStep locate_from_root(const KdTree& tree, const KdRay& r, float t, bool first, ZPass& z, float t_end,
+                            Observer& obs) {
+    KdLeafStep s;
+    s.box = tree.bounds;
+    float unused = t_end;
+    s.leaf = locate_leaf(tree, 0, VisitState::Root, r, t, first, z, unused, &s.box, t_end, nullptr, nullptr, obs);
+    s.t_exit = box_exit(r, s.box, s.exit_face);
+    return s;
+}
 
 // The leaf loop every stack-less traversal shares (one Z pass): locate(t, first, prev) finds the
 // leaf holding the ray just after t (at t when first; prev = the leaf just left, or nullptr).

@@ -70,11 +70,8 @@ bool intersect_closest_kd_ropes(const KdTree& tree, const Triangle* tris, const 
                                                  z, unused, &s.box, t1, nullptr, nullptr, obs);
                             ok = leaf_holds(r, s.box, tree.bounds, t, z);
                         }
-                        if (!ok) {  // the entry leaf, or an edge/corner exit: from the root
-                            s.box = tree.bounds;
-                            s.leaf = locate_leaf(tree, 0, VisitState::Root, r, t, first, z, unused,
-                                                 &s.box, t1, nullptr, nullptr, obs);
-                        }
+                        // The entry leaf, or an edge/corner exit: from the root.
+                        if (!ok) return locate_from_root(tree, r, t, first, z, t1, obs);
                         s.t_exit = box_exit(r, s.box, s.exit_face);
                         return s;
                     });

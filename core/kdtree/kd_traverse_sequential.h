@@ -21,13 +21,7 @@ bool intersect_closest_kd_sequential(const KdTree& tree, const Triangle* tris, c
     for_each_z_pass([&](ZPass& z) {
         walk_leaves(tree, tris, wr, r, ray.tmin, t0, t1, hit, obs,
                     [&](float t, bool first, const KdLeafStep*) {
-                        KdLeafStep s;
-                        s.box = tree.bounds;
-                        float unused = t1;
-                        s.leaf = locate_leaf(tree, 0, VisitState::Root, r, t, first, z, unused,
-                                             &s.box, t1, nullptr, nullptr, obs);
-                        s.t_exit = box_exit(r, s.box, s.exit_face);
-                        return s;
+                        return locate_from_root(tree, r, t, first, z, t1, obs);
                     });
         return false;
     });

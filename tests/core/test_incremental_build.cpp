@@ -10,6 +10,7 @@
 
 #include "assets/load_scene.h"
 #include "assets/procedural.h"
+#include "bvh_hits.h"
 #include "bvh_invariants.h"
 #include "core/brute_force.h"
 #include "core/bvh/build.h"
@@ -26,23 +27,6 @@ using namespace accelscope::test;
 
 namespace {
 
-void expect_hits_match(const Bvh& bvh, const Scene& scene, size_t rays_n, uint32_t seed,
-                       bool expect_many_hits = true) {
-    const std::vector<Ray> rays = random_rays(scene.bounds, rays_n, seed);
-    std::vector<Hit> ref;
-    brute_force_closest_batch(scene, rays, ref);
-    size_t wrong = 0, hits = 0;
-    for (size_t i = 0; i < rays.size(); ++i) {
-        Hit h;
-        intersect_closest(bvh, scene.triangles.data(), rays[i], h);
-        wrong += h.prim != ref[i].prim || (h.prim != kInvalidId && h.t != ref[i].t);
-        hits += h.prim != kInvalidId;
-    }
-    EXPECT_EQ(wrong, 0u) << "of " << rays.size() << " rays";
-    if (expect_many_hits) {
-        EXPECT_GT(hits, rays.size() / 20);
-    }
-}
 
 BvhBuildParams incremental_params(InsertionOrder order, bool parallel = false) {
     BvhBuildParams p;

@@ -8,14 +8,12 @@
 #include <bit>
 
 #include "assets/procedural.h"
-#include "core/brute_force.h"
 #include "core/bvh/build_incremental.h"
 #include "core/bvh/bvh_stats.h"
 #include "core/bvh/incremental_recording.h"
 #include "core/bvh/streaming_order.h"
-#include "core/bvh/traverse_stack.h"
 #include "test_insertion_support.h"
-#include "tests/support/ray_sampling.h"
+#include "bvh_hits.h"
 
 using namespace accelscope;
 using namespace accelscope::test;
@@ -110,12 +108,7 @@ TEST(IncrementalReplay, GlobalUpdatesFollowTheScheduleAndTheCostCurveEndsAtTheBu
     ASSERT_EQ(replayed.nodes.size(), built.nodes.size());
     EXPECT_EQ(replayed.prim_index, built.prim_index);
     EXPECT_NEAR(sah_cost(replayed, SahCost{}), sah_cost(built, SahCost{}), 1e-9 * sah_cost(built, SahCost{}));
-    for (const Ray& ray : random_rays(f.scene.bounds, 500, 11)) {
-        Hit h, ref;
-        intersect_closest(replayed, f.scene.triangles.data(), ray, h);
-        brute_force_closest(f.scene, ray, ref);
-        EXPECT_EQ(h.prim, ref.prim);
-    }
+    expect_hits_match(replayed, f.scene, 2000, 11);
 }
 
 TEST(IncrementalReplay, SteppingBackAndForwardIsExactAndTheStepsAreDescribed) {
