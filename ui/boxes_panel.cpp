@@ -5,6 +5,7 @@
 #include "render/box_overlay.h"
 #include "ui/imgui_include.h"
 #include "ui/panels.h"
+#include "ui/range_slider.h"
 
 #include <algorithm>
 
@@ -77,14 +78,16 @@ void draw_boxes_panel(ExplorerState& state) {
     const bool kd = state.accel.kind == StructureKind::Kdtree;
     if (kd) ImGui::TextDisabled("kd-tree: inner nodes as split planes, leaves as voxels");
     BoxSelection& s = state.boxes;
-    // The two handles of the depth range: each slider is bounded by the other, so min <= max.
-    const int deepest = int(state.tree_depth);
+    // The depth range: one slider with two handles (range_slider.h), so min <= max.
     int lo = int(std::min(s.depth_min, state.tree_depth));
     int hi = int(std::min(s.depth_max, state.tree_depth));
-    if (ImGui::SliderInt("min depth", &lo, 0, std::max(hi, 0), "%d", ImGuiSliderFlags_AlwaysClamp))
+    if (range_slider_int("depth range", lo, hi, 0, int(state.tree_depth))) {
         s.depth_min = uint32_t(lo);
-    if (ImGui::SliderInt("max depth", &hi, lo, std::max(deepest, lo), "%d", ImGuiSliderFlags_AlwaysClamp))
         s.depth_max = uint32_t(hi);
+    }
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("drag either handle: boxes from depth %d to %d (0 = root, deepest %u)", lo, hi,
+                          state.tree_depth);
     ImGui::Checkbox("leaves only", &s.leaves_only);
     // Colour by one of the values, or one colour for all boxes.
     const char* current = s.color_by_depth ? box_color_mode_name(s.mode) : "one colour";
