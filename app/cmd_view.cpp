@@ -108,6 +108,8 @@ void add_view_command(CLI::App& app, CommandResult& result) {
         ->capture_default_str();
     cmd->add_option("--depth-max", e.boxes.depth_max, "deepest node boxes drawn")->capture_default_str();
     cmd->add_flag("--leaves-only", e.boxes.leaves_only, "draw only the leaf boxes within the depth range");
+    cmd->add_flag("--hide-unselected", e.boxes.hide_unlit,
+                  "with --select-node: draw only the selected node's subtree (otherwise the rest is dimmed)");
     cmd->add_flag("--wireframe", e.view.wireframe, "draw the triangle edges over the shaded mesh");
     cmd->add_option("--select-node", e.select_node,
                     "select this node of the active structure (tree view, inspector, highlighted boxes)");

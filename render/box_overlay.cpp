@@ -154,6 +154,7 @@ void BoxOverlay::upload_instances() {
         if (i == highlighted) {
             c = kHighlightColor;
         } else if (!lit.empty() && !lit[i]) {
+            if (selection_.hide_unlit) continue;
             c = Rgba8{uint8_t(c.r * kDim), uint8_t(c.g * kDim), uint8_t(c.b * kDim), 255};
         }
         boxes.push_back(BoxInstance{n.bmin, n.bmax, c});

@@ -33,6 +33,7 @@ struct BoxSelection {
     bool color_by_depth = true;  // colour by `mode`'s value; false: one colour
     BoxColorMode mode = BoxColorMode::Depth;
     glm::vec3 color{1.0f, 0.55f, 0.1f};  // when not colouring by depth
+    bool hide_unlit = false;  // with a highlighted node: boxes outside its subtree hidden, not dimmed
     friend bool operator==(const BoxSelection&, const BoxSelection&) = default;
 };
 
@@ -67,7 +68,7 @@ class BoxOverlay {
     // Rebuilds the instance buffer when the selection changed.
     void select(const BoxSelection& selection);
     // Highlights the subtree of the node with id `node`: its boxes keep their colours (the node
-    // itself is drawn white), every other box is dimmed. kInvalidId (the default), or an id not in
+    // itself is drawn white), every other box is dimmed (hidden with BoxSelection::hide_unlit). kInvalidId (the default), or an id not in
     // the table, highlights nothing.
     void highlight(uint32_t node);
     // At most max_instances boxes: the shallowest first (instances are ordered by depth).

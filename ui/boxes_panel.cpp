@@ -89,6 +89,9 @@ void draw_boxes_panel(ExplorerState& state) {
         ImGui::SetTooltip("drag either handle: boxes from depth %d to %d (0 = root, deepest %u)", lo, hi,
                           state.tree_depth);
     ImGui::Checkbox("leaves only", &s.leaves_only);
+    ImGui::Checkbox("hide boxes outside the selected subtree", &s.hide_unlit);
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("with a node selected: draw only its subtree (otherwise the rest is dimmed)");
     // Colour by one of the values, or one colour for all boxes.
     const char* current = s.color_by_depth ? box_color_mode_name(s.mode) : "one colour";
     if (ImGui::BeginCombo("colour by", current)) {

@@ -1,5 +1,5 @@
 // Selecting a node highlights its subtree in the box overlay: the selected box turns white, the
-// other boxes outside the subtree are dimmed, and clearing the selection restores the image.
+// other boxes outside the subtree are dimmed (or hidden), and clearing the selection restores the image.
 #include "assets/procedural.h"
 #include "core/bvh/build.h"
 #include "gl_test_context.h"
@@ -7,6 +7,8 @@
 #include "render/scene_view.h"
 
 #include <algorithm>
+#include <utility>
+#include <vector>
 
 using namespace accelscope;
 
@@ -53,6 +55,33 @@ TEST_F(BoxHighlightTest, SelectingANodeChangesTheOverlay) {
     EXPECT_GT(count(lit, kWhite), 50u) << "the selected box is drawn white";
     EXPECT_GT(count(lit, kDimMagenta), 50u) << "boxes outside the subtree are dimmed";
     EXPECT_GT(count(lit, kMagenta), 50u) << "the subtree below the node keeps its colour";
+
+    // Hidden instead of dimmed: the dimmed boxes vanish, the subtree stays as it was, and only
+    // the subtree's boxes within the depth range are instances.
+    const size_t all_instances = view.boxes().instance_count();
+    BoxSelection hide = sel;
+    hide.hide_unlit = true;
+    view.boxes().select(hide);
+    const Image hidden = frame();
+    EXPECT_EQ(count(hidden, kDimMagenta), 0u) << "boxes outside the subtree are hidden";
+    EXPECT_GT(count(hidden, kWhite), 50u);
+    EXPECT_GT(count(hidden, kMagenta), 50u);
+    // Node 1's subtree within depths 1..4: 1 + 2 + 4 + 8 nodes when it is that deep and full.
+    size_t subtree = 0;
+    std::vector<std::pair<uint32_t, uint32_t>> stack{{1u, 1u}};
+    while (!stack.empty()) {
+        const auto [n, d] = stack.back();
+        stack.pop_back();
+        if (d > sel.depth_max) continue;
+        ++subtree;
+        if (!bvh.nodes[n].is_leaf()) {
+            stack.push_back({bvh.nodes[n].left(), d + 1});
+            stack.push_back({bvh.nodes[n].right(), d + 1});
+        }
+    }
+    EXPECT_EQ(view.boxes().instance_count(), subtree);
+    EXPECT_LT(subtree, all_instances);
+    view.boxes().select(sel);
 
     view.boxes().highlight(kInvalidId);
     EXPECT_EQ(frame().pixels, plain.pixels);
