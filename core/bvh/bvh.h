@@ -3,7 +3,11 @@
 // index and the primitive-index array. The same arrays are uploaded to the GPU.
 //
 //   nodes[0] is the root. An inner node's children are adjacent: left = first, right = first + 1,
-//   so a pair shares one 64-byte cache line and sibling(n) = n is odd ? n + 1 : n - 1.
+//   so a pair is 64 contiguous bytes and sibling(n) = n is odd ? n + 1 : n - 1. (Pairs start at
+//   odd indices: in a malloc'ed array at 16 bytes past a cache line, as the dragon's is, a pair
+//   spans two lines. Placing the array 32 bytes past a line, so that every pair fills one, was
+//   measured on the 871k dragon, 1 thread: 10.16 vs 10.13 Mrays/s primary, within noise on
+//   diffuse; the adjacent-line prefetch hides it, so the allocator was not kept.)
 //
 //      [0 root] [1 L][2 R] [3 LL][4 LR] ...        (children of any inner node: first, first+1)
 //
@@ -11,7 +15,7 @@
 //   The split axis (0,1,2) of an inner node is what the stack-less traversal (HDW11) and the
 //   axis-ordered stack traversal use to order children by the ray direction's sign.
 //   parents[] is kept beside the nodes (not inside them) so the hot traversal loop reads
-//   exactly one cache line per child pair; parents[0] == kInvalidId.
+//   64 bytes per child pair; parents[0] == kInvalidId.
 #include "core/geometry/aabb.h"
 #include "core/geometry/ray.h"
 
