@@ -174,7 +174,8 @@ void add_view_command(CLI::App& app, CommandResult& result) {
         ->needs(hybrid);
     cmd->add_flag("--measure-rebuild", e.measure_rebuild,
                   "measure: turn auto-rebuild on, change K_T at the second frame, print the time until the "
-                  "rebuilt structure is on screen and exit (give --frames as an upper bound)");
+                  "rebuilt structure is on screen and exit (--frames bounds the wait; headless default " +
+                      std::to_string(ExplorerOptions::kMeasureRebuildFrames) + ")");
     cmd->add_option("--width", e.width, "window / image width in pixels")
         ->check(CLI::Range(1u, kMaxViewSize))
         ->capture_default_str();

@@ -285,7 +285,11 @@ int run_explorer(const ExplorerOptions& o) {
         state.raytrace_mode = *o.raytrace;
     }
 
-    const uint32_t frames = o.frames ? o.frames : (o.headless ? ExplorerOptions::kHeadlessFrames : 0);
+    // --measure-rebuild without --frames in a headless run: until the rebuilt structure is shown
+    // (the loop ends there), at most kMeasureRebuildFrames.
+    const uint32_t headless_frames =
+        o.measure_rebuild ? ExplorerOptions::kMeasureRebuildFrames : ExplorerOptions::kHeadlessFrames;
+    const uint32_t frames = o.frames ? o.frames : (o.headless ? headless_frames : 0);
     double sum_ms = 0.0, min_ms = 1e30, max_ms = 0.0, first_ms = 0.0;
     uint32_t timed = 0, drawn = 0;
     int screenshots = 0;

@@ -80,6 +80,7 @@ struct ExplorerOptions {
     // ImGui sizes an auto-fit window during its first frame and shows it from the second: a
     // headless run draws three frames by default so its final frame shows the panels laid out.
     static constexpr uint32_t kHeadlessFrames = 3;
+    static constexpr uint32_t kMeasureRebuildFrames = 10000;  // headless --measure-rebuild's bound
 };
 
 // Returns the process exit code (kExitOk, kExitFailure).

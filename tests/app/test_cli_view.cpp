@@ -140,8 +140,8 @@ TEST(CliView, InvertedDepthRangeIsAUsageError) {
 
 TEST(CliView, MeasureRebuildSeesTheAutoRebuiltStructureOnScreen) {
     const RunResult r =
-        run_accelscope("view procedural:sphere:3000 --headless --no-settings --width 320 --height 200 --frames 600 "
-                       "--measure-rebuild");
+        run_accelscope("view procedural:sphere:3000 --headless --no-settings --width 320 --height 200 "
+                       "--measure-rebuild");  // no --frames: headless runs until the rebuild is seen
     if (r.exit_code == 1 && r.output.find("EGL") != std::string::npos) GTEST_SKIP() << r.output;
     ASSERT_EQ(r.exit_code, 0) << r.output;
     const std::regex line(R"(rebuild    K_T change to the rebuilt structure on screen: ([0-9.]+) s)");
