@@ -2,6 +2,8 @@
 // a fresh clone). Whole-program figures on real scenes come from `accelscope bench`.
 #include "assets/procedural.h"
 #include "core/bvh/build.h"
+#include "core/bvh/build_incremental.h"
+#include "core/bvh/insertion_search.h"
 #include "core/bvh/traverse_stack.h"
 #include "core/render/ray_gen.h"
 
@@ -50,6 +52,33 @@ void BM_TraverseClosest(benchmark::State& state) {
         benchmark::Counter(double(rays.size()), benchmark::Counter::kIsIterationInvariantRate);
 }
 BENCHMARK(BM_TraverseClosest)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
+// The branch-and-bound search of BHH13 / BHH15 (insertion_search.h) on a BHH15 tree of a random
+// soup of range(0) triangles: the best position of 100k triangle boxes, strided through the
+// insertion order (docs/bhh-measurements.md, "Search speed"). Counters: nodes evaluated per
+// query and queries per second.
+void BM_InsertionSearch(benchmark::State& state) {
+    const Scene s = make_random_soup(uint32_t(state.range(0)), 3);
+    const BuildPrims prims = make_build_prims(s);
+    IncrementalBuilder b(prims, IncrementalParams{}, InsertionOptParams{}, SahCost{});
+    b.set_relayout(true);
+    const std::vector<uint32_t> ids = insertion_order(prims, InsertionOrder::Random, 1);
+    b.insert(ids);
+    const size_t n = 100000;
+    std::vector<Aabb> queries(n);
+    for (size_t i = 0; i < n; ++i) queries[i] = prims.boxes[ids[(i * 7919) % ids.size()]];
+    struct Count : NullObserver {
+        uint64_t nodes = 0;
+        void candidate_popped(uint32_t, float) { ++nodes; }
+    } count;
+    InsertionSearchScratch scratch;
+    for (const Aabb& q : queries) find_best_sibling(b.tree(), q, scratch, count);
+    for (auto _ : state)
+        for (const Aabb& q : queries) benchmark::DoNotOptimize(find_best_sibling(b.tree(), q, scratch).sibling);
+    state.counters["nodes/query"] = double(count.nodes) / double(n);
+    state.counters["queries/s"] = benchmark::Counter(double(n), benchmark::Counter::kIsIterationInvariantRate);
+}
+BENCHMARK(BM_InsertionSearch)->Arg(3000)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
