@@ -1,33 +1,19 @@
 // The two-handled depth-range slider (ui/range_slider.h) driven through ImGui's input state in
 // an EGL surfaceless context: a press moves the nearer handle, a drag follows the mouse, the
 // handles never cross, and values outside the range are clamped. Skips without EGL surfaceless.
-#include "../render/gl_test_context.h"
+#include "imgui_panel_test.h"
 #include "render/gl.h"
 #include "ui/imgui_include.h"
-#include "ui/imgui_layer.h"
 #include "ui/range_slider.h"
 
-#include <memory>
+#include <algorithm>
 
 using namespace accelscope;
 
 namespace {
 
-constexpr uint32_t kW = 400, kH = 120;
-
-class RangeSliderTest : public test::GlTest {
+class RangeSliderTest : public test::ImguiPanelTest<400, 120> {
   protected:
-    void SetUp() override {
-        test::GlTest::SetUp();
-        if (IsSkipped()) return;
-        target_ = make_target(kW, kH);
-        imgui_ = std::make_unique<ImguiLayer>(nullptr);
-    }
-    void TearDown() override {
-        imgui_.reset();
-        target_.reset();
-        test::GlTest::TearDown();
-    }
     // One frame with the mouse at x (slider row) and the left button as given; returns whether
     // the slider reported a change. The frame's rectangle is recorded for the next positions.
     bool frame(float x, bool down) {
@@ -54,8 +40,6 @@ class RangeSliderTest : public test::GlTest {
         return frame_x0_ + g + (frame_x1_ - frame_x0_ - 2 * g) * float(v) / 20.0f;
     }
 
-    std::unique_ptr<OffscreenTarget> target_;
-    std::unique_ptr<ImguiLayer> imgui_;
     int lo_ = 2, hi_ = 10;
     float frame_x0_ = 0, frame_x1_ = 0, row_y_ = 0;
 };

@@ -1,11 +1,10 @@
 // The Structure panel drawn by ImGui into an offscreen target (EGL surfaceless): while a build
 // runs it shows the progress bar (ImGui's PlotHistogram colour, filled to the progress) next to the
 // Cancel button, and without a running build it shows neither. Skips without EGL surfaceless.
-#include "../render/gl_test_context.h"
+#include "imgui_panel_test.h"
 #include "render/gl.h"
 #include "render/readback.h"
 #include "ui/imgui_include.h"
-#include "ui/imgui_layer.h"
 #include "ui/panels.h"
 
 #include <algorithm>
@@ -16,21 +15,8 @@ using namespace accelscope;
 
 namespace {
 
-constexpr uint32_t kW = 400, kH = 360;
-
-class StructurePanelTest : public test::GlTest {
+class StructurePanelTest : public test::ImguiPanelTest<400, 360> {
   protected:
-    void SetUp() override {
-        test::GlTest::SetUp();
-        if (IsSkipped()) return;
-        target_ = make_target(kW, kH);
-        imgui_ = std::make_unique<ImguiLayer>(nullptr);
-    }
-    void TearDown() override {
-        imgui_.reset();
-        target_.reset();
-        test::GlTest::TearDown();
-    }
     // Pixels of the progress bar's fill colour after a few frames (the panel auto-fits first).
     size_t progress_fill_pixels(const ExplorerState& s) {
         ExplorerState state = s;
@@ -51,9 +37,6 @@ class StructurePanelTest : public test::GlTest {
             return std::abs(p.r - fill.r) <= 2 && std::abs(p.g - fill.g) <= 2 && std::abs(p.b - fill.b) <= 2;
         }));
     }
-
-    std::unique_ptr<OffscreenTarget> target_;
-    std::unique_ptr<ImguiLayer> imgui_;
 };
 
 TEST_F(StructurePanelTest, ProgressBarOnlyWhileBuilding) {
