@@ -18,7 +18,7 @@ int range_slider_pick(int lo, int hi, float at) {
     return std::abs(at - float(lo)) <= std::abs(at - float(hi)) ? 0 : 1;
 }
 
-bool range_slider_int(const char* label, int& lo, int& hi, int min, int max) {
+bool range_slider_int(const char* label, int& lo, int& hi, int min, int max, RangeSliderTrack* track) {
     ImGuiWindow* window = ImGui::GetCurrentWindow();
     if (window->SkipItems) return false;
     if (max < min) max = min;
@@ -28,8 +28,16 @@ bool range_slider_int(const char* label, int& lo, int& hi, int min, int max) {
 
     const ImGuiStyle& style = ImGui::GetStyle();
     const ImGuiID id = window->GetID(label);
-    const ImVec2 label_size = ImGui::CalcTextSize(label, nullptr, true);
-    const float width = ImGui::CalcItemWidth();
+    // The label is followed by the two values ("depth range  0..12"), sized for the widest ones.
+    char widest[160];
+    std::snprintf(widest, sizeof widest, "%.*s  %d..%d", int(ImGui::FindRenderedTextEnd(label) - label), label,
+                  min, max);
+    const ImVec2 label_size = ImGui::CalcTextSize(widest, nullptr, true);
+    // The bar gives up the room the values take, so label and values stay where other widgets'
+    // labels are.
+    char values[48];
+    std::snprintf(values, sizeof values, "%d..%d  ", min, max);
+    const float width = std::max(ImGui::CalcItemWidth() - ImGui::CalcTextSize(values).x, 4.0f * style.GrabMinSize);
     const ImVec2 pos = window->DC.CursorPos;
     const ImRect frame(pos, ImVec2(pos.x + width, pos.y + label_size.y + 2 * style.FramePadding.y));
     const ImRect total(frame.Min, ImVec2(frame.Max.x + (label_size.x > 0 ? style.ItemInnerSpacing.x + label_size.x : 0),
@@ -42,6 +50,7 @@ bool range_slider_int(const char* label, int& lo, int& hi, int min, int max) {
     const float x0 = frame.Min.x + grab_w * 0.5f + 1.0f, x1 = frame.Max.x - grab_w * 0.5f - 1.0f;
     const int span = std::max(max - min, 1);
     auto x_of = [&](int v) { return x0 + (x1 - x0) * float(v - min) / float(span); };
+    if (track) *track = RangeSliderTrack{x0, x1, 0.5f * (frame.Min.y + frame.Max.y)};
     auto value_at = [&](float x) { return float(min) + (x - x0) / std::max(x1 - x0, 1.0f) * float(span); };
 
     bool hovered = false, held = false;
@@ -58,7 +67,7 @@ bool range_slider_int(const char* label, int& lo, int& hi, int min, int max) {
             hi = std::max(v, lo);
     }
 
-    // Frame, the selected span, the two handles, "lo .. hi" centred.
+    // Frame, the selected span, the two handles.
     ImDrawList* draw = window->DrawList;
     const ImU32 bg = ImGui::GetColorU32(held ? ImGuiCol_FrameBgActive : hovered ? ImGuiCol_FrameBgHovered : ImGuiCol_FrameBg);
     ImGui::RenderFrame(frame.Min, frame.Max, bg, true, style.FrameRounding);
@@ -72,11 +81,10 @@ bool range_slider_int(const char* label, int& lo, int& hi, int min, int max) {
                             ImGui::GetColorU32(active_handle == k ? ImGuiCol_SliderGrabActive : ImGuiCol_SliderGrab),
                             style.GrabRounding);
     }
-    char text[48];
-    std::snprintf(text, sizeof text, "%d .. %d", lo, hi);
-    ImGui::RenderTextClipped(frame.Min, frame.Max, text, nullptr, nullptr, ImVec2(0.5f, 0.5f));
-    if (label_size.x > 0)
-        ImGui::RenderText(ImVec2(frame.Max.x + style.ItemInnerSpacing.x, frame.Min.y + style.FramePadding.y), label);
+    // The values go beside the bar, where no handle can cover them (label_size leaves room).
+    char text[160];
+    std::snprintf(text, sizeof text, "%.*s  %d..%d", int(ImGui::FindRenderedTextEnd(label) - label), label, lo, hi);
+    ImGui::RenderText(ImVec2(frame.Max.x + style.ItemInnerSpacing.x, frame.Min.y + style.FramePadding.y), text);
 
     const bool changed = lo != old_lo || hi != old_hi;
     if (changed) ImGui::MarkItemEdited(id);

@@ -49,7 +49,15 @@ void draw_structures_panel(ExplorerState& state) {
     constexpr ImGuiTableFlags kFlags = ImGuiTableFlags_RowBg | ImGuiTableFlags_Borders |
                                        ImGuiTableFlags_SizingFixedFit;
     std::optional<size_t> remove, activate;
-    if (!list.empty() && ImGui::BeginTable("structures", 12, kFlags | ImGuiTableFlags_ScrollX)) {
+    // The kd-tree and grid columns only when such a structure is in the list: a list of BVHs
+    // then fits the panel's default width.
+    bool has_kd = false, has_grid = false;
+    for (const BuiltStructure& s : list.items()) {
+        has_kd |= s.summary.kd.has_value();
+        has_grid |= s.summary.grid.has_value();
+    }
+    const int columns = 9 + (has_kd ? 2 : 0) + (has_grid ? 1 : 0);
+    if (!list.empty() && ImGui::BeginTable("structures", columns, kFlags | ImGuiTableFlags_ScrollX)) {
         ImGui::TableSetupColumn("active");
         ImGui::TableSetupColumn("name");
         ImGui::TableSetupColumn("nodes/cells");
@@ -58,9 +66,11 @@ void draw_structures_panel(ExplorerState& state) {
         ImGui::TableSetupColumn("SAH cost");
         ImGui::TableSetupColumn("memory");
         ImGui::TableSetupColumn("build");
-        ImGui::TableSetupColumn("dup refs");
-        ImGui::TableSetupColumn("empty leaves");
-        ImGui::TableSetupColumn("grid res");
+        if (has_kd) {
+            ImGui::TableSetupColumn("dup refs");
+            ImGui::TableSetupColumn("empty leaves");
+        }
+        if (has_grid) ImGui::TableSetupColumn("grid res");
         ImGui::TableSetupColumn("");
         ImGui::TableHeadersRow();
         using ull = unsigned long long;
@@ -92,21 +102,25 @@ void draw_structures_panel(ExplorerState& state) {
             ImGui::Text("%.2f MiB", double(a.memory_bytes) / (1024.0 * 1024.0));
             ImGui::TableNextColumn();
             ImGui::Text("%.3f s", s.seconds);
-            ImGui::TableNextColumn();
-            if (a.kd)
-                ImGui::Text("%llu", ull(a.kd->duplicated_refs));
-            else
-                ImGui::TextDisabled("-");
-            ImGui::TableNextColumn();
-            if (a.kd)
-                ImGui::Text("%llu", ull(a.kd->empty_leaves));
-            else
-                ImGui::TextDisabled("-");
-            ImGui::TableNextColumn();
-            if (a.grid)
-                ImGui::Text("%ux%ux%u", a.grid->res.x, a.grid->res.y, a.grid->res.z);
-            else
-                ImGui::TextDisabled("-");
+            if (has_kd) {
+                ImGui::TableNextColumn();
+                if (a.kd)
+                    ImGui::Text("%llu", ull(a.kd->duplicated_refs));
+                else
+                    ImGui::TextDisabled("-");
+                ImGui::TableNextColumn();
+                if (a.kd)
+                    ImGui::Text("%llu", ull(a.kd->empty_leaves));
+                else
+                    ImGui::TextDisabled("-");
+            }
+            if (has_grid) {
+                ImGui::TableNextColumn();
+                if (a.grid)
+                    ImGui::Text("%ux%ux%u", a.grid->res.x, a.grid->res.y, a.grid->res.z);
+                else
+                    ImGui::TextDisabled("-");
+            }
             ImGui::TableNextColumn();
             if (ImGui::SmallButton("delete")) remove = i;
             ImGui::PopID();

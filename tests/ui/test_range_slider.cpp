@@ -15,7 +15,7 @@ namespace {
 class RangeSliderTest : public test::ImguiPanelTest<400, 120> {
   protected:
     // One frame with the mouse at x (slider row) and the left button as given; returns whether
-    // the slider reported a change. The frame's rectangle is recorded for the next positions.
+    // the slider reported a change. The handles' track is recorded for the next positions.
     bool frame(float x, bool down) {
         ImGuiIO& io = ImGui::GetIO();
         io.MousePos = ImVec2(x, row_y_);
@@ -25,23 +25,18 @@ class RangeSliderTest : public test::ImguiPanelTest<400, 120> {
         ImGui::SetNextWindowSize(ImVec2(float(kW), float(kH)), ImGuiCond_Always);
         ImGui::Begin("slider test", nullptr, ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoMove);
         ImGui::SetNextItemWidth(300.0f);
-        const bool changed = range_slider_int("depth", lo_, hi_, 0, 20);
-        const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
+        const bool changed = range_slider_int("depth", lo_, hi_, 0, 20, &track_);
         ImGui::End();
         imgui_->end_frame();
-        frame_x0_ = a.x;
-        frame_x1_ = a.x + 300.0f;
-        row_y_ = 0.5f * (a.y + b.y);
+        row_y_ = track_.y;
         return changed;
     }
-    // Mouse x of value v (the handles run between the frame's ends, a grab half-width inside).
-    float x_of(int v) const {
-        const float g = std::max(ImGui::GetStyle().GrabMinSize, 8.0f) * 0.5f + 1.0f;
-        return frame_x0_ + g + (frame_x1_ - frame_x0_ - 2 * g) * float(v) / 20.0f;
-    }
+    // Mouse x of value v on the handles' track.
+    float x_of(int v) const { return track_.x_min + (track_.x_max - track_.x_min) * float(v) / 20.0f; }
 
     int lo_ = 2, hi_ = 10;
-    float frame_x0_ = 0, frame_x1_ = 0, row_y_ = 0;
+    RangeSliderTrack track_;
+    float row_y_ = 0;
 };
 
 TEST(RangeSliderPick, NearerHandle) {
