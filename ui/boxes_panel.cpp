@@ -5,6 +5,7 @@
 #include "render/box_overlay.h"
 #include "ui/imgui_include.h"
 #include "ui/panels.h"
+#include "ui/param_widgets.h"
 #include "ui/range_slider.h"
 
 #include <algorithm>
@@ -90,8 +91,7 @@ void draw_boxes_panel(ExplorerState& state) {
                           state.tree_depth);
     ImGui::Checkbox("leaves only", &s.leaves_only);
     ImGui::Checkbox("hide boxes outside the selected subtree", &s.hide_unlit);
-    if (ImGui::IsItemHovered())
-        ImGui::SetTooltip("with a node selected: draw only its subtree (otherwise the rest is dimmed)");
+    tooltip("with a node selected: draw only its subtree (otherwise the rest is dimmed)");
     // Colour by one of the values, or one colour for all boxes.
     const char* current = s.color_by_depth ? box_color_mode_name(s.mode) : "one colour";
     if (ImGui::BeginCombo("colour by", current)) {

@@ -17,6 +17,18 @@ inline void input_uint(const char* label, uint32_t& value, uint32_t lo, uint32_t
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s (%u..%u)", help, lo, hi);
 }
 
+// The tooltip of the item drawn last, while it is hovered.
+inline void tooltip(const char* text) {
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", text);
+}
+
+// A button with its tooltip; true when pressed.
+inline bool button(const char* label, const char* tip) {
+    const bool pressed = ImGui::Button(label);
+    tooltip(tip);
+    return pressed;
+}
+
 // A combo over an enum's options, each shown by name(option).
 template <class T, size_t N, class Name>
 void enum_combo(const char* label, T& value, const T (&options)[N], Name&& name) {

@@ -32,15 +32,15 @@ bool range_slider_int(const char* label, int& lo, int& hi, int min, int max, Ran
     char widest[160];
     std::snprintf(widest, sizeof widest, "%.*s  %d..%d", int(ImGui::FindRenderedTextEnd(label) - label), label,
                   min, max);
-    const ImVec2 label_size = ImGui::CalcTextSize(widest, nullptr, true);
+    const ImVec2 text_size = ImGui::CalcTextSize(widest, nullptr, true);
     // The bar gives up the room the values take, so label and values stay where other widgets'
     // labels are.
     char values[48];
     std::snprintf(values, sizeof values, "%d..%d  ", min, max);
     const float width = std::max(ImGui::CalcItemWidth() - ImGui::CalcTextSize(values).x, 4.0f * style.GrabMinSize);
     const ImVec2 pos = window->DC.CursorPos;
-    const ImRect frame(pos, ImVec2(pos.x + width, pos.y + label_size.y + 2 * style.FramePadding.y));
-    const ImRect total(frame.Min, ImVec2(frame.Max.x + (label_size.x > 0 ? style.ItemInnerSpacing.x + label_size.x : 0),
+    const ImRect frame(pos, ImVec2(pos.x + width, pos.y + text_size.y + 2 * style.FramePadding.y));
+    const ImRect total(frame.Min, ImVec2(frame.Max.x + (text_size.x > 0 ? style.ItemInnerSpacing.x + text_size.x : 0),
                                           frame.Max.y));
     ImGui::ItemSize(total, style.FramePadding.y);
     if (!ImGui::ItemAdd(total, id, &frame)) return false;
@@ -81,7 +81,7 @@ bool range_slider_int(const char* label, int& lo, int& hi, int min, int max, Ran
                             ImGui::GetColorU32(active_handle == k ? ImGuiCol_SliderGrabActive : ImGuiCol_SliderGrab),
                             style.GrabRounding);
     }
-    // The values go beside the bar, where no handle can cover them (label_size leaves room).
+    // The values go beside the bar, where no handle can cover them (text_size leaves room).
     char text[160];
     std::snprintf(text, sizeof text, "%.*s  %d..%d", int(ImGui::FindRenderedTextEnd(label) - label), label, lo, hi);
     ImGui::RenderText(ImVec2(frame.Max.x + style.ItemInnerSpacing.x, frame.Min.y + style.FramePadding.y), text);

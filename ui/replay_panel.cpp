@@ -17,6 +17,7 @@
 #include "ui/imgui_include.h"
 #include "ui/insertion_parameters.h"
 #include "ui/panels.h"
+#include "ui/param_widgets.h"
 #include "ui/replay_colors.h"
 
 namespace accelscope {
@@ -62,8 +63,7 @@ void legend(const ReplayState& s) {
             to_u32(viridis(replay_colors::candidate_shade((float(i) + 0.5f) / kSteps))));
     }
     ImGui::Dummy(ImVec2(kBarW, kBarH + 2));
-    if (ImGui::IsItemHovered())
-        ImGui::SetTooltip("induced cost, low (dark) to high (yellow) over the current search");
+    tooltip("induced cost, low (dark) to high (yellow) over the current search");
     if (st.search >= 0) {
         ImGui::SameLine();
         ImGui::TextDisabled("induced cost %.4g .. %.4g", double(st.induced_min),
@@ -201,7 +201,7 @@ void stream_controls(ReplayState& s, const std::string& err) {
                                                   ReplayState::Stream::kMaxChunks);
     ImGui::SliderFloat("delay", &st.delay_ms, 0.0f, ReplayState::Stream::kMaxDelayMs, "%.0f ms",
                        ImGuiSliderFlags_AlwaysClamp);
-    if (ImGui::IsItemHovered()) ImGui::SetTooltip("pause after each chunk: how fast the geometry arrives");
+    tooltip("pause after each chunk: how fast the geometry arrives");
     ImGui::BeginDisabled(!err.empty());
     if (ImGui::Button(st.running ? "Restart" : "Start")) st.start_requested = true;
     ImGui::EndDisabled();
@@ -216,7 +216,7 @@ void stream_controls(ReplayState& s, const std::string& err) {
     ImGui::BeginDisabled(!st.finished);
     if (ImGui::Button("Add tree")) st.add_requested = true;
     ImGui::EndDisabled();
-    if (ImGui::IsItemHovered()) ImGui::SetTooltip("put the finished tree into the Structures list");
+    tooltip("put the finished tree into the Structures list");
     if (st.shown) {
         ImGui::SameLine();
         if (ImGui::Button("Close preview")) {
@@ -245,10 +245,10 @@ void draw_replay_panel(ExplorerState& state) {
     ReplayState& s = state.replay;
     int source = int(s.source);
     ImGui::RadioButton("BHH13 optimisation", &source, int(RecordingKind::Optimisation));
-    if (ImGui::IsItemHovered()) ImGui::SetTooltip("record the insertion-based optimisation of the active structure");
+    tooltip("record the insertion-based optimisation of the active structure");
     ImGui::SameLine();
     ImGui::RadioButton("BHH15 incremental build", &source, int(RecordingKind::IncrementalBuild));
-    if (ImGui::IsItemHovered()) ImGui::SetTooltip("record an incremental build of the whole scene");
+    tooltip("record an incremental build of the whole scene");
     s.source = RecordingKind(source);
     const bool incremental_source = s.source == RecordingKind::IncrementalBuild;
     const bool can_record = incremental_source || state.tree;
@@ -310,39 +310,33 @@ void draw_replay_panel(ExplorerState& state) {
     }
     ImGui::Separator();
     // Controls.
-    if (ImGui::Button("|<")) replay_move(s, ReplayMove::Start);
-    if (ImGui::IsItemHovered()) ImGui::SetTooltip("start (the initial tree)");
+    if (button("|<", "start (the initial tree)")) replay_move(s, ReplayMove::Start);
     ImGui::SameLine();
-    if (ImGui::Button("<")) replay_move(s, ReplayMove::Back);
-    if (ImGui::IsItemHovered()) ImGui::SetTooltip("one event back; key: left");
+    if (button("<", "one event back; key: left")) replay_move(s, ReplayMove::Back);
     ImGui::SameLine();
     if (ImGui::Button(s.playing ? "pause" : "play")) {
         if (!s.playing && s.position == s.end_position()) s.position = 0;
         s.playing = !s.playing;
     }
-    if (ImGui::IsItemHovered())
-        ImGui::SetTooltip("auto-play at the speed below (at the end: from the start); key: space");
+    tooltip("auto-play at the speed below (at the end: from the start); key: space");
     ImGui::SameLine();
-    if (ImGui::Button(">")) replay_move(s, ReplayMove::Forward);
-    if (ImGui::IsItemHovered()) ImGui::SetTooltip("one event forward; key: right");
+    if (button(">", "one event forward; key: right")) replay_move(s, ReplayMove::Forward);
     ImGui::SameLine();
-    if (ImGui::Button("update")) replay_move(s, ReplayMove::NextUpdate);
-    if (ImGui::IsItemHovered())
-        ImGui::SetTooltip("to the end of the update (both children re-inserted)");
+    if (button("update", "to the end of the update (both children re-inserted)"))
+        replay_move(s, ReplayMove::NextUpdate);
     ImGui::SameLine();
-    if (ImGui::Button("pass")) replay_move(s, ReplayMove::NextPass);
-    if (ImGui::IsItemHovered()) ImGui::SetTooltip("to the end of the pass (its tree cost)");
+    if (button("pass", "to the end of the pass (its tree cost)"))
+        replay_move(s, ReplayMove::NextPass);
     ImGui::SameLine();
     if (incremental) {
-        if (ImGui::Button("insertion")) replay_move(s, ReplayMove::NextInsertion);
-        if (ImGui::IsItemHovered()) ImGui::SetTooltip("to the end of the next triangle's insertion");
+        if (button("insertion", "to the end of the next triangle's insertion"))
+            replay_move(s, ReplayMove::NextInsertion);
         ImGui::SameLine();
-        if (ImGui::Button("global")) replay_move(s, ReplayMove::NextGlobalUpdate);
-        if (ImGui::IsItemHovered()) ImGui::SetTooltip("to the end of the next global update");
+        if (button("global", "to the end of the next global update"))
+            replay_move(s, ReplayMove::NextGlobalUpdate);
         ImGui::SameLine();
     }
-    if (ImGui::Button(">|")) replay_move(s, ReplayMove::End);
-    if (ImGui::IsItemHovered()) ImGui::SetTooltip("end (the optimised tree)");
+    if (button(">|", "end (the optimised tree)")) replay_move(s, ReplayMove::End);
     const size_t end = s.end_position();
     int pos = int(std::min<size_t>(s.position, size_t(INT32_MAX)));
     if (ImGui::SliderInt("events", &pos, 0, int(std::min<size_t>(end, size_t(INT32_MAX))))) {
@@ -357,7 +351,7 @@ void draw_replay_panel(ExplorerState& state) {
         ImGui::SameLine();
         ImGui::SetNextItemWidth(90.0f);
         ImGui::SliderInt("tree depth", &s.tree_depth, 0, ReplayState::kMaxTreeDepth);
-        if (ImGui::IsItemHovered()) ImGui::SetTooltip("the tree built so far is drawn to this depth (0: not drawn)");
+        tooltip("the tree built so far is drawn to this depth (0: not drawn)");
     }
     ImGui::Separator();
     // The state at the position.

@@ -7,6 +7,7 @@
 #include "core/stepper/step_explanation.h"
 #include "ui/imgui_include.h"
 #include "ui/panels.h"
+#include "ui/param_widgets.h"
 #include "ui/stepper_colors.h"
 
 #include <cmath>
@@ -86,7 +87,7 @@ void ray_section(StepperState& s) {
     } else if (ImGui::Button("Pick ray in view")) {
         s.pick_armed = true;
     }
-    if (ImGui::IsItemHovered()) ImGui::SetTooltip("the next click in the 3D view chooses the primary ray through that pixel");
+    tooltip("the next click in the 3D view chooses the primary ray through that pixel");
     // Secondary: from the hit of the current ray.
     const bool hit = s.a && s.a->hit.valid();
     ImGui::BeginDisabled(!hit);
@@ -213,11 +214,9 @@ void draw_stepper_panel(ExplorerState& state) {
     ImGui::SameLine();
     if (ImGui::Button(">")) stepper_move(s, StepperMove::Forward);
     ImGui::SameLine();
-    if (ImGui::Button("leaf")) stepper_move(s, StepperMove::NextLeaf);
-    if (ImGui::IsItemHovered()) ImGui::SetTooltip("run to the next leaf");
+    if (button("leaf", "run to the next leaf")) stepper_move(s, StepperMove::NextLeaf);
     ImGui::SameLine();
-    if (ImGui::Button("hit")) stepper_move(s, StepperMove::NextHit);
-    if (ImGui::IsItemHovered()) ImGui::SetTooltip("run to the next primitive hit");
+    if (button("hit", "run to the next primitive hit")) stepper_move(s, StepperMove::NextHit);
     ImGui::SameLine();
     if (ImGui::Button(">|")) stepper_move(s, StepperMove::End);
     const size_t end = s.end_position();
