@@ -52,6 +52,7 @@ std::vector<uint32_t> insertion_order(const BuildPrims& prims, InsertionOrder or
 class IncrementalBuilder {
   public:
     static constexpr uint32_t kFirstUpdate = 256;
+    static constexpr size_t kBoxPrefetch = 4;  // insertions ahead
 
     // prims must outlive the builder; primitive ids index prims.boxes.
     IncrementalBuilder(const BuildPrims& prims, const IncrementalParams& params,
@@ -117,7 +118,7 @@ class IncrementalBuilder {
                        bool relayout = false) {
         const auto t0 = std::chrono::steady_clock::now();
         if constexpr (!Observer::kEnabled)
-            if (relayout) tree_.relayout_depth_first();
+            if (relayout) tree_.relayout_depth_first(relayout_scratch_);
         const InsertionOptLog l = optimize_insertion(tree_, p, cost_, obs, job);
         log_.passes.insert(log_.passes.end(), l.passes.begin(), l.passes.end());
         ++log_.updates;
@@ -143,6 +144,7 @@ class IncrementalBuilder {
     InsertionSearchScratch scratch_;
     uint64_t next_update_ = kFirstUpdate;
     bool relayout_ = false;
+    std::vector<DynNode> relayout_scratch_;  // the node array before the last relayout
 };
 
 // Builds the whole BVH incrementally (order, insertions, updates, final update, compaction).
@@ -168,7 +170,12 @@ void IncrementalBuilder::insert(std::span<const uint32_t> ids, Observer& obs,
         if (params_.parallel) {
             insert_parallel(ids.subspan(i, chunk), obs);
         } else {
-            for (size_t k = i; k < i + chunk; ++k) insert_one(ids[k], obs);
+            for (size_t k = i; k < i + chunk; ++k) {
+                // In random order every leaf box is a cache miss: start loading a later one.
+                if (k + kBoxPrefetch < total)
+                    __builtin_prefetch(&prims_->boxes[ids[k + kBoxPrefetch]]);
+                insert_one(ids[k], obs);
+            }
         }
         log_.insert_seconds +=
             std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

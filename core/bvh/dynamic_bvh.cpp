@@ -54,14 +54,17 @@ void DynamicBvh::refit_all() {
     }
 }
 
-void DynamicBvh::relayout_depth_first() {
+void DynamicBvh::relayout_depth_first(std::vector<DynNode>& out) {
     if (root == kInvalidId) return;
     // One pass: a visited node gets the ids of its two children at once (adjacent, like the flat
     // Bvh), so every node is written when it is visited; one read of the old array per node.
     struct Item {
         uint32_t old, id, parent;
     };
-    std::vector<DynNode> out(nodes.size());
+    // out keeps nodes' capacity (appending after the swap reallocates nothing); a caller that
+    // passes the same buffer each time pays the first touch of its pages only once.
+    out.reserve(nodes.capacity());
+    out.resize(nodes.size());
     std::vector<Item> stack{{root, 0, kInvalidId}};
     uint32_t next = 1;
     while (!stack.empty()) {
@@ -81,7 +84,6 @@ void DynamicBvh::relayout_depth_first() {
         }
         out[it.id] = d;
     }
-    out.reserve(nodes.capacity());
     nodes.swap(out);
     root = 0;
 }

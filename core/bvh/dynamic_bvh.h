@@ -118,8 +118,13 @@ class DynamicBvh {
     // nearly contiguous), which changes
     // every node id: the searches then walk short address ranges instead of the whole array
     // (measured on the 871k dragon in docs/bhh-measurements.md). Only for trees whose ids nobody
-    // keeps; every node must belong to the tree.
-    void relayout_depth_first();
+    // keeps; every node must belong to the tree. The old array is left in `scratch`, which the
+    // next call reuses.
+    void relayout_depth_first(std::vector<DynNode>& scratch);
+    void relayout_depth_first() {
+        std::vector<DynNode> scratch;
+        relayout_depth_first(scratch);
+    }
 
     // C(T) of this tree (one primitive per leaf), ALGORITHMS.md section 1.
     double cost(const SahCost& c) const;
