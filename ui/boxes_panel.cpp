@@ -77,7 +77,11 @@ void draw_boxes_panel(ExplorerState& state) {
         return;
     }
     const bool kd = state.accel.kind == StructureKind::Kdtree;
-    if (kd) ImGui::TextDisabled("kd-tree: inner nodes as split planes, leaves as voxels");
+    if (kd) {
+        ImGui::PushTextWrapPos(0.0f);
+        ImGui::TextDisabled("kd-tree: inner nodes as split planes, leaves as voxels");
+        ImGui::PopTextWrapPos();
+    }
     BoxSelection& s = state.boxes;
     // The depth range: one slider with two handles (range_slider.h), so min <= max.
     int lo = int(std::min(s.depth_min, state.tree_depth));

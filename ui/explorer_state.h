@@ -29,6 +29,7 @@ namespace accelscope {
 // Panels the View menu shows and hides (names in ui/panels.h panel_names()); the stepper, the
 // optimisation replay, the hybrid decision and the file browser are the last four and start closed.
 inline constexpr size_t kPanelCount = 12;
+inline constexpr size_t kStructuresPanel = 4;
 inline constexpr size_t kStepperPanel = kPanelCount - 4;
 inline constexpr size_t kReplayPanel = kPanelCount - 3;
 inline constexpr size_t kHybridPanel = kPanelCount - 2;

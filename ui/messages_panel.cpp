@@ -1,5 +1,6 @@
 // Messages panel: the explorer's log (load errors, builds finished or cancelled), newest last,
-// errors in red; it follows new messages while scrolled to the bottom.
+// errors in red; it follows new messages while scrolled to the bottom, and scrolls sideways to
+// lines longer than the panel (paths: ImGui's word wrap would break them at every '.').
 #include "ui/imgui_include.h"
 #include "ui/panels.h"
 
@@ -12,7 +13,7 @@ void draw_messages_panel(ExplorerState& state) {
     }
     if (ImGui::SmallButton("Clear")) state.log.clear();
     ImGui::Separator();
-    ImGui::BeginChild("log");
+    ImGui::BeginChild("log", ImVec2(0, 0), false, ImGuiWindowFlags_HorizontalScrollbar);
     for (const MessageLog::Entry& e : state.log.entries()) {
         ImGui::TextDisabled("%s", e.time.c_str());
         ImGui::SameLine();

@@ -27,15 +27,21 @@ void draw_panels(ExplorerState& state) {
         return true;
     };
     if (place(0, ImVec2(10, 30), ImVec2(kWidth, 0))) draw_structure_panel(state);
-    if (place(1, ImVec2(10, 315), ImVec2(kWidth, 0))) draw_boxes_panel(state);
+    // Tall enough for the kd-tree rows (split-plane note, legend) without scrolling.
+    if (place(1, ImVec2(10, 315), ImVec2(kWidth, 240))) draw_boxes_panel(state);
     if (place(3, ImVec2(display.x - 290, 30), ImVec2(280, 0))) draw_statistics_panel(state);
     if (place(2, ImVec2(display.x - 290, 250), ImVec2(280, 0))) draw_view_panel(state);
     // Structures and messages along the bottom; in a small window they start collapsed there, so
     // they do not cover the 3D view.
     const bool small = display.y < 600.0f;
     const float bottom_y = small ? display.y - 25.0f : display.y - 200.0f;
-    if (place(4, ImVec2(10, bottom_y), ImVec2(660, 190), small)) draw_structures_panel(state);
-    if (place(5, ImVec2(680, bottom_y), ImVec2(std::max(display.x - 690.0f, 300.0f), 190), small))
+    // The comparison table of a BVH, a kd-tree and a grid needs ~800 px
+    // (tests/ui/test_structures_table.cpp); the log keeps at least 300.
+    const float structures_w = std::clamp(display.x - 460.0f, 560.0f, 820.0f);
+    if (place(kStructuresPanel, ImVec2(10, bottom_y), ImVec2(structures_w, 190), small))
+        draw_structures_panel(state);
+    if (place(5, ImVec2(structures_w + 20.0f, bottom_y),
+              ImVec2(std::max(display.x - structures_w - 30.0f, 300.0f), 190), small))
         draw_messages_panel(state);
     // Tree view and node inspector side by side at the top, between the two columns.
     if (place(6, ImVec2(350, 30), ImVec2(290, 250))) draw_tree_panel(state);

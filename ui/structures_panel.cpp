@@ -1,13 +1,15 @@
 // Structures panel: the comparison table of the built structures of every kind side by side
 // (nodes or cells, leaves or non-empty cells, depth, cost per ALGORITHMS.md section 1 for each
 // kind as AccelStats computes it, memory, build time, and the kind's own figures: duplicated
-// references and empty leaves of a kd-tree, a grid's resolution), a radio button per row to make
-// one active and a button to delete one.
+// references and empty leaves of a kd-tree, a grid's resolution), a radio button on each name to
+// make one active and a button to delete one.
 #include "ui/imgui_include.h"
 #include "ui/panels.h"
+#include "ui/param_widgets.h"
 
 #include <cstddef>
 #include <optional>
+#include <vector>
 
 namespace accelscope {
 
@@ -49,39 +51,49 @@ void draw_structures_panel(ExplorerState& state) {
     constexpr ImGuiTableFlags kFlags = ImGuiTableFlags_RowBg | ImGuiTableFlags_Borders |
                                        ImGuiTableFlags_SizingFixedFit;
     std::optional<size_t> remove, activate;
-    // The kd-tree and grid columns only when such a structure is in the list: a list of BVHs
-    // then fits the panel's default width.
+    // The kd-tree and grid columns only when such a structure is in the list; units sit in the
+    // headers and the radio button carries the name, so BVHs, kd-trees and grids together fit
+    // the panel's default width (tests/ui/test_structures_table.cpp).
     bool has_kd = false, has_grid = false;
     for (const BuiltStructure& s : list.items()) {
         has_kd |= s.summary.kd.has_value();
         has_grid |= s.summary.grid.has_value();
     }
-    const int columns = 9 + (has_kd ? 2 : 0) + (has_grid ? 1 : 0);
-    if (!list.empty() && ImGui::BeginTable("structures", columns, kFlags | ImGuiTableFlags_ScrollX)) {
-        ImGui::TableSetupColumn("active");
-        ImGui::TableSetupColumn("name");
-        ImGui::TableSetupColumn("nodes/cells");
-        ImGui::TableSetupColumn("leaves");
-        ImGui::TableSetupColumn("depth");
-        ImGui::TableSetupColumn("SAH cost");
-        ImGui::TableSetupColumn("memory");
-        ImGui::TableSetupColumn("build");
-        if (has_kd) {
-            ImGui::TableSetupColumn("dup refs");
-            ImGui::TableSetupColumn("empty leaves");
+    struct Column {
+        const char* name;
+        const char* tip;
+    };
+    std::vector<Column> cols = {
+        {"structure", "the radio button makes a structure active; hover a name for its parameters"},
+        {"nodes", "nodes (grid: cells)"},
+        {"leaves", "leaves (grid: non-empty cells)"},
+        {"depth", "deepest leaf"},
+        {"cost",
+         "SAH cost of a tree, expected cost of a random line for a grid (ALGORITHMS.md section 1)"},
+        {"MiB", "memory in MiB"},
+        {"build s", "build time in seconds"}};
+    if (has_kd) {
+        cols.push_back({"dup refs", "kd-tree: primitive references beyond one per primitive"});
+        cols.push_back({"empty", "kd-tree: leaves without primitives"});
+    }
+    if (has_grid) cols.push_back({"grid res", "grid: cells per axis"});
+    cols.push_back({"", "delete the structure"});
+    if (!list.empty() &&
+        ImGui::BeginTable("structures", int(cols.size()), kFlags | ImGuiTableFlags_ScrollX)) {
+        for (const Column& c : cols) ImGui::TableSetupColumn(c.name);
+        ImGui::TableNextRow(ImGuiTableRowFlags_Headers);
+        for (size_t c = 0; c < cols.size(); ++c) {
+            ImGui::TableSetColumnIndex(int(c));
+            ImGui::TableHeader(cols[c].name);
+            tooltip(cols[c].tip);
         }
-        if (has_grid) ImGui::TableSetupColumn("grid res");
-        ImGui::TableSetupColumn("");
-        ImGui::TableHeadersRow();
         using ull = unsigned long long;
         for (size_t i = 0; i < list.size(); ++i) {
             const BuiltStructure& s = list.items()[i];
             ImGui::PushID(int(s.serial));
             ImGui::TableNextRow();
             ImGui::TableNextColumn();
-            if (ImGui::RadioButton("##active", i == list.active_index())) activate = i;
-            ImGui::TableNextColumn();
-            ImGui::TextUnformatted(s.name.c_str());
+            if (ImGui::RadioButton(s.name.c_str(), i == list.active_index())) activate = i;
             if (ImGui::IsItemHovered()) parameters_tooltip(s);
             const AccelStats& a = s.summary;
             ImGui::TableNextColumn();
@@ -99,9 +111,9 @@ void draw_structures_panel(ExplorerState& state) {
             if (a.grid && ImGui::IsItemHovered())
                 ImGui::SetTooltip("expected cost of a random line: K_T * cells + K_I * references stabbed");
             ImGui::TableNextColumn();
-            ImGui::Text("%.2f MiB", double(a.memory_bytes) / (1024.0 * 1024.0));
+            ImGui::Text("%.2f", double(a.memory_bytes) / (1024.0 * 1024.0));
             ImGui::TableNextColumn();
-            ImGui::Text("%.3f s", s.seconds);
+            ImGui::Text("%.3f", s.seconds);
             if (has_kd) {
                 ImGui::TableNextColumn();
                 if (a.kd)
