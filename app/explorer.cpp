@@ -4,13 +4,14 @@
 #include "app/cli_common.h"
 #include "app/explorer_hybrid.h"
 #include "app/explorer_inspection.h"
-#include "app/explorer_settings.h"
 #include "app/explorer_replay.h"
+#include "app/explorer_settings.h"
 #include "app/explorer_stepper.h"
+#include "app/key_latch.h"
 #include "app/scene_loader.h"
+#include "app/write_png.h"
 #include "assets/load_scene.h"
 #include "assets/procedural.h"
-#include "app/write_png.h"
 #include "core/bvh/bvh_stats.h"
 #include "render/gl.h"
 #include "render/gl_context.h"
@@ -233,7 +234,10 @@ int run_explorer(const ExplorerOptions& o) {
 
     gpu.imgui = std::make_unique<ImguiLayer>(gpu.window ? gpu.window->window() : nullptr);
     if (!ini_path.empty()) ImGui::GetIO().IniFilename = ini_path.c_str();
-    if (gpu.window) glfwSetDropCallback(gpu.window->window(), on_drop);
+    if (gpu.window) {
+        glfwSetDropCallback(gpu.window->window(), on_drop);
+        KeyLatch::install(gpu.window->window());  // after ImGui's callbacks
+    }
     gpu.inspection = std::make_unique<ExplorerInspection>(*scene, o.select_node);
     if (error = gpu.inspection->init(); !error.empty()) {
         std::cerr << "accelscope view: " << error << "\n";
@@ -315,18 +319,24 @@ int run_explorer(const ExplorerOptions& o) {
         if (gpu.window) {
             handle_camera_input(view, h, state.fly_camera);
             if (!gpu.stepper->handle_click(state, view, w, h)) gpu.inspection->handle_click(state, view, w, h);
+            // Shortcuts from the key latch (every press, however short), unless a text field
+            // has the keyboard.
             const bool keys = !ImGui::GetIO().WantCaptureKeyboard;
-            f12 = keys && ImGui::IsKeyPressed(GLFW_KEY_F12, false);
+            if (!keys) KeyLatch::clear();
+            f12 = keys && KeyLatch::take(GLFW_KEY_F12, false) > 0;
+            const int right = KeyLatch::take(GLFW_KEY_RIGHT, true);
+            const int left = KeyLatch::take(GLFW_KEY_LEFT, true);
+            const bool space = KeyLatch::take(GLFW_KEY_SPACE, false) % 2 == 1;
             // Stepper keys: left / right step back / forward, space plays / pauses.
             if (keys && state.panel_open[kStepperPanel] && state.stepper.has_trace()) {
-                if (ImGui::IsKeyPressed(GLFW_KEY_RIGHT)) stepper_move(state.stepper, StepperMove::Forward);
-                if (ImGui::IsKeyPressed(GLFW_KEY_LEFT)) stepper_move(state.stepper, StepperMove::Back);
-                if (ImGui::IsKeyPressed(GLFW_KEY_SPACE, false)) state.stepper.playing = !state.stepper.playing;
+                for (int i = 0; i < right; ++i) stepper_move(state.stepper, StepperMove::Forward);
+                for (int i = 0; i < left; ++i) stepper_move(state.stepper, StepperMove::Back);
+                if (space) state.stepper.playing = !state.stepper.playing;
             } else if (keys && replay_shown(state)) {
                 // The same keys for the optimisation replay (when the stepper does not take them).
-                if (ImGui::IsKeyPressed(GLFW_KEY_RIGHT)) replay_move(state.replay, ReplayMove::Forward);
-                if (ImGui::IsKeyPressed(GLFW_KEY_LEFT)) replay_move(state.replay, ReplayMove::Back);
-                if (ImGui::IsKeyPressed(GLFW_KEY_SPACE, false)) state.replay.playing = !state.replay.playing;
+                for (int i = 0; i < right; ++i) replay_move(state.replay, ReplayMove::Forward);
+                for (int i = 0; i < left; ++i) replay_move(state.replay, ReplayMove::Back);
+                if (space) state.replay.playing = !state.replay.playing;
             }
         }
         draw_panels(state);

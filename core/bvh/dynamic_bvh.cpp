@@ -231,8 +231,9 @@ Bvh DynamicBvh::to_bvh(const SahCost& c, uint32_t max_leaf, uint32_t max_depth) 
     out.nodes.reserve(2 * size_t(total));
     std::vector<PrimItem> items;       // ranges of the pending median rebuilds
     std::vector<PrimItem> leaf_items;  // scratch of one collapsed leaf
+    std::vector<uint32_t> st;          // gather's stack
     auto gather = [&](uint32_t sub, std::vector<PrimItem>& dst) {
-        std::vector<uint32_t> st{sub};
+        st.assign(1, sub);
         while (!st.empty()) {
             const DynNode& d = nodes[st.back()];
             st.pop_back();

@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -21,6 +22,25 @@ struct RunResult {
 
 inline std::filesystem::path accelscope_exe() {
     return std::filesystem::path(ACCELSCOPE_BIN_DIR) / "accelscope";
+}
+
+// Runs a shell command line (stderr joined to stdout), for what run_accelscope cannot add:
+// xvfb-run, env, a script.
+inline RunResult run_shell(const std::string& cmd) {
+    RunResult r;
+    FILE* pipe = popen((cmd + " 2>&1").c_str(), "r");
+    if (!pipe) return r;
+    char buf[4096];
+    size_t got;
+    while ((got = fread(buf, 1, sizeof buf, pipe)) > 0) r.output.append(buf, got);
+    const int status = pclose(pipe);
+    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    return r;
+}
+
+// Whether `program` is on the PATH.
+inline bool have_program(const std::string& program) {
+    return std::system(("command -v " + program + " > /dev/null 2>&1").c_str()) == 0;
 }
 
 // Runs `accelscope ARGS` through the shell (ARGS is pasted as is: quote paths yourself).
@@ -41,15 +61,8 @@ inline RunResult run_accelscope(const std::string& args, const std::filesystem::
     std::string cmd;
     if (!cwd.empty()) cmd.append("cd '").append(cwd.string()).append("' && ");
     cmd.append("XDG_CONFIG_HOME='").append(home.string()).append("' ");
-    cmd.append("'").append(accelscope_exe().string()).append("' ").append(args).append(" 2>&1");
-    RunResult r;
-    FILE* pipe = popen(cmd.c_str(), "r");
-    if (!pipe) return r;
-    char buf[4096];
-    size_t got;
-    while ((got = fread(buf, 1, sizeof buf, pipe)) > 0) r.output.append(buf, got);
-    const int status = pclose(pipe);
-    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    cmd.append("'").append(accelscope_exe().string()).append("' ").append(args);
+    const RunResult r = run_shell(cmd);
     if (!fresh.empty()) {
         std::error_code ec;
         std::filesystem::remove_all(fresh, ec);

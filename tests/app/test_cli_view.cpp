@@ -50,22 +50,9 @@ void expect_explorer_frame(const RunResult& r, const std::filesystem::path& png_
     EXPECT_GT(png.colours.size(), 50u);
 }
 
-// Runs a shell command line (for the prefixes run_accelscope cannot add: xvfb-run, env).
-RunResult run_shell(const std::string& cmd) {
-    RunResult r;
-    FILE* pipe = popen((cmd + " 2>&1").c_str(), "r");
-    if (!pipe) return r;
-    char buf[4096];
-    size_t got;
-    while ((got = fread(buf, 1, sizeof buf, pipe)) > 0) r.output.append(buf, got);
-    const int status = pclose(pipe);
-    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    return r;
-}
-
 std::string exe() { return quoted(accelscope_exe()); }
 
-bool have_xvfb() { return std::system("command -v xvfb-run > /dev/null 2>&1") == 0; }
+bool have_xvfb() { return have_program("xvfb-run"); }
 
 TEST(CliView, HeadlessScreenshot) {
     TempDir dir;
