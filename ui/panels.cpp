@@ -30,7 +30,8 @@ void draw_panels(ExplorerState& state) {
     // Tall enough for the kd-tree rows (split-plane note, legend) without scrolling.
     if (place(1, ImVec2(10, 315), ImVec2(kWidth, 240))) draw_boxes_panel(state);
     if (place(3, ImVec2(display.x - 290, 30), ImVec2(280, 0))) draw_statistics_panel(state);
-    if (place(2, ImVec2(display.x - 290, 250), ImVec2(280, 0))) draw_view_panel(state);
+    // Tall enough for the ray-traced rows (mode, colour bar) switched on later.
+    if (place(2, ImVec2(display.x - 290, 250), ImVec2(280, 310))) draw_view_panel(state);
     // Structures and messages along the bottom; in a small window they start collapsed there, so
     // they do not cover the 3D view.
     const bool small = display.y < 600.0f;
@@ -53,7 +54,7 @@ void draw_panels(ExplorerState& state) {
     if (place(kReplayPanel, ImVec2(std::max(350.0f, display.x - 490.0f), 30), ImVec2(480, std::max(300.0f, display.y - 40.0f))))
         draw_replay_panel(state);
     // The hybrid decision (closed at first: View > Hybrid, or `view --hybrid R`) in the middle.
-    if (place(kHybridPanel, ImVec2(350, 30), ImVec2(520, 470))) draw_hybrid_panel(state);
+    if (place(kHybridPanel, ImVec2(350, 30), ImVec2(520, 540))) draw_hybrid_panel(state);
     // The file browser (File > Open...) last, over the others.
     if (place(kFileBrowserPanel, ImVec2(350, 60), ImVec2(520, 420))) draw_file_browser_panel(state);
 }
