@@ -306,6 +306,7 @@ int run_explorer(const ExplorerOptions& o) {
         const Clock::time_point t0 = Clock::now();
         uint32_t w = o.width, h = o.height;
         if (gpu.window) {
+            KeyLatch::before_poll();  // the key releases held back from the last poll
             gpu.window->poll_events();
             if (gpu.window->should_close()) break;
             gpu.window->framebuffer_size(w, h);

@@ -1,12 +1,15 @@
 // The explorer driven through real X input events: `accelscope view` in a GLFW window under Xvfb,
-// xdotool pressing keys and dragging the mouse as a person would (XTEST events through the X
-// server, GLFW's callbacks, ImGui's input state, the explorer's handlers). Two quick F12 taps must
-// give two screenshots (a tap shorter than a frame used to be lost: app/key_latch.h), the 3D view
-// must not change without input, and a left drag over it must orbit the camera. Skips without
-// xvfb-run or xdotool (scripts/install-deps.sh installs xdotool where the archive has it).
+// xdotool pressing keys, typing and using the mouse as a person would (XTEST events through the X
+// server, GLFW's callbacks, ImGui's input state, the explorer's handlers). Checked: two quick F12
+// taps give two screenshots and an Enter typed into K_T closes the field (taps shorter than a frame
+// used to be lost: app/key_latch.h); the 3D view does not change without input and a left drag
+// orbits it; Build uses the typed K_T, and File > Quit ends the explorer normally. The clicks aim
+// at the default panel layout of ui/panels.cpp at 1280 x 800. Skips without xvfb-run or xdotool
+// (scripts/install-deps.sh installs xdotool where the archive has it).
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <regex>
 
 #include "cli_runner.h"
 #include "view_screenshot.h"
@@ -21,24 +24,38 @@ namespace {
 constexpr const char* kScript = R"(#!/bin/bash
 "$1" view procedural:sphere:3000 --no-settings --width 1280 --height 800 > app.log 2>&1 &
 app=$!
-win=$(timeout 60 xdotool search --sync --name '^accelscope') || { echo "no explorer window"; kill $app; exit 3; }
+fail() { echo "$1"; kill $app 2> /dev/null; exit 3; }
+win=$(timeout 60 xdotool search --sync --name '^accelscope') || fail "no explorer window"
 win=$(echo "$win" | head -1)
+at() { xdotool mousemove --window "$win" "$1" "$2"; sleep 0.3; }
 shot() {  # F12, then wait for the numbered screenshot
     xdotool key F12
     for i in $(seq 1 300); do [ -s "accelscope-screenshot-$1.png" ] && return 0; sleep 0.1; done
-    echo "screenshot $1 not written"; return 1
+    fail "screenshot $1 not written"
 }
-xdotool mousemove --window "$win" 640 500; sleep 0.3
-shot 1 && shot 2 || { kill $app; exit 4; }
+at 640 500
+shot 1
+shot 2
 xdotool mousedown 1; sleep 0.2
 for x in 660 680 700 720 740 760; do xdotool mousemove --window "$win" $x 500; sleep 0.1; done
 xdotool mouseup 1; sleep 0.3
-shot 3 || { kill $app; exit 5; }
-kill $app
+shot 3
+at 120 112  # Structure > K_T: a double click opens the field for typing
+xdotool click --repeat 2 --delay 80 1; sleep 0.3
+xdotool key ctrl+a; xdotool type --delay 50 "2.5"; xdotool key Return; sleep 0.3
+at 640 500
+shot 4  # F12 reaches the explorer only once Enter has closed the field
+at 38 273; xdotool click 1; sleep 2  # Structure > Build
+at 25 10; xdotool click 1; sleep 0.5  # File
+at 25 92; xdotool click 1  # File > Quit
+for i in $(seq 1 300); do kill -0 $app 2> /dev/null || break; sleep 0.1; done
+kill -0 $app 2> /dev/null && fail "File > Quit did not end the explorer"
+wait $app
+echo "explorer exit $?"
 echo "input session done"
 )";
 
-TEST(CliViewXInput, KeysAndMouseDragReachTheExplorer) {
+TEST(CliViewXInput, KeysTypingAndMouseReachTheExplorer) {
     if (!have_program("xvfb-run")) GTEST_SKIP() << "xvfb-run is not installed";
     if (!have_program("xdotool"))
         GTEST_SKIP() << "xdotool is not installed: real X input is not tested";
@@ -67,6 +84,15 @@ TEST(CliViewXInput, KeysAndMouseDragReachTheExplorer) {
     };
     EXPECT_EQ(view(a, b), 0u) << "the 3D view changed without input";
     EXPECT_GT(view(b, c), 5000u) << "the drag did not orbit the camera";
+    // The structure Build made with the typed K_T is the active one when the explorer quits.
+    EXPECT_NE(r.output.find("explorer exit 0"), std::string::npos) << r.output << "\napp:\n" << log;
+    EXPECT_NE(log.find("structures 2, active BVH binned-sah #2"), std::string::npos) << log;
+    const RunResult ref = run_accelscope("build procedural:sphere:3000 --kt 2.5");
+    std::smatch m;
+    ASSERT_TRUE(std::regex_search(ref.output, m, std::regex(R"(nodes\s+(\d+))"))) << ref.output;
+    EXPECT_NE(log.find("binned-sah BVH of " + m[1].str() + " nodes"), std::string::npos)
+        << "K_T 2.5 gives " << m[1].str() << " nodes:\n"
+        << log;
 }
 
 }  // namespace
