@@ -40,8 +40,8 @@ xdotool mousedown 1; sleep 0.2
 for x in 660 680 700 720 740 760; do xdotool mousemove --window "$win" $x 500; sleep 0.1; done
 xdotool mouseup 1; sleep 0.3
 shot 3
-at 120 112  # Structure > K_T: a double click opens the field for typing
-xdotool click --repeat 2 --delay 80 1; sleep 0.3
+at 120 112  # Structure > K_T: a ctrl+click opens the field for typing
+xdotool keydown ctrl; sleep 0.2; xdotool click 1; sleep 0.2; xdotool keyup ctrl; sleep 0.3
 xdotool key ctrl+a; xdotool type --delay 50 "2.5"; xdotool key Return; sleep 0.3
 at 640 500
 shot 4  # F12 reaches the explorer only once Enter has closed the field
