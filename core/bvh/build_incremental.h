@@ -72,6 +72,7 @@ class IncrementalBuilder {
     // (InsertionOptParams::per_sweep = false: stop once a window of passes gains little).
     template <class Observer>
     void finish(Observer& obs, const JobControl& job) {
+        relayout_scratch_ = {};  // no relayout after this one: give its 2N-node buffer back
         InsertionOptParams p = update_params_;
         p.per_sweep = false;
         global_update(p, obs, job);
