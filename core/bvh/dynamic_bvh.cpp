@@ -191,29 +191,41 @@ Bvh DynamicBvh::to_bvh(const SahCost& c, uint32_t max_leaf, uint32_t max_depth) 
     if (root == kInvalidId) return out;
     max_leaf = std::max(1u, max_leaf);
     const size_t n = nodes.size();
-    // Bottom-up: primitive count, subtree cost (unnormalised SAH), collapse decision, height.
-    const std::vector<uint32_t> order = breadth_first();
-    std::vector<uint32_t> count(n, 0), height(n, 0);
-    std::vector<double> sub_cost(n, 0.0);
-    std::vector<uint8_t> collapsed(n, 0);
-    for (size_t i = order.size(); i-- > 0;) {
-        const uint32_t id = order[i];
-        const DynNode& d = nodes[id];
-        const double a = d.box.area();
-        if (d.is_leaf()) {
-            count[id] = 1;
-            sub_cost[id] = c.ki * a;
-            continue;
-        }
-        const uint32_t l = d.child[0], r = d.child[1];
-        count[id] = count[l] + count[r];
-        sub_cost[id] = c.kt * a + sub_cost[l] + sub_cost[r];
-        height[id] = 1 + std::max(height[l], height[r]);
-        const double leaf_cost = c.ki * a * count[id];
-        if (count[id] <= max_leaf && leaf_cost < sub_cost[id]) {
-            collapsed[id] = 1;
-            sub_cost[id] = leaf_cost;
-            height[id] = 0;
+    // Bottom-up, in one post-order walk (a node right after its children, whose figures are then
+    // still in cache): primitive count, subtree cost (unnormalised SAH), height, and the collapse
+    // decision (an inner node that becomes one leaf gets height 0; count 0 = not reached yet).
+    struct Sub {
+        double cost;
+        uint32_t count = 0, height = 0;
+    };
+    std::vector<Sub> sub(n);
+    {
+        std::vector<uint32_t> stack{root};
+        while (!stack.empty()) {
+            const uint32_t id = stack.back();
+            const DynNode& d = nodes[id];
+            const double a = d.box.area();
+            if (d.is_leaf()) {
+                sub[id] = {c.ki * a, 1, 0};
+                stack.pop_back();
+                continue;
+            }
+            const uint32_t l = d.child[0], r = d.child[1];
+            if (sub[l].count == 0 || sub[r].count == 0) {
+                if (sub[r].count == 0) stack.push_back(r);
+                if (sub[l].count == 0) stack.push_back(l);
+                continue;
+            }
+            stack.pop_back();
+            Sub& s = sub[id];
+            s.count = sub[l].count + sub[r].count;
+            s.cost = c.kt * a + sub[l].cost + sub[r].cost;
+            s.height = 1 + std::max(sub[l].height, sub[r].height);
+            const double leaf_cost = c.ki * a * s.count;
+            if (s.count <= max_leaf && leaf_cost < s.cost) {
+                s.cost = leaf_cost;
+                s.height = 0;  // collapsed
+            }
         }
     }
     // Height of an object-median tree over c primitives with leaves of at most max_leaf.
@@ -226,7 +238,7 @@ Bvh DynamicBvh::to_bvh(const SahCost& c, uint32_t max_leaf, uint32_t max_depth) 
         return h;
     };
 
-    const uint32_t total = count[root];
+    const uint32_t total = sub[root].count;
     out.prim_index.reserve(total);
     out.nodes.reserve(2 * size_t(total));
     std::vector<PrimItem> items;       // ranges of the pending median rebuilds
@@ -268,7 +280,7 @@ Bvh DynamicBvh::to_bvh(const SahCost& c, uint32_t max_leaf, uint32_t max_depth) 
         stack.pop_back();
         if (t.dyn != kInvalidId) {
             const DynNode& d = nodes[t.dyn];
-            if (d.is_leaf() || collapsed[t.dyn]) {
+            if (d.is_leaf() || sub[t.dyn].height == 0) {  // a leaf, or collapsed
                 const uint32_t first = uint32_t(out.prim_index.size());
                 leaf_items.clear();
                 gather(t.dyn, leaf_items);
@@ -278,11 +290,11 @@ Bvh DynamicBvh::to_bvh(const SahCost& c, uint32_t max_leaf, uint32_t max_depth) 
             }
             const uint32_t l = d.child[0], r = d.child[1];
             bool rebuild = false;
-            if (t.depth + height[t.dyn] > max_depth) {
+            if (t.depth + sub[t.dyn].height > max_depth) {
                 // Keep this node when both children can still be made to fit below it.
                 for (uint32_t ch : {l, r})
-                    if (t.depth + 1 + height[ch] > max_depth &&
-                        t.depth + 1 + median_height(count[ch]) > max_depth)
+                    if (t.depth + 1 + sub[ch].height > max_depth &&
+                        t.depth + 1 + median_height(sub[ch].count) > max_depth)
                         rebuild = true;
             }
             if (!rebuild) {
