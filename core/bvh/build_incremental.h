@@ -72,10 +72,11 @@ class IncrementalBuilder {
     // (InsertionOptParams::per_sweep = false: stop once a window of passes gains little).
     template <class Observer>
     void finish(Observer& obs, const JobControl& job) {
-        relayout_scratch_ = {};  // no relayout after this one: give its 2N-node buffer back
         InsertionOptParams p = update_params_;
         p.per_sweep = false;
-        global_update(p, obs, job);
+        // Renumbered first like the intermediate updates (its batch selections and searches walk
+        // the whole tree), and the last relayout: its buffer is given back before the passes.
+        global_update(p, obs, job, relayout_, /*last=*/true);
     }
     void finish(const JobControl& job = {}) {
         NullObserver obs;
@@ -114,12 +115,14 @@ class IncrementalBuilder {
     void insert_parallel(std::span<const uint32_t> ids, Observer& obs);
 
     // relayout: renumber the nodes first (set_relayout), which the update's searches gain from.
+    // last: no relayout follows, so the relayout buffer is given back.
     template <class Observer>
     void global_update(const InsertionOptParams& p, Observer& obs, const JobControl& job,
-                       bool relayout = false) {
+                       bool relayout = false, bool last = false) {
         const auto t0 = std::chrono::steady_clock::now();
         if constexpr (!Observer::kEnabled)
             if (relayout) tree_.relayout_depth_first(relayout_scratch_);
+        if (last) relayout_scratch_ = {};
         const InsertionOptLog l = optimize_insertion(tree_, p, cost_, obs, job);
         log_.passes.insert(log_.passes.end(), l.passes.begin(), l.passes.end());
         ++log_.updates;
