@@ -14,12 +14,10 @@
 
 namespace accelscope {
 
-inline double inefficiency(const DynamicBvh& t, uint32_t n, InsertionMeasure m) {
-    const DynNode& d = t.nodes[n];
-    const double a = d.box.area();
+// The measure from the surface areas of the node (a) and its two children (al, ar).
+inline double inefficiency(double a, double al, double ar, InsertionMeasure m) {
     if (m == InsertionMeasure::Area || m == InsertionMeasure::Random) return a;
     constexpr double kTiny = 1e-30;
-    const double al = t.nodes[d.child[0]].box.area(), ar = t.nodes[d.child[1]].box.area();
     const double m_sum = a / std::max(kTiny, 0.5 * (al + ar));
     const double m_min = a / std::max(kTiny, std::min(al, ar));
     switch (m) {
@@ -34,6 +32,13 @@ inline double inefficiency(const DynamicBvh& t, uint32_t n, InsertionMeasure m) 
             break;
     }
     return a;
+}
+
+inline double inefficiency(const DynamicBvh& t, uint32_t n, InsertionMeasure m) {
+    const DynNode& d = t.nodes[n];
+    if (m == InsertionMeasure::Area || m == InsertionMeasure::Random) return d.box.area();
+    return inefficiency(d.box.area(), t.nodes[d.child[0]].box.area(),
+                        t.nodes[d.child[1]].box.area(), m);
 }
 
 }  // namespace accelscope

@@ -8,12 +8,19 @@
 namespace accelscope {
 
 std::vector<uint32_t> select_insertion_batch(const DynamicBvh& t, const InsertionOptParams& p,
-                                             std::mt19937_64& rng,
-                                             const std::vector<uint8_t>* skip) {
+                                             std::mt19937_64& rng, const std::vector<uint8_t>* skip,
+                                             std::vector<float>* area_scratch) {
     std::vector<uint32_t> cand;
     cand.reserve(t.nodes.size() / 2);
+    // Every node's area in the same sequential pass: the measures then look their children up in
+    // this 4-byte array rather than in the 40-byte nodes (on the 871k dragon's tree 7 MB instead
+    // of 70 MB; docs/bhh-measurements.md). The same floats as Aabb::area, so the same ranking.
+    std::vector<float> own;
+    std::vector<float>& area = area_scratch ? *area_scratch : own;
+    area.resize(t.nodes.size());
     size_t inner = 0;
     for (uint32_t i = 0; i < t.nodes.size(); ++i) {
+        area[i] = t.nodes[i].box.area();
         if (t.nodes[i].is_leaf()) continue;
         ++inner;
         if (i != t.root && !(skip && (*skip)[i])) cand.push_back(i);
@@ -35,8 +42,11 @@ std::vector<uint32_t> select_insertion_batch(const DynamicBvh& t, const Insertio
         uint32_t node;
     };
     std::vector<Scored> scored(cand.size());
-    for (size_t i = 0; i < cand.size(); ++i)
-        scored[i] = {inefficiency(t, cand[i], p.measure), cand[i]};
+    for (size_t i = 0; i < cand.size(); ++i) {
+        const DynNode& d = t.nodes[cand[i]];
+        scored[i] = {inefficiency(area[cand[i]], area[d.child[0]], area[d.child[1]], p.measure),
+                     cand[i]};
+    }
     const auto first = [](const Scored& a, const Scored& b) {
         return a.m > b.m || (a.m == b.m && a.node < b.node);
     };

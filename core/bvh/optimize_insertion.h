@@ -65,9 +65,12 @@ struct InsertionOptLog {
 // The batch of one pass (step 1): inner nodes other than the root, by decreasing measure (ties:
 // lower id first), or a uniform random sample for InsertionMeasure::Random.
 // `skip` (optional, indexed by node): nodes with a non-zero entry are not selected.
+// `area_scratch` (optional): storage for every node's area, kept by a caller that selects once
+// per pass (the pages of a 2N-float array are then touched once).
 std::vector<uint32_t> select_insertion_batch(const DynamicBvh& t, const InsertionOptParams& p,
                                              std::mt19937_64& rng,
-                                             const std::vector<uint8_t>* skip = nullptr);
+                                             const std::vector<uint8_t>* skip = nullptr,
+                                             std::vector<float>* area_scratch = nullptr);
 
 // Steps 2-4 for one node: removes n and re-inserts its children. n must be an inner node other
 // than the root. Returns the freed nodes (now the parents of the two re-inserted children).
@@ -216,6 +219,7 @@ InsertionOptLog optimize_insertion(DynamicBvh& t, const InsertionOptParams& p, c
     // Nodes whose update was rejected and that have not changed since: not selected again (with
     // a deterministic measure they would otherwise fill every following batch).
     std::vector<uint8_t> rejected(t.nodes.size(), 0);
+    std::vector<float> areas;  // select_insertion_batch's scratch
     detail::TrialObserver<Observer, StepObserver> trial;
     trial.steps = &steps;
     trial.buffer = Observer::kEnabled ? &buffer : nullptr;
@@ -231,7 +235,7 @@ InsertionOptLog optimize_insertion(DynamicBvh& t, const InsertionOptParams& p, c
         pl.pass = pass;
         pl.cost_before = history.costs.back();
         const std::vector<uint32_t> batch =
-            select_insertion_batch(t, p, rng, p.reject_worse ? &rejected : nullptr);
+            select_insertion_batch(t, p, rng, p.reject_worse ? &rejected : nullptr, &areas);
         for (size_t i = 0; i < batch.size(); ++i) {
             const uint32_t n = batch[i];
             if (n == t.root || stamp[n] == pass + 1 || t.nodes[n].is_leaf()) continue;

@@ -45,6 +45,7 @@ InsertionOptLog optimize_insertion_parallel(DynamicBvh& t, const InsertionOptPar
     tbb::enumerable_thread_specific<InsertionSearchScratch> scratches;
     std::vector<uint32_t> stamp(t.nodes.size(), 0), seen(t.nodes.size(), 0), mark(t.nodes.size(), 0);
     std::vector<uint8_t> rejected(t.nodes.size(), 0);
+    std::vector<float> areas;  // select_insertion_batch's scratch
     uint32_t trial_id = 0, mark_id = 0;
     DynamicBvh::UndoLog undo;
     detail::PassHistory history(log.initial_cost, double(t.nodes.size() / 2));
@@ -76,7 +77,8 @@ InsertionOptLog optimize_insertion_parallel(DynamicBvh& t, const InsertionOptPar
         pl = InsertionPassLog{};
         pl.pass = pass;
         pl.cost_before = history.costs.back();
-        std::vector<uint32_t> queue = select_insertion_batch(t, p, rng, p.reject_worse ? &rejected : nullptr);
+        std::vector<uint32_t> queue =
+            select_insertion_batch(t, p, rng, p.reject_worse ? &rejected : nullptr, &areas);
         const size_t batch_size = queue.size();
         for (size_t i = 0; i < queue.size() && !job.stopped();) {
             // 1. Independent removals (marked with removal_id).
