@@ -29,10 +29,13 @@ bool range_slider_int(const char* label, int& lo, int& hi, int min, int max, Ran
     const ImGuiStyle& style = ImGui::GetStyle();
     const ImGuiID id = window->GetID(label);
     // The label is followed by the two values ("depth range  0..12"), sized for the widest ones.
-    char widest[160];
-    std::snprintf(widest, sizeof widest, "%.*s  %d..%d", int(ImGui::FindRenderedTextEnd(label) - label), label,
-                  min, max);
-    const ImVec2 text_size = ImGui::CalcTextSize(widest, nullptr, true);
+    const int label_len = int(ImGui::FindRenderedTextEnd(label) - label);
+    char text[160];
+    const auto label_and_values = [&](int a, int b) {
+        std::snprintf(text, sizeof text, "%.*s  %d..%d", label_len, label, a, b);
+        return text;
+    };
+    const ImVec2 text_size = ImGui::CalcTextSize(label_and_values(min, max), nullptr, true);
     // The bar gives up the room the values take, so label and values stay where other widgets'
     // labels are.
     char values[48];
@@ -82,9 +85,9 @@ bool range_slider_int(const char* label, int& lo, int& hi, int min, int max, Ran
                             style.GrabRounding);
     }
     // The values go beside the bar, where no handle can cover them (text_size leaves room).
-    char text[160];
-    std::snprintf(text, sizeof text, "%.*s  %d..%d", int(ImGui::FindRenderedTextEnd(label) - label), label, lo, hi);
-    ImGui::RenderText(ImVec2(frame.Max.x + style.ItemInnerSpacing.x, frame.Min.y + style.FramePadding.y), text);
+    ImGui::RenderText(
+        ImVec2(frame.Max.x + style.ItemInnerSpacing.x, frame.Min.y + style.FramePadding.y),
+        label_and_values(lo, hi));
 
     const bool changed = lo != old_lo || hi != old_hi;
     if (changed) ImGui::MarkItemEdited(id);

@@ -244,8 +244,8 @@ Bvh DynamicBvh::to_bvh(const SahCost& c, uint32_t max_leaf, uint32_t max_depth) 
     std::vector<PrimItem> items;       // ranges of the pending median rebuilds
     std::vector<PrimItem> leaf_items;  // scratch of one collapsed leaf
     std::vector<uint32_t> st;          // gather's stack
-    auto gather = [&](uint32_t sub, std::vector<PrimItem>& dst) {
-        st.assign(1, sub);
+    auto gather = [&](uint32_t subtree, std::vector<PrimItem>& dst) {
+        st.assign(1, subtree);
         while (!st.empty()) {
             const DynNode& d = nodes[st.back()];
             st.pop_back();

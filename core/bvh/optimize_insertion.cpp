@@ -15,12 +15,14 @@ std::vector<uint32_t> select_insertion_batch(const DynamicBvh& t, const Insertio
     // Every node's area in the same sequential pass: the measures then look their children up in
     // this 4-byte array rather than in the 40-byte nodes (on the 871k dragon's tree 7 MB instead
     // of 70 MB; docs/bhh-measurements.md). The same floats as Aabb::area, so the same ranking.
+    // (A random sample needs none.)
+    const bool measured = p.measure != InsertionMeasure::Random;
     std::vector<float> own;
     std::vector<float>& area = area_scratch ? *area_scratch : own;
-    area.resize(t.nodes.size());
+    area.resize(measured ? t.nodes.size() : 0);
     size_t inner = 0;
     for (uint32_t i = 0; i < t.nodes.size(); ++i) {
-        area[i] = t.nodes[i].box.area();
+        if (measured) area[i] = t.nodes[i].box.area();
         if (t.nodes[i].is_leaf()) continue;
         ++inner;
         if (i != t.root && !(skip && (*skip)[i])) cand.push_back(i);

@@ -46,11 +46,9 @@ class StructuresTableTest : public test::ImguiPanelTest<1280, 800> {
     static std::vector<std::string> headers() {
         std::vector<std::string> out;
         ImGuiWindow* w = table_window();
-        ImGuiTable* t = w ? ImGui::TableFindByID(w->ChildId) : nullptr;
-        if (!t) {
-            for (ImGuiTable& table : ImGui::GetCurrentContext()->Tables.Buf)
-                if (table.InnerWindow == w) t = &table;
-        }
+        ImGuiTable* t = nullptr;
+        for (ImGuiTable& table : ImGui::GetCurrentContext()->Tables.Buf)
+            if (w && table.InnerWindow == w) t = &table;
         if (!t) return out;
         for (int c = 0; c < t->ColumnsCount; ++c) out.emplace_back(ImGui::TableGetColumnName(t, c));
         return out;
