@@ -170,10 +170,8 @@ int run_bench(const BenchOptions& o) {
     std::printf("triangles          %zu\n", scene->size());
     std::printf("structure          %s\n", structure_label(params, built.accel).c_str());
     if (params.kind == StructureKind::Bvh)
-        std::printf(
-            "builder            %s  (kt %g, ki %g, max-leaf %u, min-leaf %u, bins %u, "
-            "max-depth %u)\n",
-            builder_name(p.builder), p.cost.kt, p.cost.ki, p.max_leaf, p.min_leaf, p.bins, p.max_depth);
+        std::printf("builder            %s  (%s)\n", builder_name(p.builder),
+                    parameter_summary(p).c_str());
     std::printf("structure cost     %.4f, %llu nodes, %.2f MiB\n", stats.cost,
                 static_cast<unsigned long long>(stats.nodes), double(stats.memory_bytes) / (1024.0 * 1024.0));
     std::printf("traversal          %s\n", traversal_name(traversal));

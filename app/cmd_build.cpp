@@ -69,11 +69,8 @@ void print_build_report(const std::string& spec, const Scene& scene, const BvhBu
                         const BvhStats& s, double build_seconds) {
     std::printf("scene              %s\n", scene_display_name(spec).c_str());
     std::printf("triangles          %zu\n", scene.size());
-    std::printf(
-        "builder            %s  (kt %g, ki %g, max-leaf %u, min-leaf %u, bins %u, "
-        "max-depth %u, %s)\n",
-        builder_name(p.builder), p.cost.kt, p.cost.ki, p.max_leaf, p.min_leaf, p.bins, p.max_depth,
-        p.parallel ? "parallel" : "sequential");
+    std::printf("builder            %s  (%s)\n", builder_name(p.builder),
+                parameter_summary(p).c_str());
     std::printf("threads            %u\n", effective_threads());
     std::printf("build time         %.4f s\n", build_seconds);
     std::printf("nodes              %llu  (%llu inner, %llu leaves)\n",

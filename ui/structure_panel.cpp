@@ -55,20 +55,37 @@ void bvh_parameters(BvhBuildParams& p) {
     }
     cost_parameters(p.cost);
     input_uint("max leaf", p.max_leaf, 1, BvhBuildParams::kMaxLeafLimit, "most primitives per leaf");
+    // Greyed out where the build ignores them (param_use: insertion-opt uses its initial
+    // builder's).
+    const BvhParamUse use = param_use(p);
     // min_leaf's upper end is max_leaf, as validate() requires.
     p.min_leaf = std::min(p.min_leaf, p.max_leaf);
+    ImGui::BeginDisabled(!use.min_leaf);
     input_uint("min leaf", p.min_leaf, 1, p.max_leaf, "SAH builders do not split nodes this small");
-    const bool binned = p.builder == BvhBuilder::BinnedSah;
-    ImGui::BeginDisabled(!binned);  // the other builders ignore the bin count
+    ImGui::EndDisabled();
+    ImGui::BeginDisabled(!use.bins);
     input_uint("bins", p.bins, 2, BvhBuildParams::kMaxBins, "binned SAH: bins per axis");
     ImGui::EndDisabled();
     input_uint("max depth", p.max_depth, 1, BvhBuildParams::kMaxDepth, "deeper nodes become leaves");
+    ImGui::BeginDisabled(!use.parallel);
     ImGui::Checkbox("parallel", &p.parallel);
-    // Folded by default, so the panel keeps its height and the Boxes panel below stays clear of it.
-    if ((p.builder == BvhBuilder::InsertionOpt || p.builder == BvhBuilder::Incremental) &&
-        ImGui::TreeNode(p.builder == BvhBuilder::InsertionOpt ? "BHH13 parameters" : "BHH15 parameters")) {
-        draw_insertion_parameters(p, {p.builder == BvhBuilder::InsertionOpt, p.builder == BvhBuilder::Incremental,
-                                      p.builder == BvhBuilder::Incremental});
+    ImGui::EndDisabled();
+    if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
+        ImGui::SetTooltip(
+            use.parallel ? "top-down build: oneTBB tasks for the top levels"
+                         : "incremental trees: see \"parallel insertion\" in the parameters below");
+    // Folded by default and on the checkbox's row, so the panel keeps its height and the Boxes
+    // panel below stays clear of it.
+    const bool insertion =
+        p.builder == BvhBuilder::InsertionOpt || p.builder == BvhBuilder::Incremental;
+    if (insertion) ImGui::SameLine(0.0f, 40.0f);
+    if (insertion && ImGui::TreeNode(p.builder == BvhBuilder::InsertionOpt ? "BHH13 parameters"
+                                                                           : "BHH15 parameters")) {
+        // BHH15's parameters also where insertion-opt starts from an incremental tree.
+        const bool opt = p.builder == BvhBuilder::InsertionOpt;
+        const bool incremental = p.builder == BvhBuilder::Incremental ||
+                                 (opt && p.insertion_from == BvhBuilder::Incremental);
+        draw_insertion_parameters(p, {opt, incremental, incremental});
         ImGui::TreePop();
     }
 }

@@ -18,9 +18,8 @@ namespace {
 void parameters_tooltip(const BuiltStructure& s) {
     switch (s.kind) {
         case StructureKind::Bvh: {
-            const BvhBuildParams& p = s.params;
-            ImGui::SetTooltip("K_T %.3f  K_I %.3f  max leaf %u  min leaf %u  bins %u  max depth %u%s", p.cost.kt,
-                              p.cost.ki, p.max_leaf, p.min_leaf, p.bins, p.max_depth, p.parallel ? "" : "  serial");
+            ImGui::SetTooltip("%s  %s", builder_name(s.params.builder),
+                              parameter_summary(s.params).c_str());
             break;
         }
         case StructureKind::Kdtree: {

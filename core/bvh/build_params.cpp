@@ -51,6 +51,33 @@ std::string insertion_from_names() {
     return s;
 }
 
+BvhParamUse param_use(const BvhBuildParams& p) {
+    const BvhBuilder tree = p.builder == BvhBuilder::InsertionOpt ? p.insertion_from : p.builder;
+    const bool top_down = tree != BvhBuilder::Incremental && tree != BvhBuilder::InsertionOpt;
+    const bool sah = tree == BvhBuilder::BinnedSah || tree == BvhBuilder::SweepSah;
+    return {tree == BvhBuilder::BinnedSah, sah, top_down};
+}
+
+std::string parameter_summary(const BvhBuildParams& p) {
+    const BvhParamUse use = param_use(p);
+    std::ostringstream s;
+    s << "kt " << p.cost.kt << ", ki " << p.cost.ki << ", max-leaf " << p.max_leaf;
+    if (use.min_leaf) s << ", min-leaf " << p.min_leaf;
+    if (use.bins) s << ", bins " << p.bins;
+    s << ", max-depth " << p.max_depth << ", ";
+    if (use.parallel)
+        s << (p.parallel ? "parallel" : "sequential");
+    else
+        s << (p.incremental.parallel ? "parallel insertion" : "sequential insertion");
+    if (p.builder == BvhBuilder::InsertionOpt) {
+        if (p.insertion.parallel_round > 0)
+            s << ", parallel passes (rounds of " << p.insertion.parallel_round << ")";
+        else
+            s << ", sequential passes";
+    }
+    return s.str();
+}
+
 std::string validate(const BvhBuildParams& p) {
     std::ostringstream err;
     err.precision(10);  // integers up to 2^20 print as integers, not in exponent form

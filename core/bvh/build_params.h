@@ -50,6 +50,22 @@ std::string builder_names();
 // The builders insertion-opt can start from (all but insertion-opt itself), comma-separated.
 std::string insertion_from_names();
 
+// Which of the shared parameters a build uses. The tree is built top-down by the builder itself,
+// or by insertion-opt's initial builder: bins only matter to binned SAH, min-leaf to the SAH
+// builders (the medians make every node of max-leaf or fewer primitives a leaf anyway), the oneTBB
+// tasks (`parallel`) to a top-down builder (incremental has a parallel variant of its own,
+// IncrementalParams::parallel). The explorer greys out the others, the reports leave them out.
+struct BvhParamUse {
+    bool bins = false;
+    bool min_leaf = false;
+    bool parallel = false;
+};
+BvhParamUse param_use(const BvhBuildParams& p);
+// The parameters a build uses, for reports: "kt 1, ki 1, max-leaf 4, min-leaf 1, bins 16,
+// max-depth 64, parallel" (incremental: "... sequential insertion"; insertion-opt adds how its
+// passes run).
+std::string parameter_summary(const BvhBuildParams& p);
+
 // Empty when valid; otherwise a message naming the parameter, its value and the valid range.
 std::string validate(const BvhBuildParams& p);
 

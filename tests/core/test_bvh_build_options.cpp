@@ -145,6 +145,53 @@ TEST(BvhBuild, ValidateNamesParameterAndRange) {
     EXPECT_EQ(parse_builder("sweep-sah"), BvhBuilder::SweepSah);
 }
 
+namespace {
+bool same_tree(const Bvh& a, const Bvh& b) {
+    return a.nodes.size() == b.nodes.size() && a.prim_index == b.prim_index &&
+           std::memcmp(a.nodes.data(), b.nodes.data(), a.nodes.size() * sizeof(BvhNode)) == 0;
+}
+}  // namespace
+
+// param_use (what the explorer greys out and the reports leave out) against the builds: a
+// parameter it calls unused leaves the tree as it is, one it calls used changes it here.
+TEST(BvhBuild, ParamUseMatchesWhatTheBuildsRead) {
+    const Scene scene = make_random_soup(3000, 11);
+    std::vector<BvhBuildParams> configs;
+    for (BvhBuilder b : {BvhBuilder::MedianSpatial, BvhBuilder::MedianObject, BvhBuilder::SweepSah,
+                         BvhBuilder::BinnedSah, BvhBuilder::Incremental}) {
+        BvhBuildParams p;
+        p.builder = b;
+        configs.push_back(p);
+        p.builder = BvhBuilder::InsertionOpt;
+        p.insertion_from = b;
+        configs.push_back(p);
+    }
+    for (const BvhBuildParams& base : configs) {
+        SCOPED_TRACE(std::string(builder_name(base.builder)) + " from " +
+                     builder_name(base.insertion_from));
+        const BvhParamUse use = param_use(base);
+        const Bvh ref = build_bvh(scene, base);
+        BvhBuildParams p = base;
+        p.bins = 3;
+        EXPECT_EQ(!use.bins, same_tree(ref, build_bvh(scene, p)));
+        p = base;
+        p.min_leaf = 3;
+        EXPECT_EQ(!use.min_leaf, same_tree(ref, build_bvh(scene, p)));
+        p = base;
+        p.parallel = false;  // the parallel top-down build equals the sequential one
+        EXPECT_TRUE(same_tree(ref, build_bvh(scene, p)));
+        const std::string summary = parameter_summary(base);
+        EXPECT_EQ(use.bins, summary.find("bins 16") != std::string::npos) << summary;
+        EXPECT_EQ(use.min_leaf, summary.find("min-leaf 1") != std::string::npos) << summary;
+        EXPECT_EQ(!use.parallel, summary.find("sequential insertion") != std::string::npos)
+            << summary;
+    }
+    BvhBuildParams inc;
+    inc.builder = BvhBuilder::Incremental;
+    inc.incremental.parallel = true;
+    EXPECT_EQ(parameter_summary(inc), "kt 1, ki 1, max-leaf 4, max-depth 64, parallel insertion");
+}
+
 TEST(BvhTraversal, AnyHitAgreesWithBruteForce) {
     const Scene scene = make_random_soup(5000, 8);
     const Bvh bvh = build_bvh(scene, BvhBuildParams{});
