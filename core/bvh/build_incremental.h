@@ -148,7 +148,7 @@ class IncrementalBuilder {
     InsertionSearchScratch scratch_;
     uint64_t next_update_ = kFirstUpdate;
     bool relayout_ = false;
-    std::vector<DynNode> relayout_scratch_;  // the node array before the last relayout
+    DynNodes relayout_scratch_;  // the node array before the last relayout
 };
 
 // Builds the whole BVH incrementally (order, insertions, updates, final update, compaction).

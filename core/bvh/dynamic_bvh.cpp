@@ -54,7 +54,7 @@ void DynamicBvh::refit_all() {
     }
 }
 
-void DynamicBvh::relayout_depth_first(std::vector<DynNode>& out) {
+void DynamicBvh::relayout_depth_first(DynNodes& out) {
     if (root == kInvalidId) return;
     // One pass: a visited node gets the ids of its two children at once (adjacent, like the flat
     // Bvh), so every node is written when it is visited; one read of the old array per node.

@@ -29,6 +29,7 @@
 #include "core/bvh/bvh.h"
 #include "core/geometry/aabb.h"
 #include "core/geometry/ray.h"
+#include "core/huge_page_allocator.h"
 
 namespace accelscope {
 
@@ -45,6 +46,9 @@ struct DynNode {
     }
 };
 
+// The node array: big and walked in random order, so on huge pages (huge_page_allocator.h).
+using DynNodes = std::vector<DynNode, HugePageAllocator<DynNode>>;
+
 // What remove() leaves behind: the two detached children in re-insertion order (the child with
 // the larger surface area first, ties: child[0]; BHH13 inserts the larger first) and the two
 // freed nodes, used in this order as the new parents of the two re-insertions.
@@ -60,7 +64,7 @@ class DynamicBvh {
     }
 
   public:
-    std::vector<DynNode> nodes;
+    DynNodes nodes;
     uint32_t root = kInvalidId;
 
     // Undo log: while set, remove / insert / refit_up record every node before changing it
@@ -120,9 +124,9 @@ class DynamicBvh {
     // (measured on the 871k dragon in docs/bhh-measurements.md). Only for trees whose ids nobody
     // keeps; every node must belong to the tree. The old array is left in `scratch`, which the
     // next call reuses.
-    void relayout_depth_first(std::vector<DynNode>& scratch);
+    void relayout_depth_first(DynNodes& scratch);
     void relayout_depth_first() {
-        std::vector<DynNode> scratch;
+        DynNodes scratch;
         relayout_depth_first(scratch);
     }
 

@@ -491,7 +491,7 @@ bool InsertionReplayer::apply(const Event& e) {
 }
 
 void InsertionReplayer::restore(const Checkpoint& c) {
-    tree_.nodes = c.nodes;
+    tree_.nodes.assign(c.nodes.begin(), c.nodes.end());
     tree_.root = c.root;
     pending_ = c.pending;
     next_ = c.next;
@@ -522,7 +522,12 @@ bool InsertionReplayer::seek(size_t position) {
         ++position_;
         // checkpoints_[j] holds position (j + 1) * interval_.
         if (position_ % interval_ == 0 && position_ / interval_ == checkpoints_.size() + 1)
-            checkpoints_.push_back(Checkpoint{position_, tree_.nodes, tree_.root, pending_, next_, adding_});
+            checkpoints_.push_back(Checkpoint{position_,
+                                              {tree_.nodes.begin(), tree_.nodes.end()},
+                                              tree_.root,
+                                              pending_,
+                                              next_,
+                                              adding_});
     }
     return true;
 }

@@ -180,7 +180,7 @@ class InsertionReplayer {
   private:
     struct Checkpoint {
         size_t position = 0;
-        std::vector<DynNode> nodes;
+        std::vector<DynNode> nodes;  // exact size (DynNodes rounds big blocks up to 2 MiB)
         uint32_t root = kInvalidId;
         DynRemoval pending{};
         int next = 2;
