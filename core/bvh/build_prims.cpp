@@ -17,7 +17,7 @@ BuildPrims make_build_prims(const Scene& scene) {
 
 BuildPrims make_build_prims(const std::vector<Aabb>& boxes) {
     BuildPrims p;
-    p.boxes = boxes;
+    p.boxes.assign(boxes.begin(), boxes.end());
     return p;
 }
 

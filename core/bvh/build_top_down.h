@@ -91,7 +91,7 @@ inline SplitResult median_split(std::span<uint32_t> ids, const BuildPrims& prims
 // result does not depend on how the parallel recursion interleaved its node allocations, and
 // drops the unused slots of the per-task node blocks.
 // `out` must hold exactly the nodes reachable from the root.
-inline void relayout_depth_first(const BvhNode* in, std::vector<BvhNode>& out) {
+inline void relayout_depth_first(const BvhNode* in, BigArray<BvhNode>& out) {
     out[0] = in[0];
     uint32_t next = 1;
     std::vector<uint32_t> stack{0};  // indices into `out` whose children still need copying

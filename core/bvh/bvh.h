@@ -18,6 +18,7 @@
 //   64 bytes per child pair; parents[0] == kInvalidId.
 #include "core/geometry/aabb.h"
 #include "core/geometry/ray.h"
+#include "core/huge_page_allocator.h"
 
 #include <cstdint>
 #include <vector>
@@ -46,10 +47,11 @@ struct BvhNode {
 };
 static_assert(sizeof(BvhNode) == 32, "BvhNode must stay 32 bytes (std430 and cache layout)");
 
+// The arrays are on huge pages (BigArray): a big tree's are written once and read in random order.
 struct Bvh {
-    std::vector<BvhNode> nodes;
-    std::vector<uint32_t> parents;     // parents[i] = parent of node i; kInvalidId for the root
-    std::vector<uint32_t> prim_index;  // leaf ranges index into this; values are scene triangle ids
+    BigArray<BvhNode> nodes;
+    BigArray<uint32_t> parents;     // parents[i] = parent of node i; kInvalidId for the root
+    BigArray<uint32_t> prim_index;  // leaf ranges index into this; values are scene triangle ids
 
     bool empty() const { return nodes.empty(); }
     static uint32_t sibling(uint32_t n) { return (n & 1u) ? n + 1 : n - 1; }

@@ -47,7 +47,7 @@ struct DynNode {
 };
 
 // The node array: big and walked in random order, so on huge pages (huge_page_allocator.h).
-using DynNodes = std::vector<DynNode, HugePageAllocator<DynNode>>;
+using DynNodes = BigArray<DynNode>;
 
 // What remove() leaves behind: the two detached children in re-insertion order (the child with
 // the larger surface area first, ties: child[0]; BHH13 inserts the larger first) and the two
