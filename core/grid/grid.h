@@ -10,6 +10,7 @@
 // so a triangle touching a cell boundary is referenced on both sides, and the floating-point error
 // of the traversal's cell-boundary distances (grid_traverse.h) stays inside that margin.
 #include "core/geometry/aabb.h"
+#include "core/huge_page_allocator.h"
 
 #include <cstdint>
 #include <vector>
@@ -23,8 +24,9 @@ struct Grid {
     glm::vec3 inv_cell_size{0.0f};  // res / extent (0 on a flat axis, so every point maps to cell 0)
     glm::vec3 ref_margin{0.0f};   // enlargement of the cell boxes used for the references (see above)
     uint32_t prim_count = 0;      // triangles of the scene the grid was built over
-    std::vector<uint32_t> cell_start;  // cell_count() + 1 offsets into refs
-    std::vector<uint32_t> refs;        // triangle ids, grouped by cell
+    // On huge pages (huge_page_allocator.h): written and read in random order.
+    BigArray<uint32_t> cell_start;  // cell_count() + 1 offsets into refs
+    BigArray<uint32_t> refs;        // triangle ids, grouped by cell
 
     bool empty() const { return cell_start.empty(); }
     uint64_t cell_count() const { return uint64_t(res.x) * res.y * res.z; }

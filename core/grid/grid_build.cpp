@@ -185,12 +185,12 @@ Grid build_grid(const Triangle* tris, size_t n, const GridBuildParams& params,
     job.report(0.0);
 
     // Pass 1: count.
-    std::vector<uint32_t> counts(cells, 0u);
+    BigArray<uint32_t> counts(cells, 0u);
     const bool exact = params.exact_overlap;
     // One worker (e.g. --threads 1): the sequential loops, without atomics.
     const bool par = params.parallel &&
                      tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism) > 1;
-    std::vector<uint64_t> masks(exact ? n : 0);
+    BigArray<uint64_t> masks(exact ? n : 0);
     uint64_t no_mask = 0;
     auto mask_of = [&](size_t i) -> uint64_t& { return exact ? masks[i] : no_mask; };
     for_triangles(n, par, job, [&](size_t i) {
