@@ -75,18 +75,17 @@ void bvh_parameters(BvhBuildParams& p) {
             use.parallel ? "top-down build: oneTBB tasks for the top levels"
                          : "incremental trees: see \"parallel insertion\" in the parameters below");
     // Folded by default and on the checkbox's row, so the panel keeps its height and the Boxes
-    // panel below stays clear of it.
-    const bool insertion =
-        p.builder == BvhBuilder::InsertionOpt || p.builder == BvhBuilder::Incremental;
-    if (insertion) ImGui::SameLine(0.0f, 40.0f);
-    if (insertion && ImGui::TreeNode(p.builder == BvhBuilder::InsertionOpt ? "BHH13 parameters"
-                                                                           : "BHH15 parameters")) {
-        // BHH15's parameters also where insertion-opt starts from an incremental tree.
-        const bool opt = p.builder == BvhBuilder::InsertionOpt;
-        const bool incremental = p.builder == BvhBuilder::Incremental ||
-                                 (opt && p.insertion_from == BvhBuilder::Incremental);
-        draw_insertion_parameters(p, {opt, incremental, incremental});
-        ImGui::TreePop();
+    // panel below stays clear of it. BHH15's parameters also where insertion-opt starts from an
+    // incremental tree.
+    const bool opt = p.builder == BvhBuilder::InsertionOpt;
+    const bool incremental = p.builder == BvhBuilder::Incremental ||
+                             (opt && p.insertion_from == BvhBuilder::Incremental);
+    if (opt || p.builder == BvhBuilder::Incremental) {
+        ImGui::SameLine(0.0f, 40.0f);
+        if (ImGui::TreeNode(opt ? "BHH13 parameters" : "BHH15 parameters")) {
+            draw_insertion_parameters(p, {opt, incremental, incremental});
+            ImGui::TreePop();
+        }
     }
 }
 
