@@ -9,8 +9,12 @@ void show_active(const ExplorerState& state, SceneView& view, uint32_t& tree_dep
         boxes.set_nodes({});
     } else {
         switch (a->kind) {
-            case StructureKind::Bvh: boxes.set_nodes(overlay_nodes(a->bvh, a->cost())); break;
-            case StructureKind::Kdtree: boxes.set_nodes(overlay_nodes(*a->kd, a->cost())); break;
+            case StructureKind::Bvh:
+                boxes.set_nodes(overlay_nodes(a->bvh, a->cost()));
+                break;
+            case StructureKind::Kdtree:
+                boxes.set_nodes(overlay_nodes(*a->kd, a->cost()));
+                break;
             // A grid has no depths to colour by: its cells always show their reference counts.
             case StructureKind::Grid:
                 boxes.set_nodes(overlay_nodes(*a->grid, a->cost()), BoxColorMode::PrimCount);

@@ -13,8 +13,8 @@ namespace accelscope {
 
 namespace {
 
-// `accelscope` with no subcommand opens the explorer (`view`) on the bundled default scene, or, with
-// no display to open a window on, renders that scene to this file in the current directory
+// `accelscope` with no subcommand opens the explorer (`view`) on the bundled default scene, or,
+// with no display to open a window on, renders that scene to this file in the current directory
 // through the render subcommand itself (so there is one render path) and says why.
 constexpr const char* kDefaultImage = "accelscope-default.png";
 
@@ -52,9 +52,11 @@ int run_cli(int argc, char** argv) {
         const char* display = std::getenv("DISPLAY");
         std::vector<std::string> args = {argc > 0 ? argv[0] : "accelscope", "view"};
         if (!display || !*display) {
-            std::cout << "no subcommand and no display (DISPLAY is not set): rendering the bundled default "
+            std::cout << "no subcommand and no display (DISPLAY is not set): rendering the bundled "
+                         "default "
                          "scene to "
-                      << kDefaultImage << " instead of opening the explorer (see accelscope --help)\n";
+                      << kDefaultImage
+                      << " instead of opening the explorer (see accelscope --help)\n";
             args = {argc > 0 ? argv[0] : "accelscope", "render", "--out", kDefaultImage};
         }
         std::vector<char*> render_argv;

@@ -104,9 +104,9 @@ void add_build_options(CLI::App& cmd, BuildOptions& opts) {
                    "nodes updated per pass (> 0 overrides --batch)")
         ->capture_default_str()
         ->group(ins);
-    cmd.add_option("--passes", ip.max_passes,
-                   "most optimisation passes (0.." +
-                       std::to_string(InsertionOptParams::kMaxPasses) + ")")
+    cmd.add_option(
+           "--passes", ip.max_passes,
+           "most optimisation passes (0.." + std::to_string(InsertionOptParams::kMaxPasses) + ")")
         ->capture_default_str()
         ->group(ins);
     cmd.add_option("--min-improvement", ip.min_improvement,
@@ -114,8 +114,9 @@ void add_build_options(CLI::App& cmd, BuildOptions& opts) {
                    "selected as inner nodes) over the last --window passes")
         ->capture_default_str()
         ->group(ins);
-    cmd.add_option("--window", ip.window, "passes of the termination rule (1.." +
-                                              std::to_string(InsertionOptParams::kMaxWindow) + ")")
+    cmd.add_option("--window", ip.window,
+                   "passes of the termination rule (1.." +
+                       std::to_string(InsertionOptParams::kMaxWindow) + ")")
         ->capture_default_str()
         ->group(ins);
     cmd.add_option("--time-budget", ip.time_budget_seconds,
@@ -126,7 +127,8 @@ void add_build_options(CLI::App& cmd, BuildOptions& opts) {
         ->capture_default_str()
         ->group(ins);
     cmd.add_option("--parallel-round", ip.parallel_round,
-                   "insertion-opt: parallel BHH13, the batch in rounds of this many updates whose positions "
+                   "insertion-opt: parallel BHH13, the batch in rounds of this many updates whose "
+                   "positions "
                    "are searched concurrently (0 = sequential, the paper's order)")
         ->capture_default_str()
         ->group(ins);
@@ -209,31 +211,26 @@ nlohmann::json params_to_json(const BvhBuildParams& p) {
                      (opt && p.insertion_from == BvhBuilder::Incremental);
     if (opt || inc) {
         const InsertionOptParams& ip = p.insertion;
-        j["insertion"] = {{"measure", measure_name(ip.measure)},
-                          {"batch", ip.batch_fraction},
-                          {"batch_count", ip.batch_count},
-                          {"passes", ip.max_passes},
-                          {"min_improvement", ip.min_improvement},
-                          {"window", ip.window},
-                          {"time_budget", ip.time_budget_seconds},
-                          {"seed", ip.seed},
-                          {"reject_worse", ip.reject_worse},
-                          {"parallel_round", ip.parallel_round}};
+        j["insertion"] = {
+            {"measure", measure_name(ip.measure)},   {"batch", ip.batch_fraction},
+            {"batch_count", ip.batch_count},         {"passes", ip.max_passes},
+            {"min_improvement", ip.min_improvement}, {"window", ip.window},
+            {"time_budget", ip.time_budget_seconds}, {"seed", ip.seed},
+            {"reject_worse", ip.reject_worse},       {"parallel_round", ip.parallel_round}};
         if (opt) j["insertion"]["from"] = builder_name(p.insertion_from);
     }
     if (inc) {
         const IncrementalParams& ic = p.incremental;
-        j["incremental"] = {{"order", order_name(ic.order)},
-                            {"seed", ic.seed},
-                            {"update_growth", ic.update_growth},
-                            {"update_passes", ic.update_passes},
-                            {"parallel", ic.parallel},
-                            {"parallel_batch", ic.parallel_batch}};
+        j["incremental"] = {
+            {"order", order_name(ic.order)},     {"seed", ic.seed},
+            {"update_growth", ic.update_growth}, {"update_passes", ic.update_passes},
+            {"parallel", ic.parallel},           {"parallel_batch", ic.parallel_batch}};
     }
     return j;
 }
 
-TimedBvh build_bvh_with_progress(const Scene& scene, const BvhBuildParams& params, BvhBuildLog* log) {
+TimedBvh build_bvh_with_progress(const Scene& scene, const BvhBuildParams& params,
+                                 BvhBuildLog* log) {
     ProgressBar bar("build");
     const auto t0 = std::chrono::steady_clock::now();
     TimedBvh r;

@@ -78,7 +78,8 @@ struct BuildOptions {
 // Adds --builder (valid names in the help), --kt, --ki, --max-leaf, --min-leaf, --bins,
 // --max-depth and --no-parallel, all defaulting to BvhBuildParams' documented defaults; and for
 // insertion-opt / incremental: --from, --measure, --batch, --batch-count, --passes,
-// --min-improvement, --window, --time-budget, --seed, --plain-bhh13, --order, --update-growth, --update-passes,
+// --min-improvement, --window, --time-budget, --seed, --plain-bhh13, --order, --update-growth,
+// --update-passes,
 // --parallel (the parallel incremental variant) and --parallel-batch.
 void add_build_options(CLI::App& cmd, BuildOptions& opts);
 
@@ -100,7 +101,8 @@ struct TimedBvh {
     Bvh bvh;
     double seconds = 0.0;
 };
-TimedBvh build_bvh_with_progress(const Scene& scene, const BvhBuildParams& params, BvhBuildLog* log = nullptr);
+TimedBvh build_bvh_with_progress(const Scene& scene, const BvhBuildParams& params,
+                                 BvhBuildLog* log = nullptr);
 
 // --- threads ------------------------------------------------------------------------------------
 

@@ -4,10 +4,10 @@
 // (one of that structure's traversals; default: its first choice), the kd-tree parameters
 // (--empty-bonus, --kd-max-depth, --kd-min-leaf, --no-ropes; K_T and K_I come from --kt/--ki) and
 // the grid parameters (--lambda, --grid-max-res, --box-overlap).
+#include <string>
+
 #include "app/cli_common.h"
 #include "core/accel/accel_build.h"
-
-#include <string>
 
 namespace accelscope {
 
@@ -26,8 +26,8 @@ void add_structure_options(CLI::App& cmd, StructureOptions& opts, bool with_trav
 // Call after resolve_build_options(): fills `out` (the BVH parameters from `bvh`) and, when
 // asked, the traversal; checks the traversal belongs to the structure and runs validate().
 // Returns kExitOk, or prints the problem and returns kExitUsage.
-int resolve_structure_options(const StructureOptions& opts, const BuildOptions& bvh, AccelBuildParams& out,
-                              Traversal* traversal = nullptr);
+int resolve_structure_options(const StructureOptions& opts, const BuildOptions& bvh,
+                              AccelBuildParams& out, Traversal* traversal = nullptr);
 
 // Builds with a progress bar labelled "build" and times it.
 struct TimedAccel {
@@ -39,7 +39,8 @@ TimedAccel build_accel_with_progress(const Scene& scene, const AccelBuildParams&
 // "bvh binned-sah", "kdtree (SAH, Wald-Havran)", "grid 64x64x32": how reports name what was built.
 std::string structure_label(const AccelBuildParams& p, const Accel& a);
 
-// The parameters of the kind built, as reports echo them (the BVH keys of params_to_json for a BVH).
+// The parameters of the kind built, as reports echo them (the BVH keys of params_to_json for a
+// BVH).
 nlohmann::json accel_params_to_json(const AccelBuildParams& p);
 // The statistics with the BVH report's keys (nodes, leaves, depth_max, sah_cost, memory_bytes)
 // for every kind, plus the kind's own figures (kd: empty leaves, duplicated references, ropes

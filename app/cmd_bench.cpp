@@ -1,10 +1,11 @@
 // `accelscope bench [SCENE] [build options] [--structure bvh|kdtree|grid] [--traversal NAME]
-//  [--rays primary|diffuse] [--width W --height H] [--threads N] [--repeat R] [--reference embree] [--packets] [--json OUT]`
+//  [--rays primary|diffuse] [--width W --height H] [--threads N] [--repeat R] [--reference embree]
+//  [--packets] [--json OUT]`
 //
 // Traces one batch of rays (the benchmark camera's primary rays, or one diffuse bounce from their
-// hits) through the chosen structure and optionally through Embree, under the same scheduling: a warm-up pass,
-// then the best of R timed passes. Before anything is compared the two are checked against each
-// other ray by ray (agreement), as tinybvh's speed test does.
+// hits) through the chosen structure and optionally through Embree, under the same scheduling: a
+// warm-up pass, then the best of R timed passes. Before anything is compared the two are checked
+// against each other ray by ray (agreement), as tinybvh's speed test does.
 #include <tbb/combinable.h>
 
 #include <algorithm>
@@ -16,10 +17,10 @@
 #include <memory>
 
 #include "app/cli_common.h"
+#include "app/cli_structure.h"
 #include "app/commands.h"
 #include "app/embree_reference.h"
 #include "app/ray_chunks.h"
-#include "app/cli_structure.h"
 #include "core/render/camera.h"
 #include "core/render/ray_gen.h"
 
@@ -133,7 +134,8 @@ int run_bench(const BenchOptions& o) {
     AccelBuildParams params;
     Traversal traversal = Traversal::Stack;
     if (const int rc = resolve_build_options(opts.build)) return rc;
-    if (const int rc = resolve_structure_options(opts.structure, opts.build, params, &traversal)) return rc;
+    if (const int rc = resolve_structure_options(opts.structure, opts.build, params, &traversal))
+        return rc;
     if (!opts.reference.empty() && !embree_available()) {
         std::cerr << "Embree reference is not available in this build\n";
         return kExitUsage;
@@ -160,9 +162,9 @@ int run_bench(const BenchOptions& o) {
     const size_t n = rays.size();
 
     std::vector<Hit> ours_hits;
-    const TraceSummary ours =
-        time_trace([&](std::vector<Hit>& h) { trace_ours(traversal, built.accel, *scene, rays, h); }, n,
-                   opts.repeat, ours_hits);
+    const TraceSummary ours = time_trace(
+        [&](std::vector<Hit>& h) { trace_ours(traversal, built.accel, *scene, rays, h); }, n,
+        opts.repeat, ours_hits);
     const CountingObserver work = count_work(traversal, built.accel, *scene, rays);
     const double per_ray = n ? 1.0 / double(n) : 0.0;
 
@@ -173,7 +175,8 @@ int run_bench(const BenchOptions& o) {
         std::printf("builder            %s  (%s)\n", builder_name(p.builder),
                     parameter_summary(p).c_str());
     std::printf("structure cost     %.4f, %llu nodes, %.2f MiB\n", stats.cost,
-                static_cast<unsigned long long>(stats.nodes), double(stats.memory_bytes) / (1024.0 * 1024.0));
+                static_cast<unsigned long long>(stats.nodes),
+                double(stats.memory_bytes) / (1024.0 * 1024.0));
     std::printf("traversal          %s\n", traversal_name(traversal));
     std::printf("rays               %zu %s (%ux%u)\n", n, opts.rays_kind.c_str(), opts.width,
                 opts.height);
@@ -190,7 +193,8 @@ int run_bench(const BenchOptions& o) {
         {"scene", scene_display_name(opts.scene)},
         {"triangles", scene->size()},
         {"structure", structure_name(params.kind)},
-        {"builder", params.kind == StructureKind::Bvh ? nlohmann::json(builder_name(p.builder)) : nlohmann::json()},
+        {"builder", params.kind == StructureKind::Bvh ? nlohmann::json(builder_name(p.builder))
+                                                      : nlohmann::json()},
         {"params", accel_params_to_json(params)},
         {"stats", accel_stats_to_json(stats)},
         {"traversal", traversal_name(traversal)},

@@ -24,7 +24,8 @@ struct BuildCommandOptions {
 };
 
 // A kd-tree or grid: the figures every kind has, then the kind's own.
-int build_other_structure(const BuildCommandOptions& o, const Scene& scene, const AccelBuildParams& p) {
+int build_other_structure(const BuildCommandOptions& o, const Scene& scene,
+                          const AccelBuildParams& p) {
     const TimedAccel built = build_accel_with_progress(scene, p);
     const AccelStats s = compute_accel_stats(built.accel, p.cost());
     std::printf("scene              %s\n", scene_display_name(o.scene).c_str());
@@ -36,17 +37,22 @@ int build_other_structure(const BuildCommandOptions& o, const Scene& scene, cons
                 static_cast<unsigned long long>(s.nodes), static_cast<unsigned long long>(s.leaves),
                 p.kind == StructureKind::Grid ? "non-empty" : "leaves");
     if (s.kd) {
-        std::printf("depth              max %u, mean leaf depth %.2f\n", s.depth_max, s.kd->depth_avg);
-        std::printf("empty leaves       %llu\n", static_cast<unsigned long long>(s.kd->empty_leaves));
-        std::printf("references         %llu (%llu duplicated)\n", static_cast<unsigned long long>(s.kd->references),
+        std::printf("depth              max %u, mean leaf depth %.2f\n", s.depth_max,
+                    s.kd->depth_avg);
+        std::printf("empty leaves       %llu\n",
+                    static_cast<unsigned long long>(s.kd->empty_leaves));
+        std::printf("references         %llu (%llu duplicated)\n",
+                    static_cast<unsigned long long>(s.kd->references),
                     static_cast<unsigned long long>(s.kd->duplicated_refs));
-        std::printf("ropes              %llu bytes\n", static_cast<unsigned long long>(s.kd->ropes_bytes));
+        std::printf("ropes              %llu bytes\n",
+                    static_cast<unsigned long long>(s.kd->ropes_bytes));
     }
     if (s.grid)
         std::printf("references         %llu (%.2f per triangle, at most %u in a cell)\n",
                     static_cast<unsigned long long>(s.grid->references), s.grid->refs_per_triangle,
                     s.grid->max_refs);
-    std::printf("%-18s %.4f\n", p.kind == StructureKind::Grid ? "expected cost" : "SAH cost", s.cost);
+    std::printf("%-18s %.4f\n", p.kind == StructureKind::Grid ? "expected cost" : "SAH cost",
+                s.cost);
     std::printf("memory             %llu bytes\n", static_cast<unsigned long long>(s.memory_bytes));
     std::printf("peak RSS           %.1f MiB\n", double(peak_rss_bytes()) / (1024.0 * 1024.0));
     if (o.json_out.empty()) return kExitOk;
@@ -130,8 +136,8 @@ nlohmann::json insertion_log_json(const BvhBuildLog& log) {
 
 void add_build_command(CLI::App& app, CommandResult& result) {
     auto opts = std::make_shared<BuildCommandOptions>();
-    CLI::App* cmd =
-        app.add_subcommand("build", "build a BVH, kd-tree or grid over a scene and print its statistics");
+    CLI::App* cmd = app.add_subcommand(
+        "build", "build a BVH, kd-tree or grid over a scene and print its statistics");
     add_scene_argument(*cmd, opts->scene);
     add_build_options(*cmd, opts->build);
     add_structure_options(*cmd, opts->structure, false);

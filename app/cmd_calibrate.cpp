@@ -102,12 +102,15 @@ int run_calibrate(const CalibrateOptions& o) {
     std::printf("\nsample             %u %s rays per scene, lambda %g, best of %u, %u threads\n",
                 params.sample_rays, ray_kind_name(params.ray_kind), params.grid.lambda,
                 params.repeats, effective_threads());
-    std::printf("grid build         %.4g s per triangle (geometric mean)\n", k.grid_build_per_triangle);
+    std::printf("grid build         %.4g s per triangle (geometric mean)\n",
+                k.grid_build_per_triangle);
     std::printf("hierarchy build    c_b = %.4g s per N log2 N (geometric mean)\n", k.hier_build_cb);
-    std::printf("hierarchy ray      log t_hier = %.4f + %.4f log t_grid + %.4f log N  (%u terms, "
-                "RMS log residual %.3f)\n",
-                m.a, m.b, m.c, m.terms, k.rms_log_residual);
-    std::printf("\n%-40s %14s %14s %8s\n", "in-sample fit", "bvh us/r meas", "bvh us/r pred", "error");
+    std::printf(
+        "hierarchy ray      log t_hier = %.4f + %.4f log t_grid + %.4f log N  (%u terms, "
+        "RMS log residual %.3f)\n",
+        m.a, m.b, m.c, m.terms, k.rms_log_residual);
+    std::printf("\n%-40s %14s %14s %8s\n", "in-sample fit", "bvh us/r meas", "bvh us/r pred",
+                "error");
     for (const CalibrationSample& s : samples) {
         const double pred = m.predict(s.grid_ray_s, s.triangles);
         std::printf("%-40s %14.4f %14.4f %+7.1f%%\n", s.scene.c_str(), s.hier_ray_s * 1e6,

@@ -78,10 +78,14 @@ std::optional<HybridConstants> read_constants(const std::string& path) {
     if (!j.contains(key::kRayModel) || !j[key::kRayModel].is_object())
         return fail(key::kRayModel, "is missing or not an object {a, b, c}");
     const nlohmann::json& m = j[key::kRayModel];
-    if (!number(m, "a", k.ray_model.a)) return fail(std::string(key::kRayModel) + ".a", "is missing or not a number");
-    if (!number(m, "b", k.ray_model.b)) return fail(std::string(key::kRayModel) + ".b", "is missing or not a number");
-    if (!number(m, "c", k.ray_model.c)) return fail(std::string(key::kRayModel) + ".c", "is missing or not a number");
-    if (m.contains("terms") && m["terms"].is_number_unsigned()) k.ray_model.terms = m["terms"].get<uint32_t>();
+    if (!number(m, "a", k.ray_model.a))
+        return fail(std::string(key::kRayModel) + ".a", "is missing or not a number");
+    if (!number(m, "b", k.ray_model.b))
+        return fail(std::string(key::kRayModel) + ".b", "is missing or not a number");
+    if (!number(m, "c", k.ray_model.c))
+        return fail(std::string(key::kRayModel) + ".c", "is missing or not a number");
+    if (m.contains("terms") && m["terms"].is_number_unsigned())
+        k.ray_model.terms = m["terms"].get<uint32_t>();
     if (!j.contains(key::kRayKind) || !j[key::kRayKind].is_string() ||
         !parse_ray_kind(j[key::kRayKind].get<std::string>()))
         return fail(key::kRayKind, "is missing or not one of random, primary");
@@ -92,14 +96,16 @@ std::optional<HybridConstants> read_constants(const std::string& path) {
         return fail(key::kSampleRays, "is missing or not an integer in [16, 16777216]");
     k.sample_rays = j[key::kSampleRays].get<uint32_t>();
     double lambda = 0.0;
-    if (!number(j, key::kLambda, lambda) || !(lambda > 0.0 && lambda <= GridBuildParams::kMaxLambda))
+    if (!number(j, key::kLambda, lambda) ||
+        !(lambda > 0.0 && lambda <= GridBuildParams::kMaxLambda))
         return fail(key::kLambda, "is missing or not a number in (0, 1024]");
     k.lambda = float(lambda);
     if (j.contains(key::kThreads) && j[key::kThreads].is_number_unsigned())
         k.threads = j[key::kThreads].get<uint32_t>();
     if (j.contains(key::kScenes) && j[key::kScenes].is_array())
         k.scenes = uint32_t(j[key::kScenes].size());
-    if (j.contains(key::kRms) && j[key::kRms].is_number()) k.rms_log_residual = j[key::kRms].get<double>();
+    if (j.contains(key::kRms) && j[key::kRms].is_number())
+        k.rms_log_residual = j[key::kRms].get<double>();
     k.source = path;
     return k;
 }
@@ -140,7 +146,7 @@ int run_choose(const ChooseOptions& o) {
         k = *read;
     }
     HybridParams params;
-    params.ray_kind = k.ray_kind;       // sample the way the constants were calibrated
+    params.ray_kind = k.ray_kind;  // sample the way the constants were calibrated
     params.sample_rays = k.sample_rays;
     params.grid.lambda = k.lambda;
     params.repeats = o.repeats;
@@ -164,8 +170,8 @@ int run_choose(const ChooseOptions& o) {
     const HybridDecision& d = run.decision;
     std::printf("scene              %s\n", scene_display_name(o.scene).c_str());
     std::printf("triangles          %llu\n", static_cast<unsigned long long>(d.triangles));
-    std::printf("grid               lambda %g, %ux%ux%u cells, %zu references\n", params.grid.lambda,
-                d.grid_res.x, d.grid_res.y, d.grid_res.z, run.grid.refs.size());
+    std::printf("grid               lambda %g, %ux%ux%u cells, %zu references\n",
+                params.grid.lambda, d.grid_res.x, d.grid_res.y, d.grid_res.z, run.grid.refs.size());
     std::printf("sample             %u %s rays, best of %u, %u threads (decision took %.4f s)\n",
                 d.sample_rays, ray_kind_name(params.ray_kind), params.repeats, effective_threads(),
                 d.decision_s);
@@ -200,7 +206,8 @@ int run_choose(const ChooseOptions& o) {
           {"total_grid_s", d.total_grid_s},
           {"total_hier_s", d.total_hier_s},
           {"break_even", break_even_json(d.break_even)}}},
-        {"r_star", d.break_even.r_star ? nlohmann::json(*d.break_even.r_star) : nlohmann::json(nullptr)},
+        {"r_star",
+         d.break_even.r_star ? nlohmann::json(*d.break_even.r_star) : nlohmann::json(nullptr)},
         {"choice", choice_name(d.choice)},
     };
 
@@ -218,9 +225,10 @@ int run_choose(const ChooseOptions& o) {
                     v.grid_ray_s * 1e6, v.total_grid_s);
         std::printf("%-22s %12.5f %14.5f %14.5g\n", "hierarchy (measured)", v.hier_build_s,
                     v.hier_ray_s * 1e6, v.total_hier_s);
-        std::printf("prediction error   hierarchy build %+.1f%%, grid ray %+.1f%%, hierarchy ray "
-                    "%+.1f%%\n",
-                    v.err_hier_build * 100, v.err_grid_ray * 100, v.err_hier_ray * 100);
+        std::printf(
+            "prediction error   hierarchy build %+.1f%%, grid ray %+.1f%%, hierarchy ray "
+            "%+.1f%%\n",
+            v.err_hier_build * 100, v.err_grid_ray * 100, v.err_hier_ray * 100);
         std::printf("                   total grid %+.1f%%, total hierarchy %+.1f%%\n",
                     v.err_total_grid * 100, v.err_total_hier * 100);
         std::printf("measured R*        %s\n", fmt_r_star(v.break_even).c_str());
@@ -270,7 +278,8 @@ void add_choose_command(CLI::App& app, CommandResult& result) {
                     "with --verify: trace at most this many rays and scale to R")
         ->capture_default_str();
     add_threads_option(*cmd, opts->threads);
-    cmd->add_option("--repeats", opts->repeats, "timed passes over the sample (the best counts), 1..100")
+    cmd->add_option("--repeats", opts->repeats,
+                    "timed passes over the sample (the best counts), 1..100")
         ->capture_default_str();
     cmd->add_option("--json", opts->json_out, "also write the results as JSON to this file");
     cmd->callback([opts, &result] { result.exit_code = run_choose(*opts); });

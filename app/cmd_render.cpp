@@ -1,15 +1,16 @@
 // `accelscope render [SCENE] [--mode M] [--width W --height H] [build options]
-//  [--structure bvh|kdtree|grid] [--traversal NAME] [--threads N] --out PNG`: builds the structure, renders the scene from the benchmark camera on the CPU (core
+//  [--structure bvh|kdtree|grid] [--traversal NAME] [--threads N] --out PNG`: builds the structure,
+//  renders the scene from the benchmark camera on the CPU (core
 // render(), the same renderer the GUI's CPU view uses) and writes a PNG.
+#include <cstdio>
+#include <iostream>
+#include <memory>
+
 #include "app/cli_common.h"
 #include "app/cli_structure.h"
 #include "app/commands.h"
 #include "app/write_png.h"
 #include "core/render/renderer.h"
-
-#include <cstdio>
-#include <iostream>
-#include <memory>
 
 namespace accelscope {
 
@@ -83,7 +84,9 @@ void add_render_command(CLI::App& app, CommandResult& result) {
         AccelBuildParams params;
         RenderSettings& settings = opts->settings;
         int rc = resolve_build_options(opts->build);
-        if (rc == kExitOk) rc = resolve_structure_options(opts->structure, opts->build, params, &settings.traversal);
+        if (rc == kExitOk)
+            rc = resolve_structure_options(opts->structure, opts->build, params,
+                                           &settings.traversal);
         if (rc != kExitOk) {
             result.exit_code = rc;
             return;
@@ -128,7 +131,8 @@ void add_render_command(CLI::App& app, CommandResult& result) {
             result.exit_code = kExitFailure;
             return;
         }
-        print_render_report(*opts, *scene, rendered, structure_label(params, built.accel), built.seconds);
+        print_render_report(*opts, *scene, rendered, structure_label(params, built.accel),
+                            built.seconds);
         result.exit_code = kExitOk;
     });
 }

@@ -22,9 +22,9 @@
 #include "app/parse_list.h"
 #include "core/observer/event_names.h"
 #include "core/observer/event_recorder.h"
-#include "core/stepper/step_explanation.h"
 #include "core/render/camera.h"
 #include "core/render/render_settings.h"
+#include "core/stepper/step_explanation.h"
 
 namespace accelscope {
 
@@ -180,7 +180,8 @@ int run_trace(const TraceOptions& o) {
     AccelBuildParams params;
     Traversal traversal = Traversal::Stack;
     if (const int rc = resolve_build_options(opts.build)) return rc;
-    if (const int rc = resolve_structure_options(opts.structure, opts.build, params, &traversal)) return rc;
+    if (const int rc = resolve_structure_options(opts.structure, opts.build, params, &traversal))
+        return rc;
     ChosenRay chosen;
     if (!parse_ray_options(opts, chosen)) return kExitUsage;
 
@@ -227,7 +228,8 @@ int run_trace(const TraceOptions& o) {
 
     std::printf("scene      %s (%zu triangles)\n", scene_display_name(opts.scene).c_str(),
                 scene->size());
-    std::printf("structure  %s, %llu nodes, built in %.4f s\n", structure_label(params, built.accel).c_str(),
+    std::printf("structure  %s, %llu nodes, built in %.4f s\n",
+                structure_label(params, built.accel).c_str(),
                 static_cast<unsigned long long>(stats.nodes), built.seconds);
     if (chosen.from_pixel)
         std::printf("ray        pixel %u,%u of %u x %u (benchmark camera)\n", chosen.x, chosen.y,
@@ -277,7 +279,9 @@ int run_trace(const TraceOptions& o) {
         {"scene", scene_display_name(opts.scene)},
         {"triangles", scene->size()},
         {"structure", structure_name(params.kind)},
-        {"builder", params.kind == StructureKind::Bvh ? nlohmann::json(builder_name(params.bvh.builder)) : nlohmann::json()},
+        {"builder", params.kind == StructureKind::Bvh
+                        ? nlohmann::json(builder_name(params.bvh.builder))
+                        : nlohmann::json()},
         {"params", accel_params_to_json(params)},
         {"nodes", stats.nodes},
         {"traversal", traversal_name(traversal)},

@@ -1,23 +1,25 @@
-// `accelscope view [SCENE] [build options] [--structure bvh|kdtree|grid, kd-tree / grid options] [--build B1,B2,...] [--frames N --screenshot OUT.png]
+// `accelscope view [SCENE] [build options] [--structure bvh|kdtree|grid, kd-tree / grid options]
+// [--build B1,B2,...] [--frames N --screenshot OUT.png]
 //  [--depth-min A --depth-max B] [--leaves-only] [--wireframe] [--select-node N] [--raytrace MODE]
 //  [--stepper-pixel X,Y [--stepper-traversal T] [--stepper-compare T] [--stepper-position N|end]
-//   [--stepper-any-hit]] [--replay [--replay-position N|end] [--replay-source optimisation|incremental]] [--width W --height H] [--headless] [--no-settings]`:
+//   [--stepper-any-hit]] [--replay [--replay-position N|end] [--replay-source
+//   optimisation|incremental]] [--width W --height H] [--headless] [--no-settings]`:
 // (with no SCENE, the last scene of the saved settings, when it still loads)
 // the explorer window (or, with --headless, the same frames rendered offscreen through EGL).
-#include "app/cli_common.h"
-#include "app/cli_structure.h"
-#include "app/commands.h"
-#include "app/explorer.h"
-#include "ui/hybrid_state.h"
-#include "ui/replay_state.h"
-#include "app/parse_list.h"
-
 #include <cstdlib>
 #include <iostream>
 #include <memory>
 #include <optional>
 #include <string>
 #include <vector>
+
+#include "app/cli_common.h"
+#include "app/cli_structure.h"
+#include "app/commands.h"
+#include "app/explorer.h"
+#include "app/parse_list.h"
+#include "ui/hybrid_state.h"
+#include "ui/replay_state.h"
 
 namespace accelscope {
 
@@ -31,7 +33,8 @@ struct ViewCommandOptions {
     unsigned threads = 0;
     ExplorerOptions explorer;
     std::string raytrace;  // --raytrace MODE
-    std::string stepper_pixel, stepper_traversal = traversal_name(Traversal::Stackless), stepper_compare;
+    std::string stepper_pixel, stepper_traversal = traversal_name(Traversal::Stackless),
+                               stepper_compare;
     std::string stepper_position;  // a number or "end"
     std::string replay_position;   // a number or "end"
     std::string replay_source = "optimisation";
@@ -40,11 +43,13 @@ struct ViewCommandOptions {
 // --replay-position into e.replay; prints the problem and returns false when it is bad.
 bool resolve_replay_options(const ViewCommandOptions& o, ExplorerOptions& e) {
     if (!e.replay.enabled) return true;
-    e.replay.source = o.replay_source == "incremental" ? RecordingKind::IncrementalBuild : RecordingKind::Optimisation;
+    e.replay.source = o.replay_source == "incremental" ? RecordingKind::IncrementalBuild
+                                                       : RecordingKind::Optimisation;
     if (o.replay_position.empty() || o.replay_position == "end") return true;
     const auto n = parse_list<size_t>(o.replay_position, 1);
     if (!n) {
-        std::cerr << "--replay-position: '" << o.replay_position << "' is neither a non-negative integer nor 'end'\n";
+        std::cerr << "--replay-position: '" << o.replay_position
+                  << "' is neither a non-negative integer nor 'end'\n";
         return false;
     }
     e.replay.position = (*n)[0];
@@ -56,12 +61,14 @@ bool resolve_stepper_options(const ViewCommandOptions& o, ExplorerOptions& e) {
     if (o.stepper_pixel.empty()) return true;
     const auto xy = parse_list<uint32_t>(o.stepper_pixel, 2);
     if (!xy) {
-        std::cerr << "--stepper-pixel: '" << o.stepper_pixel << "' is not X,Y (two non-negative integers)\n";
+        std::cerr << "--stepper-pixel: '" << o.stepper_pixel
+                  << "' is not X,Y (two non-negative integers)\n";
         return false;
     }
     if ((*xy)[0] >= e.width || (*xy)[1] >= e.height) {
-        std::cerr << "--stepper-pixel: " << (*xy)[0] << "," << (*xy)[1] << " lies outside the " << e.width << " x "
-                  << e.height << " view (x in 0.." << e.width - 1 << ", y in 0.." << e.height - 1 << ")\n";
+        std::cerr << "--stepper-pixel: " << (*xy)[0] << "," << (*xy)[1] << " lies outside the "
+                  << e.width << " x " << e.height << " view (x in 0.." << e.width - 1
+                  << ", y in 0.." << e.height - 1 << ")\n";
         return false;
     }
     e.stepper.enabled = true;
@@ -101,23 +108,30 @@ void add_view_command(CLI::App& app, CommandResult& result) {
         ->delimiter(',');
     cmd->add_option("--frames", e.frames,
                     "render this many frames, then exit (0 = until the window is closed; "
-                    "--headless: " + std::to_string(ExplorerOptions::kHeadlessFrames) + ")")
+                    "--headless: " +
+                        std::to_string(ExplorerOptions::kHeadlessFrames) + ")")
         ->capture_default_str();
-    cmd->add_option("--screenshot", e.screenshot, "write the final frame to this PNG (needs --frames or --headless)");
+    cmd->add_option("--screenshot", e.screenshot,
+                    "write the final frame to this PNG (needs --frames or --headless)");
     cmd->add_option("--depth-min", e.boxes.depth_min, "shallowest node boxes drawn (root = 0)")
         ->capture_default_str();
-    cmd->add_option("--depth-max", e.boxes.depth_max, "deepest node boxes drawn")->capture_default_str();
-    cmd->add_flag("--leaves-only", e.boxes.leaves_only, "draw only the leaf boxes within the depth range");
-    cmd->add_flag("--hide-unselected", e.boxes.hide_unlit,
-                  "with --select-node: draw only the selected node's subtree (otherwise the rest is dimmed)");
+    cmd->add_option("--depth-max", e.boxes.depth_max, "deepest node boxes drawn")
+        ->capture_default_str();
+    cmd->add_flag("--leaves-only", e.boxes.leaves_only,
+                  "draw only the leaf boxes within the depth range");
+    cmd->add_flag(
+        "--hide-unselected", e.boxes.hide_unlit,
+        "with --select-node: draw only the selected node's subtree (otherwise the rest is dimmed)");
     cmd->add_flag("--wireframe", e.view.wireframe, "draw the triangle edges over the shaded mesh");
-    cmd->add_option("--select-node", e.select_node,
-                    "select this node of the active structure (tree view, inspector, highlighted boxes)");
+    cmd->add_option(
+        "--select-node", e.select_node,
+        "select this node of the active structure (tree view, inspector, highlighted boxes)");
     cmd->add_option("--raytrace", opts->raytrace,
                     "show the CPU ray tracer's image in this mode (" + render_mode_names() + ")");
-    CLI::Option* stepper_pixel = cmd->add_option(
-        "--stepper-pixel", opts->stepper_pixel,
-        "X,Y: open the traversal stepper on the primary ray through this pixel of the view (y = 0 at the top)");
+    CLI::Option* stepper_pixel =
+        cmd->add_option("--stepper-pixel", opts->stepper_pixel,
+                        "X,Y: open the traversal stepper on the primary ray through this pixel of "
+                        "the view (y = 0 at the top)");
     std::vector<std::string> traversals;
     for (Traversal t : all_traversals()) traversals.emplace_back(traversal_name(t));
     cmd->add_option("--stepper-traversal", opts->stepper_traversal,
@@ -127,63 +141,75 @@ void add_view_command(CLI::App& app, CommandResult& result) {
         ->needs(stepper_pixel)
         ->capture_default_str();
     cmd->add_option("--stepper-compare", opts->stepper_compare,
-                    "stepper: a second traversal side by side, in lockstep on the box and primitive tests (" +
+                    "stepper: a second traversal side by side, in lockstep on the box and "
+                    "primitive tests (" +
                         all_traversal_names() + ")")
         ->check(CLI::IsMember(traversals))
         ->needs(stepper_pixel);
     cmd->add_option("--stepper-position", opts->stepper_position,
                     "stepper: events applied (side by side: tests), or 'end' (the default)")
         ->needs(stepper_pixel);
-    cmd->add_option("--stepper-orbit", e.stepper.orbit_degrees,
-                    "stepper: after choosing the ray, turn the camera this many degrees about its target "
-                    "(a primary ray seen from its own camera is a point)")
+    cmd->add_option(
+           "--stepper-orbit", e.stepper.orbit_degrees,
+           "stepper: after choosing the ray, turn the camera this many degrees about its target "
+           "(a primary ray seen from its own camera is a point)")
         ->check(CLI::Range(-360.0f, 360.0f))
         ->needs(stepper_pixel);
     cmd->add_flag("--stepper-any-hit", e.stepper.any_hit, "stepper: an any-hit (occlusion) query")
         ->needs(stepper_pixel);
-    CLI::Option* replay = cmd->add_flag(
-        "--replay", e.replay.enabled,
-        "open the optimisation replay: record the BHH13 optimisation (--measure, --batch, --passes ...) of the active "
-        "structure's tree");
+    CLI::Option* replay =
+        cmd->add_flag("--replay", e.replay.enabled,
+                      "open the optimisation replay: record the BHH13 optimisation (--measure, "
+                      "--batch, --passes ...) of the active "
+                      "structure's tree");
     cmd->add_option("--replay-position", opts->replay_position,
                     "replay: events applied, or 'end' (the default)")
         ->needs(replay);
     CLI::Option* stream = cmd->add_flag(
         "--stream-preview", e.replay.stream,
-        "open the Replay panel's streaming preview: insert the scene with BHH15 (--order is replaced by nearest the "
+        "open the Replay panel's streaming preview: insert the scene with BHH15 (--order is "
+        "replaced by nearest the "
         "camera first) in chunks while the ray-traced view renders from the tree built so far");
-    cmd->add_option("--stream-chunks", e.replay.stream_chunks, "streaming preview: chunks the scene arrives in")
+    cmd->add_option("--stream-chunks", e.replay.stream_chunks,
+                    "streaming preview: chunks the scene arrives in")
         ->check(CLI::Range(1u, ReplayState::Stream::kMaxChunks))
         ->needs(stream);
-    cmd->add_option("--stream-delay", e.replay.stream_delay_ms, "streaming preview: pause after each chunk, in ms")
+    cmd->add_option("--stream-delay", e.replay.stream_delay_ms,
+                    "streaming preview: pause after each chunk, in ms")
         ->check(CLI::Range(0.0f, ReplayState::Stream::kMaxDelayMs))
         ->needs(stream);
-    cmd->add_option("--stream-stop-after", e.replay.stream_stop_after,
-                    "streaming preview: stop once this many chunks are in (to look at a partial scene)")
+    cmd->add_option(
+           "--stream-stop-after", e.replay.stream_stop_after,
+           "streaming preview: stop once this many chunks are in (to look at a partial scene)")
         ->check(CLI::Range(1u, ReplayState::Stream::kMaxChunks))
         ->needs(stream);
     cmd->add_option("--replay-source", opts->replay_source,
-                    "replay: 'optimisation' (BHH13 on the active structure, the default) or 'incremental' (a BHH15 "
+                    "replay: 'optimisation' (BHH13 on the active structure, the default) or "
+                    "'incremental' (a BHH15 "
                     "build of the scene with --order, --update-growth ...)")
         ->check(CLI::IsMember({"optimisation", "incremental"}))
         ->needs(replay);
-    CLI::Option* hybrid = cmd->add_option("--hybrid", e.hybrid.rays,
-                                          "open the Hybrid panel and decide grid or BVH (HKH11) for this many rays")
-                              ->check(CLI::Range(HybridPanelState::kMinRays, HybridPanelState::kMaxRays));
-    cmd->add_flag("--hybrid-verify", e.hybrid.verify, "with --hybrid: also build the BVH and measure both")
+    CLI::Option* hybrid =
+        cmd->add_option("--hybrid", e.hybrid.rays,
+                        "open the Hybrid panel and decide grid or BVH (HKH11) for this many rays")
+            ->check(CLI::Range(HybridPanelState::kMinRays, HybridPanelState::kMaxRays));
+    cmd->add_flag("--hybrid-verify", e.hybrid.verify,
+                  "with --hybrid: also build the BVH and measure both")
         ->needs(hybrid);
-    cmd->add_flag("--measure-rebuild", e.measure_rebuild,
-                  "measure: turn auto-rebuild on, change K_T at the second frame, print the time until the "
-                  "rebuilt structure is on screen and exit (--frames bounds the wait; headless default " +
-                      std::to_string(ExplorerOptions::kMeasureRebuildFrames) + ")");
+    cmd->add_flag(
+        "--measure-rebuild", e.measure_rebuild,
+        "measure: turn auto-rebuild on, change K_T at the second frame, print the time until the "
+        "rebuilt structure is on screen and exit (--frames bounds the wait; headless default " +
+            std::to_string(ExplorerOptions::kMeasureRebuildFrames) + ")");
     cmd->add_option("--width", e.width, "window / image width in pixels")
         ->check(CLI::Range(1u, kMaxViewSize))
         ->capture_default_str();
     cmd->add_option("--height", e.height, "window / image height in pixels")
         ->check(CLI::Range(1u, kMaxViewSize))
         ->capture_default_str();
-    cmd->add_flag("--no-settings", e.no_settings,
-                  "neither read nor write the settings in the config folder ($XDG_CONFIG_HOME/accelscope)");
+    cmd->add_flag(
+        "--no-settings", e.no_settings,
+        "neither read nor write the settings in the config folder ($XDG_CONFIG_HOME/accelscope)");
     cmd->add_flag("--headless", e.headless,
                   "no window: render into an offscreen framebuffer with EGL (no display needed)");
 
@@ -194,22 +220,24 @@ void add_view_command(CLI::App& app, CommandResult& result) {
         }
         ExplorerOptions& e = opts->explorer;
         if (e.boxes.depth_min > e.boxes.depth_max) {
-            std::cerr << "depth-min = " << e.boxes.depth_min << " is greater than depth-max = "
-                      << e.boxes.depth_max << "\n";
+            std::cerr << "depth-min = " << e.boxes.depth_min
+                      << " is greater than depth-max = " << e.boxes.depth_max << "\n";
             result.exit_code = kExitUsage;
             return;
         }
         if (!e.screenshot.empty() && !e.headless && e.frames == 0) {
-            std::cerr << "--screenshot needs --frames N (or --headless): it saves the final frame\n";
+            std::cerr
+                << "--screenshot needs --frames N (or --headless): it saves the final frame\n";
             result.exit_code = kExitUsage;
             return;
         }
         if (!e.headless) {
             const char* display = std::getenv("DISPLAY");
             if (!display || !*display) {
-                std::cerr << "accelscope view: no display (DISPLAY is not set). The explorer window "
-                             "needs an X server: run it on a desktop or under xvfb-run, or pass "
-                             "--headless to render offscreen with EGL.\n";
+                std::cerr
+                    << "accelscope view: no display (DISPLAY is not set). The explorer window "
+                       "needs an X server: run it on a desktop or under xvfb-run, or pass "
+                       "--headless to render offscreen with EGL.\n";
                 result.exit_code = kExitFailure;
                 return;
             }
@@ -217,8 +245,8 @@ void add_view_command(CLI::App& app, CommandResult& result) {
         if (!opts->raytrace.empty()) {
             e.raytrace = parse_render_mode(opts->raytrace);
             if (!e.raytrace) {
-                std::cerr << "--raytrace: unknown mode '" << opts->raytrace << "' (valid: " << render_mode_names()
-                          << ")\n";
+                std::cerr << "--raytrace: unknown mode '" << opts->raytrace
+                          << "' (valid: " << render_mode_names() << ")\n";
                 result.exit_code = kExitUsage;
                 return;
             }
@@ -239,7 +267,8 @@ void add_view_command(CLI::App& app, CommandResult& result) {
         for (const std::string& name : opts->builds) {
             const std::optional<BvhBuilder> b = parse_builder(name);
             if (!b) {
-                std::cerr << "--build: unknown builder '" << name << "' (valid: " << builder_names() << ")\n";
+                std::cerr << "--build: unknown builder '" << name << "' (valid: " << builder_names()
+                          << ")\n";
                 result.exit_code = kExitUsage;
                 return;
             }

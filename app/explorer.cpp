@@ -85,7 +85,8 @@ void handle_camera_input(SceneView& view, uint32_t height, bool fly) {
         return;
     }
     if (ImGui::IsMouseDown(ImGuiMouseButton_Left)) cam.orbit(io.MouseDelta.x, io.MouseDelta.y);
-    if (ImGui::IsMouseDown(ImGuiMouseButton_Right)) cam.pan(io.MouseDelta.x, io.MouseDelta.y, float(height));
+    if (ImGui::IsMouseDown(ImGuiMouseButton_Right))
+        cam.pan(io.MouseDelta.x, io.MouseDelta.y, float(height));
     if (io.MouseWheel != 0.0f) cam.zoom(io.MouseWheel);
 }
 
@@ -119,7 +120,8 @@ bool save_screenshot(const std::string& path, uint32_t width, uint32_t height) {
 
 int run_explorer(const ExplorerOptions& o) {
     // Settings: with no SCENE, the last scene shown, when it still loads (else the default).
-    const std::filesystem::path settings_folder = o.no_settings ? std::filesystem::path() : settings_dir();
+    const std::filesystem::path settings_folder =
+        o.no_settings ? std::filesystem::path() : settings_dir();
     ExplorerSettings settings;
     if (!settings_folder.empty()) {
         std::string err;
@@ -136,7 +138,8 @@ int run_explorer(const ExplorerOptions& o) {
             scene = std::make_unique<Scene>(std::move(*last.scene));
         } else {
             restore_error = "last scene " + settings.last_scene + " not loaded (" +
-                            (last ? std::string("no triangles") : last.error) + "), showing the default";
+                            (last ? std::string("no triangles") : last.error) +
+                            "), showing the default";
         }
     }
     if (!scene) {
@@ -195,7 +198,8 @@ int run_explorer(const ExplorerOptions& o) {
     state.scene_spec = spec;
     state.scene_triangles = scene->size();
     state.scene_extensions = supported_extensions();
-    for (const ProceduralInfo& p : procedural_scenes()) state.procedural_specs.push_back(std::string("procedural:") + p.name);
+    for (const ProceduralInfo& p : procedural_scenes())
+        state.procedural_specs.push_back(std::string("procedural:") + p.name);
     state.recent = settings.recent;
     {
         ExplorerSettings add;
@@ -207,7 +211,8 @@ int run_explorer(const ExplorerOptions& o) {
         if (const auto it = settings.panels.find(panel_names()[i]); it != settings.panels.end())
             state.panel_open[i] = it->second;
     if (!restore_error.empty()) state.log.error(restore_error);
-    state.log.info("loaded " + state.scene_name + ", " + std::to_string(scene->size()) + " triangles");
+    state.log.info("loaded " + state.scene_name + ", " + std::to_string(scene->size()) +
+                   " triangles");
     state.params = o.params;
     if (o.structure) {
         state.kind = o.structure->kind;
@@ -262,7 +267,7 @@ int run_explorer(const ExplorerOptions& o) {
     }
     bool stepper_pending = o.stepper.enabled;  // picked once the first frame has the active tree
     bool stepper_position_pending = false;
-    bool replay_pending = o.replay.enabled;    // recorded once the first frame has the active tree
+    bool replay_pending = o.replay.enabled;  // recorded once the first frame has the active tree
     if (o.stepper.enabled || o.replay.enabled || o.replay.stream) {
         // Stepping or replaying: the panel takes the right column, the 3D view keeps the middle.
         for (const char* name : {"Statistics", "View", "Tree", "Node inspector"})
@@ -291,8 +296,8 @@ int run_explorer(const ExplorerOptions& o) {
 
     // --measure-rebuild without --frames in a headless run: until the rebuilt structure is shown
     // (the loop ends there), at most kMeasureRebuildFrames.
-    const uint32_t headless_frames =
-        o.measure_rebuild ? ExplorerOptions::kMeasureRebuildFrames : ExplorerOptions::kHeadlessFrames;
+    const uint32_t headless_frames = o.measure_rebuild ? ExplorerOptions::kMeasureRebuildFrames
+                                                       : ExplorerOptions::kHeadlessFrames;
     const uint32_t frames = o.frames ? o.frames : (o.headless ? headless_frames : 0);
     double sum_ms = 0.0, min_ms = 1e30, max_ms = 0.0, first_ms = 0.0;
     uint32_t timed = 0, drawn = 0;
@@ -319,7 +324,8 @@ int run_explorer(const ExplorerOptions& o) {
         bool f12 = false;
         if (gpu.window) {
             handle_camera_input(view, h, state.fly_camera);
-            if (!gpu.stepper->handle_click(state, view, w, h)) gpu.inspection->handle_click(state, view, w, h);
+            if (!gpu.stepper->handle_click(state, view, w, h))
+                gpu.inspection->handle_click(state, view, w, h);
             // Shortcuts from the key latch (every press, however short), unless a text field
             // has the keyboard.
             const bool keys = !ImGui::GetIO().WantCaptureKeyboard;
@@ -361,7 +367,8 @@ int run_explorer(const ExplorerOptions& o) {
         state.loading = loader.running();
         if (std::optional<LoadResult> loaded = loader.take()) {
             state.loading = false;
-            if (std::unique_ptr<Scene> next = apply_load(state, loader.spec(), std::move(*loaded))) {
+            if (std::unique_ptr<Scene> next =
+                    apply_load(state, loader.spec(), std::move(*loaded))) {
                 gpu.replay.reset();
                 gpu.stepper.reset();
                 gpu.inspection.reset();
@@ -391,10 +398,12 @@ int run_explorer(const ExplorerOptions& o) {
                 state.params.builder = BvhBuilder::BinnedSah;
                 state.build_requested = true;
                 show_active(state, view, state.tree_depth);
-                if (gpu.window) glfwSetWindowTitle(gpu.window->window(), ("accelscope - " + state.scene_name).c_str());
+                if (gpu.window)
+                    glfwSetWindowTitle(gpu.window->window(),
+                                       ("accelscope - " + state.scene_name).c_str());
             }
         }
-    
+
         if (o.measure_rebuild && frame == 1) {
             state.auto_rebuild = true;
             state.params.cost.kt *= 1.5f;
@@ -403,7 +412,8 @@ int run_explorer(const ExplorerOptions& o) {
         }
         // Act on what the panels asked for, before drawing, so this frame shows it.
         if (builds->update(state)) show_active(state, view, state.tree_depth);
-        const bool rebuilt_shown = rebuild_t0 && rebuild_seconds < 0.0 && state.structures.active() &&
+        const bool rebuilt_shown = rebuild_t0 && rebuild_seconds < 0.0 &&
+                                   state.structures.active() &&
                                    state.structures.active()->params.cost.kt == rebuild_kt;
         if (state.reset_camera_requested) {
             state.reset_camera_requested = false;
@@ -440,7 +450,8 @@ int run_explorer(const ExplorerOptions& o) {
             stepper_position_pending = false;
             state.stepper.position = std::min(o.stepper.position, state.stepper.end_position());
         }
-        if (replay_pending && (state.structures.active() || o.replay.source == RecordingKind::IncrementalBuild)) {
+        if (replay_pending &&
+            (state.structures.active() || o.replay.source == RecordingKind::IncrementalBuild)) {
             replay_pending = false;
             state.replay.source = o.replay.source;
             gpu.replay->record(state, true);  // the start position needs the recording
@@ -455,7 +466,8 @@ int run_explorer(const ExplorerOptions& o) {
         // The frame is complete when the GL has executed it, not when the calls were queued.
         glFinish();
         const double ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-        if (rebuilt_shown) rebuild_seconds = std::chrono::duration<double>(Clock::now() - *rebuild_t0).count();
+        if (rebuilt_shown)
+            rebuild_seconds = std::chrono::duration<double>(Clock::now() - *rebuild_t0).count();
 
         const bool final_frame = frames != 0 && frame + 1 == frames;
         if (final_frame && !o.screenshot.empty())
@@ -483,15 +495,17 @@ int run_explorer(const ExplorerOptions& o) {
     }
 
     if (const BuiltStructure* a = state.structures.active(); a && a->kind != StructureKind::Bvh)
-        std::printf("view       %s (%zu triangles), %s of %llu %s, depth %u, built in %.3f s\n",
-                    state.scene_name.c_str(), scene->size(), structure_title(a->build_params()).c_str(),
-                    static_cast<unsigned long long>(a->summary.nodes),
-                    a->kind == StructureKind::Grid ? "cells" : "nodes", a->summary.depth_max, a->seconds);
+        std::printf(
+            "view       %s (%zu triangles), %s of %llu %s, depth %u, built in %.3f s\n",
+            state.scene_name.c_str(), scene->size(), structure_title(a->build_params()).c_str(),
+            static_cast<unsigned long long>(a->summary.nodes),
+            a->kind == StructureKind::Grid ? "cells" : "nodes", a->summary.depth_max, a->seconds);
     else
-        std::printf("view       %s (%zu triangles), %s BVH of %llu nodes, depth %u, built in %.3f s\n",
-                    state.scene_name.c_str(), scene->size(), builder_name(state.built_params.builder),
-                    static_cast<unsigned long long>(state.stats.nodes), state.stats.depth_max,
-                    state.build_seconds);
+        std::printf(
+            "view       %s (%zu triangles), %s BVH of %llu nodes, depth %u, built in %.3f s\n",
+            state.scene_name.c_str(), scene->size(), builder_name(state.built_params.builder),
+            static_cast<unsigned long long>(state.stats.nodes), state.stats.depth_max,
+            state.build_seconds);
     std::printf("structures %zu, active %s\n", state.structures.size(),
                 state.structures.active() ? state.structures.active()->name.c_str() : "none");
     std::printf("context    %s, %s\n", o.headless ? "headless EGL" : "GLFW window",
@@ -504,10 +518,12 @@ int run_explorer(const ExplorerOptions& o) {
         std::printf("frame time %.2f ms mean, %.2f min, %.2f max (frames 2..%u)\n", sum_ms / timed,
                     min_ms, max_ms, drawn);
     if (o.measure_rebuild)
-        std::printf("rebuild    K_T change to the rebuilt structure on screen: %s (auto-rebuild waits %.0f ms for "
-                    "the value to settle)\n",
-                    rebuild_seconds >= 0.0 ? (std::to_string(rebuild_seconds) + " s").c_str() : "not seen",
-                    std::chrono::duration<double, std::milli>(BuildController::kAutoRebuildDelay).count());
+        std::printf(
+            "rebuild    K_T change to the rebuilt structure on screen: %s (auto-rebuild waits %.0f "
+            "ms for "
+            "the value to settle)\n",
+            rebuild_seconds >= 0.0 ? (std::to_string(rebuild_seconds) + " s").c_str() : "not seen",
+            std::chrono::duration<double, std::milli>(BuildController::kAutoRebuildDelay).count());
     gpu.inspection->report(state);
     gpu.stepper->report(state);
     gpu.replay->report(state);
@@ -516,11 +532,13 @@ int run_explorer(const ExplorerOptions& o) {
     for (const MessageLog::Entry& m : state.log.entries())
         if (m.level == MessageLog::Level::Error) std::printf("error      %s\n", m.text.c_str());
     std::printf("gl errors  %llu\n", static_cast<unsigned long long>(gpu.debug->errors()));
-    for (const std::string& m : gpu.debug->messages()) std::fprintf(stderr, "gl error: %s\n", m.c_str());
+    for (const std::string& m : gpu.debug->messages())
+        std::fprintf(stderr, "gl error: %s\n", m.c_str());
     if (!settings_folder.empty()) {
         settings.recent = state.recent;
         settings.last_scene = remembered_spec(state.scene_spec);
-        for (size_t i = 0; i < kPanelCount; ++i) settings.panels[panel_names()[i]] = state.panel_open[i];
+        for (size_t i = 0; i < kPanelCount; ++i)
+            settings.panels[panel_names()[i]] = state.panel_open[i];
         settings.box_color = state.boxes.color;
         settings.background = state.view.background;
         if (const std::string err = write_settings(settings_folder, settings); !err.empty())

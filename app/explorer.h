@@ -1,18 +1,18 @@
 #pragma once
 // The explorer: loads a scene, builds its BVH, and runs the frame loop of the 3D view and the UI
 // panels, in a GLFW window or headless (EGL surfaceless into an offscreen framebuffer).
-#include "core/accel/accel_build.h"
-#include "core/bvh/build_params.h"
-#include "core/bvh/insertion_replay.h"
-#include "core/accel/traversal.h"
-#include "core/render/render_modes.h"
-#include "render/box_overlay.h"
-#include "render/scene_view.h"
-
 #include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
+
+#include "core/accel/accel_build.h"
+#include "core/accel/traversal.h"
+#include "core/bvh/build_params.h"
+#include "core/bvh/insertion_replay.h"
+#include "core/render/render_modes.h"
+#include "render/box_overlay.h"
+#include "render/scene_view.h"
 
 namespace accelscope {
 
@@ -25,7 +25,8 @@ struct StepperStart {
     std::optional<Traversal> compare;  // side by side with this one
     bool any_hit = false;
     size_t position = ~size_t(0);  // events (side by side: tests) applied; ~0 = the end
-    float orbit_degrees = 0.0f;    // then turn the camera about its target, to see the ray from the side
+    float orbit_degrees =
+        0.0f;  // then turn the camera about its target, to see the ray from the side
 };
 
 // The replay at start (`view --replay [--replay-source incremental]`): opens the Replay panel and
@@ -40,7 +41,7 @@ struct ReplayStart {
     uint32_t stream_chunks = 32;
     float stream_delay_ms = 50.0f;
     uint32_t stream_stop_after = 0;  // > 0: stop once this many chunks are in
-    size_t position = ~size_t(0);  // events applied; ~0 = the end
+    size_t position = ~size_t(0);    // events applied; ~0 = the end
 };
 
 // The hybrid decision at start (`view --hybrid R [--hybrid-verify]`): opens the Hybrid panel and
@@ -63,9 +64,9 @@ struct ExplorerOptions {
     uint32_t width = 1280, height = 800;
     // Frames to render before exiting; 0 = until the window is closed (headless: kHeadlessFrames).
     uint32_t frames = 0;
-    std::string screenshot;  // PNG of the final frame, when set
-    uint32_t select_node = kInvalidId;     // node selected in the first structure (tree, inspector)
-    std::optional<RenderMode> raytrace;    // start in the ray-traced view, in this mode
+    std::string screenshot;              // PNG of the final frame, when set
+    uint32_t select_node = kInvalidId;   // node selected in the first structure (tree, inspector)
+    std::optional<RenderMode> raytrace;  // start in the ray-traced view, in this mode
     StepperStart stepper;
     HybridStart hybrid;
     // Measurement: at the second frame turn auto-rebuild on and change K_T as a user would in the

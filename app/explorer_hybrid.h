@@ -2,14 +2,14 @@
 // The explorer's HKH11 decision (the Hybrid panel): core decide() and, when asked, verify() on the
 // loaded scene, on a background std::jthread, with the built-in constants
 // (core/hybrid/default_constants.h); the UI thread only asks, polls and takes the result.
-#include "core/hybrid/decide.h"
-#include "core/scene/scene.h"
-#include "ui/hybrid_state.h"
-
 #include <atomic>
 #include <mutex>
 #include <optional>
 #include <thread>
+
+#include "core/hybrid/decide.h"
+#include "core/scene/scene.h"
+#include "ui/hybrid_state.h"
 
 namespace accelscope {
 

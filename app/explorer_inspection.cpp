@@ -1,12 +1,12 @@
 #include "app/explorer_inspection.h"
 
+#include <cstdio>
+#include <memory>
+
 #include "app/view_click.h"
 #include "render/grid_queries.h"
 #include "render/picking.h"
 #include "ui/active_structure.h"
-
-#include <cstdio>
-#include <memory>
 
 namespace accelscope {
 
@@ -31,7 +31,8 @@ void ExplorerInspection::follow_active(ExplorerState& state) {
     switch (active->kind) {
         case StructureKind::Bvh:
             state.tree = std::make_shared<const Bvh>(active->bvh);
-            state.tree_index = std::make_shared<const BvhIndex>(index_bvh(*state.tree, scene_.size()));
+            state.tree_index =
+                std::make_shared<const BvhIndex>(index_bvh(*state.tree, scene_.size()));
             state.accel.bvh = state.tree;
             break;
         case StructureKind::Kdtree:
@@ -40,7 +41,9 @@ void ExplorerInspection::follow_active(ExplorerState& state) {
             break;
         case StructureKind::Grid: {
             state.accel.grid = active->grid;
-            if (active->grid) state.grid_cells = std::make_shared<const std::vector<uint32_t>>(nonempty_cells(*active->grid));
+            if (active->grid)
+                state.grid_cells =
+                    std::make_shared<const std::vector<uint32_t>>(nonempty_cells(*active->grid));
             break;
         }
     }
@@ -57,8 +60,8 @@ void ExplorerInspection::follow_active(ExplorerState& state) {
     }
 }
 
-void ExplorerInspection::update(ExplorerState& state, SceneView& view, uint32_t width, uint32_t height,
-                                bool wait_for_image) {
+void ExplorerInspection::update(ExplorerState& state, SceneView& view, uint32_t width,
+                                uint32_t height, bool wait_for_image) {
     follow_active(state);
     if (!has_selection(state)) state.selected_node = kInvalidId;
     view.boxes().highlight(state.selected_node);
@@ -74,7 +77,8 @@ void ExplorerInspection::update(ExplorerState& state, SceneView& view, uint32_t 
     settings.width = width;
     settings.height = height;
     settings.camera = view.camera().camera();
-    settings.legend = false;  // the View panel draws the colour bar: panels would hide one in the image
+    settings.legend =
+        false;  // the View panel draws the colour bar: panels would hide one in the image
     job_.request(scene_, state.accel, settings);
     if (wait_for_image) job_.wait();
     // Progressive passes replace each other as they finish; headless runs wait for the full one.
@@ -88,11 +92,11 @@ void ExplorerInspection::update(ExplorerState& state, SceneView& view, uint32_t 
     state.raytrace_progress = job_.progress();
 }
 
-uint32_t ExplorerInspection::pick(ExplorerState& state, const SceneView& view, uint32_t x, uint32_t y,
-                                  uint32_t width, uint32_t height) const {
+uint32_t ExplorerInspection::pick(ExplorerState& state, const SceneView& view, uint32_t x,
+                                  uint32_t y, uint32_t width, uint32_t height) const {
     if (state.accel.empty()) return kInvalidId;
-    const Pick p =
-        pick_pixel(scene_, state.accel, state.tree_index.get(), view.camera().camera(), x, y, width, height);
+    const Pick p = pick_pixel(scene_, state.accel, state.tree_index.get(), view.camera().camera(),
+                              x, y, width, height);
     state.selected_node = p.leaf;
     state.reveal_selected = p.leaf != kInvalidId;
     return p.leaf;
@@ -109,7 +113,8 @@ void ExplorerInspection::draw(const ExplorerState& state, const SceneView& view,
     ViewSettings settings = state.view;
     if (stepper_shown(state) && state.stepper.hide_structure_boxes) settings.show_boxes = false;
     if (replay_shown(state) && state.replay.hide_structure_boxes) settings.show_boxes = false;
-    if (replay_shown(state) && state.replay.incremental()) settings.show_mesh = false;  // drawn by the replay
+    if (replay_shown(state) && state.replay.incremental())
+        settings.show_mesh = false;  // drawn by the replay
     if (state.raytrace && have_image_) {
         image_.draw(width, height);
         view.draw_boxes_over(width, height, settings);
@@ -123,13 +128,16 @@ void ExplorerInspection::report(const ExplorerState& state) const {
     if (state.tree && state.tree_index && has_selection(state)) {
         std::printf("selected   node %u: %s, depth %u, %u prims, SAH contribution %.6f\n", n,
                     state.tree->nodes[n].is_leaf() ? "leaf" : "inner", state.tree_index->depth[n],
-                    state.tree_index->prims[n], sah_contribution(*state.tree, n, state.built_params.cost));
-    } else if (state.accel.kind == StructureKind::Kdtree && state.kd_index && has_selection(state)) {
+                    state.tree_index->prims[n],
+                    sah_contribution(*state.tree, n, state.built_params.cost));
+    } else if (state.accel.kind == StructureKind::Kdtree && state.kd_index &&
+               has_selection(state)) {
         const BuiltStructure* active = state.structures.active();
-        std::printf("selected   kd node %u: %s, depth %u, %u references, SAH contribution %.6f\n", n,
-                    state.accel.kd->nodes[n].is_leaf() ? "leaf" : "inner", state.kd_index->depth[n],
-                    state.kd_index->refs[n],
-                    kd_sah_contribution(*state.accel.kd, *state.kd_index, n, active ? active->cost() : SahCost{}));
+        std::printf("selected   kd node %u: %s, depth %u, %u references, SAH contribution %.6f\n",
+                    n, state.accel.kd->nodes[n].is_leaf() ? "leaf" : "inner",
+                    state.kd_index->depth[n], state.kd_index->refs[n],
+                    kd_sah_contribution(*state.accel.kd, *state.kd_index, n,
+                                        active ? active->cost() : SahCost{}));
     } else if (state.accel.kind == StructureKind::Grid && has_selection(state)) {
         const glm::uvec3 c = state.accel.grid->cell_coords(n);
         std::printf("selected   grid cell %u (%u, %u, %u): %u references\n", n, c.x, c.y, c.z,

@@ -1,7 +1,5 @@
 #include "app/explorer_replay.h"
 
-#include "ui/auto_play.h"
-
 #include <algorithm>
 #include <bit>
 #include <cstdio>
@@ -9,9 +7,10 @@
 
 #include "core/bvh/bvh_stats.h"
 #include "core/bvh/incremental_recording.h"
-#include "render/gl.h"
 #include "core/observer/event_names.h"
 #include "core/render/color_map.h"
+#include "render/gl.h"
+#include "ui/auto_play.h"
 #include "ui/replay_colors.h"
 
 namespace accelscope {
@@ -96,17 +95,17 @@ void ExplorerReplay::start_incremental(ExplorerState& state) {
     pending_params_.builder = BvhBuilder::Incremental;
     pending_params_.incremental.parallel = false;  // the sequential variant is what is recorded
     const BuildPrims& p = prims();
-    worker_ = std::jthread([pending = pending_, &p, params = pending_params_,
-                            search](std::stop_token stop) {
-        JobControl job{[&](double f) { pending->progress = f; }, stop};
-        InsertionRecording r =
-            record_incremental_build(p, params.incremental, params.insertion, params.cost, search, job);
-        {
-            std::lock_guard lock(pending->mutex);
-            pending->result = std::move(r);
-        }
-        pending->done = true;
-    });
+    worker_ = std::jthread(
+        [pending = pending_, &p, params = pending_params_, search](std::stop_token stop) {
+            JobControl job{[&](double f) { pending->progress = f; }, stop};
+            InsertionRecording r = record_incremental_build(p, params.incremental, params.insertion,
+                                                            params.cost, search, job);
+            {
+                std::lock_guard lock(pending->mutex);
+                pending->result = std::move(r);
+            }
+            pending->done = true;
+        });
     state.replay.recording = true;
     state.replay.record_progress = 0.0f;
 }
@@ -125,19 +124,20 @@ void ExplorerReplay::take_incremental(ExplorerState& state, bool wait) {
     pending_.reset();
     state.replay.recording = false;
     if (!r || r->events.empty()) {
-        state.log.error(cancelled ? "replay: recording cancelled"
-                                  : "replay: the recorded incremental build does not replay its "
-                                    "tree (a global update reverted? keep 'reject worse updates' on)");
+        state.log.error(cancelled
+                            ? "replay: recording cancelled"
+                            : "replay: the recorded incremental build does not replay its "
+                              "tree (a global update reverted? keep 'reject worse updates' on)");
         return;
     }
     recorded_params_ = pending_params_;
     state.replay.structure_name.clear();
     auto rec = std::make_shared<InsertionRecording>(std::move(*r));
-    const std::string what = "replay: recorded BHH15 on the scene in " + seconds_text(rec->seconds) +
-                             ", " + std::to_string(rec->events.size()) + " events (" +
-                             std::to_string(rec->bytes() >> 20) + " MiB), " +
-                             std::to_string(rec->global_updates.size()) + " global updates" +
-                             (rec->has_search_events ? "" : "; searches not recorded (big scene)");
+    const std::string what =
+        "replay: recorded BHH15 on the scene in " + seconds_text(rec->seconds) + ", " +
+        std::to_string(rec->events.size()) + " events (" + std::to_string(rec->bytes() >> 20) +
+        " MiB), " + std::to_string(rec->global_updates.size()) + " global updates" +
+        (rec->has_search_events ? "" : "; searches not recorded (big scene)");
     adopt(state, std::move(rec));
     state.log.info(what);
 }
@@ -156,7 +156,8 @@ void ExplorerReplay::add_structure(ExplorerState& state) {
     BuiltStructure b;
     b.params = recorded_params_;
     if (r.kind == RecordingKind::Optimisation) {
-        if (b.params.builder != BvhBuilder::InsertionOpt) b.params.insertion_from = b.params.builder;
+        if (b.params.builder != BvhBuilder::InsertionOpt)
+            b.params.insertion_from = b.params.builder;
         if (b.params.insertion_from == BvhBuilder::InsertionOpt)
             b.params.insertion_from = BvhBuilder::BinnedSah;
         b.params.builder = BvhBuilder::InsertionOpt;
@@ -176,8 +177,8 @@ void ExplorerReplay::add_structure(ExplorerState& state) {
                         : std::string(" (the recorded incremental build)")));
 }
 
-void ExplorerReplay::update(ExplorerState& state, const SceneView& view, uint32_t width, uint32_t height,
-                            double dt, bool wait) {
+void ExplorerReplay::update(ExplorerState& state, const SceneView& view, uint32_t width,
+                            uint32_t height, double dt, bool wait) {
     ReplayState& s = state.replay;
     streaming_.update(state, view, width, height, wait);
     if (s.record_requested) {
@@ -324,10 +325,12 @@ void ExplorerReplay::report(const ExplorerState& state) const {
             what += " node " + std::to_string(e.node);
     }
     if (r.kind == RecordingKind::IncrementalBuild)
-        std::printf("replay     BHH15 build: %llu of %zu triangles inserted, global update %s of %zu\n",
-                    static_cast<unsigned long long>(s.step.prims_inserted), r.order.size(),
-                    s.step.global_update != SIZE_MAX ? std::to_string(s.step.global_update + 1).c_str() : "-",
-                    r.global_updates.size());
+        std::printf(
+            "replay     BHH15 build: %llu of %zu triangles inserted, global update %s of %zu\n",
+            static_cast<unsigned long long>(s.step.prims_inserted), r.order.size(),
+            s.step.global_update != SIZE_MAX ? std::to_string(s.step.global_update + 1).c_str()
+                                             : "-",
+            r.global_updates.size());
     std::printf(
         "replay     %zu events (%zu bytes), step %zu: %s, update %llu of %zu, pass %u, cost %.6g\n",
         r.events.size(), r.bytes(), s.position, what.c_str(),

@@ -15,11 +15,11 @@
 #include <string>
 #include <thread>
 
+#include "app/explorer_streaming.h"
 #include "core/bvh/build_params.h"
 #include "core/bvh/build_prims.h"
 #include "core/bvh/insertion_replay.h"
 #include "core/scene/scene.h"
-#include "app/explorer_streaming.h"
 #include "render/box_batch.h"
 #include "render/mesh_renderer.h"
 #include "render/scene_view.h"
@@ -40,8 +40,8 @@ class ExplorerReplay {
     // Once a frame after the panels: requests, the background recording, auto-play (dt seconds),
     // replay, overlay. `wait`: block for a background recording (headless runs).
     // The streaming preview (explorer_streaming.h) follows the view's camera and size.
-    void update(ExplorerState& state, const SceneView& view, uint32_t width, uint32_t height, double dt,
-                bool wait = false);
+    void update(ExplorerState& state, const SceneView& view, uint32_t width, uint32_t height,
+                double dt, bool wait = false);
     // The streaming preview (when shown), then the replay overlay (when shown).
     void draw(const ExplorerState& state, const SceneView& view, uint32_t width,
               uint32_t height) const;
@@ -68,7 +68,7 @@ class ExplorerReplay {
     const InsertionRecording* ordered_for_ = nullptr;
     size_t shown_ = ~size_t(0);  // the replayed position the overlay shows
     ExplorerStreaming streaming_;
-    int shown_depth_ = -1;       // and the tree depth it draws
+    int shown_depth_ = -1;  // and the tree depth it draws
 
     // The background incremental recording.
     struct Pending {

@@ -1,10 +1,9 @@
 #include "app/explorer_settings.h"
 
-#include <nlohmann/json.hpp>
-
 #include <algorithm>
 #include <cstdlib>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <system_error>
 
 namespace accelscope {
@@ -19,8 +18,10 @@ void ExplorerSettings::add_recent(const std::string& spec) {
 }
 
 fs::path settings_dir() {
-    if (const char* xdg = std::getenv("XDG_CONFIG_HOME"); xdg && *xdg) return fs::path(xdg) / "accelscope";
-    if (const char* home = std::getenv("HOME"); home && *home) return fs::path(home) / ".config" / "accelscope";
+    if (const char* xdg = std::getenv("XDG_CONFIG_HOME"); xdg && *xdg)
+        return fs::path(xdg) / "accelscope";
+    if (const char* home = std::getenv("HOME"); home && *home)
+        return fs::path(home) / ".config" / "accelscope";
     return {};
 }
 
@@ -55,7 +56,8 @@ ExplorerSettings read_settings(const fs::path& dir, std::string& error) {
         std::vector<std::string> listed = std::move(s.recent);
         s.recent.clear();
         for (auto it = listed.rbegin(); it != listed.rend(); ++it) s.add_recent(*it);
-        if (j.contains("last_scene") && j["last_scene"].is_string()) s.last_scene = j["last_scene"].get<std::string>();
+        if (j.contains("last_scene") && j["last_scene"].is_string())
+            s.last_scene = j["last_scene"].get<std::string>();
         if (j.contains("panels") && j["panels"].is_object())
             for (const auto& [name, open] : j["panels"].items())
                 if (open.is_boolean()) s.panels[name] = open.get<bool>();
@@ -81,7 +83,8 @@ std::string write_settings(const fs::path& dir, const ExplorerSettings& s) {
     for (const auto& [name, open] : s.panels) j["panels"][name] = open;
     j["colors"] = nlohmann::json::object();
     if (s.box_color) j["colors"]["boxes"] = {s.box_color->r, s.box_color->g, s.box_color->b};
-    if (s.background) j["colors"]["background"] = {s.background->r, s.background->g, s.background->b};
+    if (s.background)
+        j["colors"]["background"] = {s.background->r, s.background->g, s.background->b};
     const fs::path file = dir / "settings.json";
     const fs::path tmp = dir / "settings.json.tmp";
     {

@@ -15,8 +15,9 @@ namespace accelscope {
 
 struct ExplorerSettings {
     static constexpr size_t kMaxRecent = 10;
-    std::vector<std::string> recent;     // SCENE specs, newest first, no duplicates, at most kMaxRecent
-    std::string last_scene;              // the spec shown when the explorer closed ("" = default)
+    std::vector<std::string>
+        recent;              // SCENE specs, newest first, no duplicates, at most kMaxRecent
+    std::string last_scene;  // the spec shown when the explorer closed ("" = default)
     std::map<std::string, bool> panels;  // panel name -> open
     // RGB in [0, 1]; absent: the built-in defaults.
     std::optional<glm::vec3> box_color, background;

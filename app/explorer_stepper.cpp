@@ -1,19 +1,18 @@
 #include "app/explorer_stepper.h"
 
-#include "ui/auto_play.h"
-
-#include "app/view_click.h"
-#include "core/observer/event_names.h"
-#include "core/observer/event_recorder.h"
-#include "core/accel/accel_build.h"
-#include "core/kdtree/kd_stats.h"
-#include "core/render/camera.h"
-#include "ui/stepper_colors.h"
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <memory>
+
+#include "app/view_click.h"
+#include "core/accel/accel_build.h"
+#include "core/kdtree/kd_stats.h"
+#include "core/observer/event_names.h"
+#include "core/observer/event_recorder.h"
+#include "core/render/camera.h"
+#include "ui/auto_play.h"
+#include "ui/stepper_colors.h"
 
 namespace accelscope {
 
@@ -21,8 +20,8 @@ namespace {
 
 constexpr uint32_t kBounceSeed = 1234;  // as make_diffuse_rays' default: the bench's diffuse rays
 
-std::shared_ptr<const TraceRecording> record_traversal(const Scene& scene, const Accel& accel, Traversal t,
-                                                       const Ray& ray, bool any_hit) {
+std::shared_ptr<const TraceRecording> record_traversal(const Scene& scene, const Accel& accel,
+                                                       Traversal t, const Ray& ray, bool any_hit) {
     auto rec = std::make_shared<TraceRecording>();
     rec->kind = accel.kind;
     rec->traversal = traversal_name(t);
@@ -46,7 +45,8 @@ float far_end(const Ray& ray, const Aabb& bounds) {
     const RayBoxPrecomp rb(ray);
     float t0, t1;
     if (intersect_box(rb, bounds.min, bounds.max, ray.tmin, ray.tmax, t0, t1)) return t1;
-    return std::max(ray.tmin, 0.0f) + glm::length(bounds.extent()) / std::max(glm::length(ray.dir), 1e-30f);
+    return std::max(ray.tmin, 0.0f) +
+           glm::length(bounds.extent()) / std::max(glm::length(ray.dir), 1e-30f);
 }
 
 }  // namespace
@@ -96,7 +96,8 @@ Accel ExplorerStepper::structure(StructureKind k, const ExplorerState& state) {
         grid_adopted_ = false;
     }
     switch (k) {
-        case StructureKind::Bvh: return Accel{k, state.tree, {}, {}};
+        case StructureKind::Bvh:
+            return Accel{k, state.tree, {}, {}};
         case StructureKind::Kdtree:
             if (kd_) return Accel{k, {}, kd_, {}};
             break;
@@ -123,7 +124,8 @@ Accel ExplorerStepper::structure(StructureKind k, const ExplorerState& state) {
     return Accel{k, {}, {}, {}};
 }
 
-std::optional<Aabb> ExplorerStepper::node_box(StructureKind k, uint32_t node, const ExplorerState& state) const {
+std::optional<Aabb> ExplorerStepper::node_box(StructureKind k, uint32_t node,
+                                              const ExplorerState& state) const {
     switch (k) {
         case StructureKind::Bvh:
             if (state.tree && node < state.tree->nodes.size()) return state.tree->nodes[node].box();
@@ -145,7 +147,8 @@ std::string ExplorerStepper::init() {
     return lines_.init();
 }
 
-bool ExplorerStepper::handle_click(ExplorerState& state, const SceneView& view, uint32_t width, uint32_t height) {
+bool ExplorerStepper::handle_click(ExplorerState& state, const SceneView& view, uint32_t width,
+                                   uint32_t height) {
     if (!state.stepper.pick_armed) return false;
     uint32_t x, y;
     if (!view_clicked(width, height, x, y)) return false;
@@ -153,8 +156,8 @@ bool ExplorerStepper::handle_click(ExplorerState& state, const SceneView& view, 
     return true;
 }
 
-void ExplorerStepper::pick_pixel(ExplorerState& state, const SceneView& view, uint32_t x, uint32_t y,
-                                 uint32_t width, uint32_t height) {
+void ExplorerStepper::pick_pixel(ExplorerState& state, const SceneView& view, uint32_t x,
+                                 uint32_t y, uint32_t width, uint32_t height) {
     StepperState& s = state.stepper;
     s.pick_armed = false;
     s.source = StepperRaySource::Pixel;
@@ -171,8 +174,10 @@ void ExplorerStepper::record(ExplorerState& state) {
     const BuiltStructure* active = state.structures.active();
     serial_ = state.structures.active_serial();
     const StructureKind ka = structure_of(s.traversal), kb = structure_of(s.traversal_b);
-    // A BVH traversal needs the active structure to be a BVH (the stepper builds no BVH of its own).
-    const bool bvh_missing = !state.tree && (ka == StructureKind::Bvh || (s.side_by_side && kb == StructureKind::Bvh));
+    // A BVH traversal needs the active structure to be a BVH (the stepper builds no BVH of its
+    // own).
+    const bool bvh_missing =
+        !state.tree && (ka == StructureKind::Bvh || (s.side_by_side && kb == StructureKind::Bvh));
     if (state.accel.empty() || !active || bvh_missing || s.source == StepperRaySource::None) {
         s.a.reset();
         s.b.reset();
@@ -193,8 +198,9 @@ void ExplorerStepper::record(ExplorerState& state) {
     }
     s.waiting_for.clear();
     record_pending_ = false;
-    s.structure_name = ka == active->kind ? active->name
-                                          : std::string(structure_name(ka)) + " of the scene (default parameters)";
+    s.structure_name = ka == active->kind
+                           ? active->name
+                           : std::string(structure_name(ka)) + " of the scene (default parameters)";
     s.a = record_traversal(scene_, a, s.traversal, s.ray, s.any_hit);
     s.b = s.side_by_side ? record_traversal(scene_, b, s.traversal_b, s.ray, s.any_hit) : nullptr;
     s.comparison = s.b ? compare_test_sequences(s.a->events, s.b->events) : SequenceComparison{};
@@ -232,7 +238,8 @@ void ExplorerStepper::update(ExplorerState& state, double dt, bool wait) {
         record(state);
     }
     // A traversal choice changed, or the active structure was switched or rebuilt.
-    if (s.retrace_requested || (s.source != StepperRaySource::None && state.structures.active_serial() != serial_)) {
+    if (s.retrace_requested ||
+        (s.source != StepperRaySource::None && state.structures.active_serial() != serial_)) {
         s.retrace_requested = false;
         record(state);
     }
@@ -255,7 +262,8 @@ void ExplorerStepper::rebuild_overlay(const ExplorerState& state) {
     const StepperState& s = state.stepper;
     std::vector<BoxInstance> boxes;
     const auto box_of = [&](const TraceRecording& rec, uint32_t node, Rgba8 c) {
-        if (const std::optional<Aabb> b = node_box(rec.kind, node, state)) boxes.push_back({b->min, b->max, c});
+        if (const std::optional<Aabb> b = node_box(rec.kind, node, state))
+            boxes.push_back({b->min, b->max, c});
     };
     const auto add = [&](uint32_t node, Rgba8 c) { box_of(*s.a, node, c); };
     const TraceState& st = s.state_a;
@@ -272,7 +280,8 @@ void ExplorerStepper::rebuild_overlay(const ExplorerState& state) {
     }
     for (uint32_t n : st.culled) add(n, kCulled);
     for (const StackEntry& e : st.stack) add(e.node, kStacked);
-    if (s.b && (s.state_b.current != st.current || s.b->kind != s.a->kind)) box_of(*s.b, s.state_b.current, kOther);
+    if (s.b && (s.state_b.current != st.current || s.b->kind != s.a->kind))
+        box_of(*s.b, s.state_b.current, kOther);
     add(st.current, kCurrent);
     // A kd inner node: its split plane, clipped to its voxel (a flat box).
     if (s.a->kind == StructureKind::Kdtree && kd_ && st.current < kd_->nodes.size() &&
@@ -293,11 +302,13 @@ void ExplorerStepper::rebuild_overlay(const ExplorerState& state) {
     const float seg_lo = std::max(st.t_min, 0.0f);
     if (seg_hi > seg_lo) lines_.add(r.origin + seg_lo * r.dir, r.origin + seg_hi * r.dir, kSegment);
     if (st.hit_prim != kInvalidId)
-        lines_.add_cross(r.origin + st.hit_t * r.dir, 0.01f * glm::length(scene_.bounds.extent()), kHit);
+        lines_.add_cross(r.origin + st.hit_t * r.dir, 0.01f * glm::length(scene_.bounds.extent()),
+                         kHit);
     lines_.upload();
 }
 
-void ExplorerStepper::draw(const ExplorerState& state, const SceneView& view, uint32_t width, uint32_t height) const {
+void ExplorerStepper::draw(const ExplorerState& state, const SceneView& view, uint32_t width,
+                           uint32_t height) const {
     if (!stepper_shown(state)) return;
     const glm::mat4 vp = view.view_projection(width, height);
     boxes_.draw(vp, false);
@@ -308,19 +319,23 @@ void ExplorerStepper::report(const ExplorerState& state) const {
     const StepperState& s = state.stepper;
     if (!s.a) return;
     const TraceState& st = s.state_a;
-    std::printf("stepper    %s, event %zu of %zu: node %u (%s), %llu steps, %llu box tests, %llu prim tests",
-                s.a->traversal.c_str(), st.applied, s.a->events.size(), st.current,
-                st.current == kInvalidId ? "-" : visit_state_name(st.state),
-                static_cast<unsigned long long>(st.steps), static_cast<unsigned long long>(st.box_tests),
-                static_cast<unsigned long long>(st.prim_tests));
-    if (st.hit_prim != kInvalidId) std::printf(", hit prim %u t %.6g", st.hit_prim, double(st.hit_t));
+    std::printf(
+        "stepper    %s, event %zu of %zu: node %u (%s), %llu steps, %llu box tests, %llu prim "
+        "tests",
+        s.a->traversal.c_str(), st.applied, s.a->events.size(), st.current,
+        st.current == kInvalidId ? "-" : visit_state_name(st.state),
+        static_cast<unsigned long long>(st.steps), static_cast<unsigned long long>(st.box_tests),
+        static_cast<unsigned long long>(st.prim_tests));
+    if (st.hit_prim != kInvalidId)
+        std::printf(", hit prim %u t %.6g", st.hit_prim, double(st.hit_t));
     std::printf("\n");
     if (s.b)
-        std::printf("compare    %s vs %s: test sequences %s (%zu / %zu tests), steps %llu vs %llu\n",
-                    s.a->traversal.c_str(), s.b->traversal.c_str(),
-                    s.comparison.identical ? "identical" : "differ", s.comparison.tests_a, s.comparison.tests_b,
-                    static_cast<unsigned long long>(s.comparison.steps_a),
-                    static_cast<unsigned long long>(s.comparison.steps_b));
+        std::printf(
+            "compare    %s vs %s: test sequences %s (%zu / %zu tests), steps %llu vs %llu\n",
+            s.a->traversal.c_str(), s.b->traversal.c_str(),
+            s.comparison.identical ? "identical" : "differ", s.comparison.tests_a,
+            s.comparison.tests_b, static_cast<unsigned long long>(s.comparison.steps_a),
+            static_cast<unsigned long long>(s.comparison.steps_b));
 }
 
 }  // namespace accelscope

@@ -7,13 +7,6 @@
 // current, visited, culled and stacked nodes over the frame. The kd-tree and grid traversals run on
 // a kd-tree / grid of the scene (default parameters) that the stepper builds in the background
 // the first time one is chosen, and keeps for the scene.
-#include "core/accel/accel.h"
-#include "core/scene/scene.h"
-#include "render/box_batch.h"
-#include "render/line_batch.h"
-#include "render/scene_view.h"
-#include "ui/explorer_state.h"
-
 #include <atomic>
 #include <cstdint>
 #include <mutex>
@@ -21,6 +14,13 @@
 #include <string>
 #include <thread>
 #include <vector>
+
+#include "core/accel/accel.h"
+#include "core/scene/scene.h"
+#include "render/box_batch.h"
+#include "render/line_batch.h"
+#include "render/scene_view.h"
+#include "ui/explorer_state.h"
 
 namespace accelscope {
 
@@ -36,12 +36,13 @@ class ExplorerStepper {
     // taken (the inspection's leaf picking then ignores it).
     bool handle_click(ExplorerState& state, const SceneView& view, uint32_t width, uint32_t height);
     // Chooses the primary ray of the view's camera through pixel (x, y), y = 0 at the top.
-    void pick_pixel(ExplorerState& state, const SceneView& view, uint32_t x, uint32_t y, uint32_t width,
-                    uint32_t height);
+    void pick_pixel(ExplorerState& state, const SceneView& view, uint32_t x, uint32_t y,
+                    uint32_t width, uint32_t height);
     // Once a frame after the panels: requests, recording, auto-play (dt seconds), replay, overlay.
     // `wait`: block until a kd-tree / grid being built for the stepper is done (headless runs).
     void update(ExplorerState& state, double dt, bool wait = false);
-    void draw(const ExplorerState& state, const SceneView& view, uint32_t width, uint32_t height) const;
+    void draw(const ExplorerState& state, const SceneView& view, uint32_t width,
+              uint32_t height) const;
 
     // A summary line of a run (headless runs print it).
     void report(const ExplorerState& state) const;

@@ -22,7 +22,8 @@ void ExplorerStreaming::stop() {
 
 void ExplorerStreaming::start(ExplorerState& state, const SceneView& view) {
     auto& st = state.replay.stream;
-    for (const std::string& err : {validate(state.params.incremental), validate(state.params.insertion)})
+    for (const std::string& err :
+         {validate(state.params.incremental), validate(state.params.insertion)})
         if (!err.empty()) {
             state.log.error("streaming preview: " + err);
             return;
@@ -51,13 +52,16 @@ void ExplorerStreaming::start(ExplorerState& state, const SceneView& view) {
     started_ = std::chrono::steady_clock::now();
     const glm::vec3 eye = view.camera().camera().eye;
     const uint32_t last = st.stop_after > 0 ? std::min(st.stop_after, st.chunks) : st.chunks;
-    worker_ = std::jthread([shared = shared_, &prims = *prims_, params = params_, eye, chunks = st.chunks, last,
-                            delay = std::chrono::duration<double, std::milli>(st.delay_ms)](std::stop_token stop) {
+    worker_ = std::jthread([shared = shared_, &prims = *prims_, params = params_, eye,
+                            chunks = st.chunks, last,
+                            delay = std::chrono::duration<double, std::milli>(st.delay_ms)](
+                               std::stop_token stop) {
         const std::vector<uint32_t> order = nearest_first_order(prims, eye);
         IncrementalBuilder builder(prims, params.incremental, params.insertion, params.cost);
         const JobControl job{{}, stop};
         const auto publish = [&](uint32_t chunks_done) {
-            auto snap = std::make_shared<const Bvh>(builder.snapshot(params.max_leaf, params.max_depth));
+            auto snap =
+                std::make_shared<const Bvh>(builder.snapshot(params.max_leaf, params.max_depth));
             std::lock_guard lock(shared->mutex);
             shared->latest = std::move(snap);
             shared->inserted = builder.size();
@@ -83,8 +87,9 @@ void ExplorerStreaming::start(ExplorerState& state, const SceneView& view) {
         }
         shared->done = true;
     });
-    state.log.info("streaming preview: inserting " + std::to_string(scene_.size()) + " triangles in " +
-                   std::to_string(st.chunks) + " chunks, nearest the camera first");
+    state.log.info("streaming preview: inserting " + std::to_string(scene_.size()) +
+                   " triangles in " + std::to_string(st.chunks) +
+                   " chunks, nearest the camera first");
 }
 
 void ExplorerStreaming::add_structure(ExplorerState& state) {
@@ -94,7 +99,8 @@ void ExplorerStreaming::add_structure(ExplorerState& state) {
         final_tree = shared_->latest;
     }
     if (!final_tree || final_tree->empty()) {
-        state.log.error("streaming preview: no finished tree to add (wait for the build to finish)");
+        state.log.error(
+            "streaming preview: no finished tree to add (wait for the build to finish)");
         return;
     }
     BuiltStructure b;
@@ -106,8 +112,8 @@ void ExplorerStreaming::add_structure(ExplorerState& state) {
     state.log.info("streaming preview: added " + added.name);
 }
 
-void ExplorerStreaming::update(ExplorerState& state, const SceneView& view, uint32_t width, uint32_t height,
-                               bool wait) {
+void ExplorerStreaming::update(ExplorerState& state, const SceneView& view, uint32_t width,
+                               uint32_t height, bool wait) {
     auto& st = state.replay.stream;
     if (st.start_requested) {
         st.start_requested = false;
@@ -138,17 +144,20 @@ void ExplorerStreaming::update(ExplorerState& state, const SceneView& view, uint
         st.chunks_done = shared_->chunks_done;
     }
     if (st.running) {
-        st.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
+        st.seconds =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
         if (shared_->done) {
             st.running = false;
             st.finished = st.inserted == st.total;
-            state.log.info(st.finished ? "streaming preview: done in " + std::to_string(st.seconds) + " s"
-                                       : "streaming preview: stopped after " + std::to_string(st.chunks_done) +
-                                             " chunks, as asked");
+            state.log.info(st.finished
+                               ? "streaming preview: done in " + std::to_string(st.seconds) + " s"
+                               : "streaming preview: stopped after " +
+                                     std::to_string(st.chunks_done) + " chunks, as asked");
         }
     }
     // A newer snapshot replaces the rendered one once that render has shown something.
-    if (latest && latest != rendering_ && (!rendering_ || !job_.running() || job_.passes_done() > 0))
+    if (latest && latest != rendering_ &&
+        (!rendering_ || !job_.running() || job_.passes_done() > 0))
         rendering_ = latest;
     if (!rendering_ || width == 0 || height == 0) return;
     RenderSettings settings;
@@ -167,16 +176,22 @@ void ExplorerStreaming::update(ExplorerState& state, const SceneView& view, uint
 }
 
 void ExplorerStreaming::draw(const ExplorerState& state, uint32_t width, uint32_t height) const {
-    if (state.replay.stream.shown && state.panel_open[kReplayPanel] && have_image_) image_.draw(width, height);
+    if (state.replay.stream.shown && state.panel_open[kReplayPanel] && have_image_)
+        image_.draw(width, height);
 }
 
 void ExplorerStreaming::report(const ExplorerState& state) const {
     const auto& st = state.replay.stream;
     if (!shared_) return;
-    std::printf("stream     %llu of %llu triangles inserted, %u of %u chunks, %s, %u previews rendered, %.3f s\n",
-                static_cast<unsigned long long>(st.inserted), static_cast<unsigned long long>(st.total),
-                st.chunks_done, st.chunks, st.finished ? "finished" : st.running ? "running" : "stopped", st.renders,
-                st.seconds);
+    std::printf(
+        "stream     %llu of %llu triangles inserted, %u of %u chunks, %s, %u previews rendered, "
+        "%.3f s\n",
+        static_cast<unsigned long long>(st.inserted), static_cast<unsigned long long>(st.total),
+        st.chunks_done, st.chunks,
+        st.finished  ? "finished"
+        : st.running ? "running"
+                     : "stopped",
+        st.renders, st.seconds);
 }
 
 }  // namespace accelscope

@@ -31,7 +31,8 @@ class ExplorerStreaming {
 
     // Once a frame: the panel's requests, the newest snapshot, the preview render. `wait`: run
     // the whole build and the final render before returning (headless screenshots).
-    void update(ExplorerState& state, const SceneView& view, uint32_t width, uint32_t height, bool wait);
+    void update(ExplorerState& state, const SceneView& view, uint32_t width, uint32_t height,
+                bool wait);
     // The preview image over the viewport, when shown.
     void draw(const ExplorerState& state, uint32_t width, uint32_t height) const;
     void report(const ExplorerState& state) const;

@@ -16,11 +16,12 @@ std::optional<std::vector<T>> parse_list(std::string_view text, size_t count) {
     size_t pos = 0;
     for (;;) {
         const size_t comma = text.find(',', pos);
-        const std::string_view part =
-            text.substr(pos, comma == std::string_view::npos ? std::string_view::npos : comma - pos);
+        const std::string_view part = text.substr(
+            pos, comma == std::string_view::npos ? std::string_view::npos : comma - pos);
         T v{};
         const auto [end, ec] = std::from_chars(part.data(), part.data() + part.size(), v);
-        if (part.empty() || ec != std::errc() || end != part.data() + part.size()) return std::nullopt;
+        if (part.empty() || ec != std::errc() || end != part.data() + part.size())
+            return std::nullopt;
         out.push_back(v);
         if (comma == std::string_view::npos) break;
         pos = comma + 1;

@@ -19,16 +19,17 @@ void SceneLoader::start(const std::string& spec) {
     spec_ = spec;
     done_ = std::make_shared<std::atomic<bool>>(false);
     result_ = std::make_shared<std::optional<LoadResult>>();
-    thread_ = std::jthread([spec, done = done_, mutex = mutex_, result = result_](std::stop_token stop) {
-        JobControl job;
-        job.stop = stop;
-        LoadResult r = load_scene(spec, job);
-        {
-            std::lock_guard lock(*mutex);
-            *result = std::move(r);
-        }
-        done->store(true);
-    });
+    thread_ =
+        std::jthread([spec, done = done_, mutex = mutex_, result = result_](std::stop_token stop) {
+            JobControl job;
+            job.stop = stop;
+            LoadResult r = load_scene(spec, job);
+            {
+                std::lock_guard lock(*mutex);
+                *result = std::move(r);
+            }
+            done->store(true);
+        });
 }
 
 std::optional<LoadResult> SceneLoader::take() {
@@ -40,7 +41,8 @@ std::optional<LoadResult> SceneLoader::take() {
     return r;
 }
 
-std::unique_ptr<Scene> apply_load(ExplorerState& state, const std::string& spec, LoadResult result) {
+std::unique_ptr<Scene> apply_load(ExplorerState& state, const std::string& spec,
+                                  LoadResult result) {
     const std::string name = scene_display_name(spec);
     if (!result) {
         state.log.error(result.error.empty() ? name + ": could not be loaded" : result.error);

@@ -3,16 +3,16 @@
 // JobControl's stop token cancels it), and apply_load, which puts a finished load into the
 // explorer: a loaded scene replaces the current one (its structures are cleared), a failed or
 // empty one is logged as an error and the current scene stays.
-#include "assets/load_scene.h"
-#include "core/scene/scene.h"
-#include "ui/explorer_state.h"
-
 #include <atomic>
 #include <memory>
 #include <mutex>
 #include <optional>
 #include <string>
 #include <thread>
+
+#include "assets/load_scene.h"
+#include "core/scene/scene.h"
+#include "ui/explorer_state.h"
 
 namespace accelscope {
 
@@ -34,7 +34,8 @@ class SceneLoader {
     std::string spec_;
     std::shared_ptr<std::atomic<bool>> done_ = std::make_shared<std::atomic<bool>>(false);
     std::shared_ptr<std::mutex> mutex_ = std::make_shared<std::mutex>();
-    std::shared_ptr<std::optional<LoadResult>> result_ = std::make_shared<std::optional<LoadResult>>();
+    std::shared_ptr<std::optional<LoadResult>> result_ =
+        std::make_shared<std::optional<LoadResult>>();
     std::jthread thread_;
 };
 

@@ -1,8 +1,8 @@
 #pragma once
 // PNG output of rendered images (stb_image_write), at the boundary where errors become messages.
-#include "core/render/image.h"
-
 #include <string>
+
+#include "core/render/image.h"
 
 namespace accelscope {
 

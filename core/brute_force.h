@@ -12,7 +12,8 @@ inline bool brute_force_closest(const Scene& scene, const Ray& ray, Hit& hit) {
     if (ray.tmax < hit.t) hit.t = ray.tmax;
     for (uint32_t i = 0; i < scene.triangles.size(); ++i) {
         TriangleHit th;
-        if (intersect_triangle(wr, scene.triangles[i], ray.tmin, hit.t, th) && closer(th.t, i, hit)) {
+        if (intersect_triangle(wr, scene.triangles[i], ray.tmin, hit.t, th) &&
+            closer(th.t, i, hit)) {
             hit = Hit{th.t, th.u, th.v, i};
             any = true;
         }

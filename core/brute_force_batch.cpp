@@ -105,7 +105,7 @@ constexpr size_t kChunkBlocks = 128;
 // One ray against blocks [b0, b1) with vectors of F (4 or 8 lanes; I: the matching mask type).
 template <class F, class I>
 [[gnu::always_inline]] inline void trace_chunk(const Context& ctx, const WatertightRay& wr,
-                                                float tmin, size_t b0, size_t b1, Hit& best) {
+                                               float tmin, size_t b0, size_t b1, Hit& best) {
     constexpr int L = int(sizeof(F) / sizeof(float));
     const Triangle* tris = ctx.scene.triangles.data();
     const size_t n = ctx.scene.size();
@@ -135,7 +135,8 @@ template <class F, class I>
             const F w = bx * ay - by * ax;
             // Exact zeros take the scalar double-precision path: always keep those lanes.
             const I zero = (u == 0.0f) | (v == 0.0f) | (w == 0.0f);
-            const I mixed = ((u < 0.0f) | (v < 0.0f) | (w < 0.0f)) & ((u > 0.0f) | (v > 0.0f) | (w > 0.0f));
+            const I mixed =
+                ((u < 0.0f) | (v < 0.0f) | (w < 0.0f)) & ((u > 0.0f) | (v > 0.0f) | (w > 0.0f));
             // Most rays miss most triangles: stop here when every lane is out on the signs alone.
             if (movemask(zero | ~mixed) == 0) continue;
             F det = u + v + w;
@@ -156,7 +157,8 @@ template <class F, class I>
                 bits &= bits - 1;
                 if (i >= n) break;  // padding (NaN lanes, never kept; belt and braces)
                 TriangleHit th;
-                if (intersect_triangle(wr, tris[i], tmin, best.t, th) && closer(th.t, uint32_t(i), best))
+                if (intersect_triangle(wr, tris[i], tmin, best.t, th) &&
+                    closer(th.t, uint32_t(i), best))
                     best = Hit{th.t, th.u, th.v, uint32_t(i)};
             }
         }
@@ -178,14 +180,16 @@ template <class F, class I>
     }
     for (size_t b0 = 0; b0 < ctx.blocks.size(); b0 += kChunkBlocks) {
         const size_t b1 = std::min(ctx.blocks.size(), b0 + kChunkBlocks);
-        for (size_t r = r0; r < r1; ++r) trace_chunk<F, I>(ctx, wr[r - r0], ctx.rays[r].tmin, b0, b1, ctx.hits[r]);
+        for (size_t r = r0; r < r1; ++r)
+            trace_chunk<F, I>(ctx, wr[r - r0], ctx.rays[r].tmin, b0, b1, ctx.hits[r]);
     }
     for (size_t r = r0; r < r1; ++r)
         if (!ctx.hits[r].valid()) ctx.hits[r] = Hit{};
 }
 
 // The two instantiations, each compiled for its own ISA. Only "avx2": no FMA (see the top).
-__attribute__((target("avx2"))) void trace_ray_block_avx2(const Context& ctx, size_t r0, size_t r1) {
+__attribute__((target("avx2"))) void trace_ray_block_avx2(const Context& ctx, size_t r0,
+                                                          size_t r1) {
     trace_ray_block<F8, I8>(ctx, r0, r1);
 }
 void trace_ray_block_sse2(const Context& ctx, size_t r0, size_t r1) {

@@ -1,9 +1,9 @@
 #pragma once
 // The batched brute-force reference: the same answers as brute_force_closest (core/brute_force.h)
 // ray by ray, bit for bit, but fast enough to check big scenes against 100k rays in CI.
-#include "core/scene/scene.h"
-
 #include <vector>
+
+#include "core/scene/scene.h"
 
 namespace accelscope {
 

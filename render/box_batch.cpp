@@ -1,12 +1,12 @@
 #include "render/box_batch.h"
 
-#include "render/gl.h"
-#include "render/shaders/box_frag.glsl.h"
-#include "render/shaders/box_vert.glsl.h"
-
 #include <algorithm>
 #include <cstddef>
 #include <glm/gtc/type_ptr.hpp>
+
+#include "render/gl.h"
+#include "render/shaders/box_frag.glsl.h"
+#include "render/shaders/box_vert.glsl.h"
 
 namespace accelscope {
 
@@ -20,7 +20,8 @@ BoxBatch::~BoxBatch() {
 }
 
 std::string BoxBatch::init() {
-    if (std::string err = program_.build("box", shaders::k_box_vert, shaders::k_box_frag); !err.empty())
+    if (std::string err = program_.build("box", shaders::k_box_vert, shaders::k_box_frag);
+        !err.empty())
         return err;
     glCreateVertexArrays(1, &vao_);
     glCreateBuffers(1, &vbo_);
@@ -48,7 +49,8 @@ void BoxBatch::draw(const glm::mat4& view_projection, bool depth_test, size_t ma
     const size_t count = std::min(count_, max_count);
     if (count == 0) return;
     program_.use();
-    glUniformMatrix4fv(program_.uniform("u_view_proj"), 1, GL_FALSE, glm::value_ptr(view_projection));
+    glUniformMatrix4fv(program_.uniform("u_view_proj"), 1, GL_FALSE,
+                       glm::value_ptr(view_projection));
     glBindVertexArray(vao_);
     // Lines exactly on a mesh face should show, not flicker: LEQUAL against the mesh depth.
     if (depth_test)

@@ -2,13 +2,13 @@
 // Wire boxes drawn with ONE instanced draw call: each instance is a box and a colour, its 24 line
 // vertices (12 edges) generated in the vertex shader. The BVH node overlay and the traversal
 // stepper's highlighted nodes both draw through it.
-#include "core/render/image.h"
-#include "render/shader_program.h"
-
 #include <cstdint>
 #include <glm/glm.hpp>
 #include <span>
 #include <string>
+
+#include "core/render/image.h"
+#include "render/shader_program.h"
 
 namespace accelscope {
 
@@ -31,7 +31,8 @@ class BoxBatch {
     void upload(std::span<const BoxInstance> boxes);
     // `depth_test` off: the boxes show through the mesh (the stepper's highlights). At most
     // `max_count` instances (the first ones uploaded).
-    void draw(const glm::mat4& view_projection, bool depth_test = true, size_t max_count = ~size_t(0)) const;
+    void draw(const glm::mat4& view_projection, bool depth_test = true,
+              size_t max_count = ~size_t(0)) const;
     size_t size() const { return count_; }
 
   private:

@@ -1,18 +1,18 @@
 #include "render/box_overlay.h"
 
+#include <algorithm>
+#include <cmath>
+
 #include "core/render/color_map.h"
 #include "render/gl.h"
 #include "render/node_queries.h"
-
-#include <algorithm>
-#include <cmath>
 
 namespace accelscope {
 
 namespace {
 
 constexpr Rgba8 kHighlightColor{255, 255, 255, 255};  // the selected node's own box
-constexpr float kDim = 0.3f;                           // colour scale outside the highlighted subtree
+constexpr float kDim = 0.3f;  // colour scale outside the highlighted subtree
 
 }  // namespace
 
@@ -47,9 +47,12 @@ Rgba8 box_color(const BoxSelection& s, uint32_t depth) {
 
 const char* box_color_mode_name(BoxColorMode mode) {
     switch (mode) {
-        case BoxColorMode::Depth: return "depth";
-        case BoxColorMode::SahCost: return "SAH cost";
-        case BoxColorMode::PrimCount: return "primitives";
+        case BoxColorMode::Depth:
+            return "depth";
+        case BoxColorMode::SahCost:
+            return "SAH cost";
+        case BoxColorMode::PrimCount:
+            return "primitives";
     }
     return "?";
 }
@@ -64,18 +67,24 @@ Rgba8 box_value_color(double value, const BoxValueRange& r) {
 double BoxOverlay::node_value(uint32_t n, BoxColorMode mode) const {
     if (n >= nodes_.size()) return 0.0;
     switch (mode) {
-        case BoxColorMode::Depth: return nodes_[n].depth;
-        case BoxColorMode::SahCost: return nodes_[n].sah;
-        case BoxColorMode::PrimCount: return nodes_[n].prims;
+        case BoxColorMode::Depth:
+            return nodes_[n].depth;
+        case BoxColorMode::SahCost:
+            return nodes_[n].sah;
+        case BoxColorMode::PrimCount:
+            return nodes_[n].prims;
     }
     return 0.0;
 }
 
 std::string BoxOverlay::init() { return batch_.init(); }
 
-void BoxOverlay::set_tree(const Bvh& bvh, const SahCost& cost) { set_nodes(overlay_nodes(bvh, cost)); }
+void BoxOverlay::set_tree(const Bvh& bvh, const SahCost& cost) {
+    set_nodes(overlay_nodes(bvh, cost));
+}
 
-void BoxOverlay::set_nodes(std::vector<OverlayNode> nodes, std::optional<BoxColorMode> forced_mode) {
+void BoxOverlay::set_nodes(std::vector<OverlayNode> nodes,
+                           std::optional<BoxColorMode> forced_mode) {
     nodes_ = std::move(nodes);
     forced_mode_ = forced_mode;
     tree_depth_ = 0;
@@ -116,7 +125,8 @@ void BoxOverlay::upload_instances() {
             const uint32_t n = stack.back();
             stack.pop_back();
             lit[n] = 1;
-            if (!nodes_[n].is_leaf()) stack.insert(stack.end(), nodes_[n].child.begin(), nodes_[n].child.end());
+            if (!nodes_[n].is_leaf())
+                stack.insert(stack.end(), nodes_[n].child.begin(), nodes_[n].child.end());
         }
     }
     const auto drawn = [&](const OverlayNode& n) {
@@ -149,7 +159,8 @@ void BoxOverlay::upload_instances() {
     std::vector<BoxInstance> boxes;
     for (const uint32_t i : order) {
         const OverlayNode& n = nodes_[i];
-        Rgba8 c = by_value ? box_value_color(node_value(i, mode), range_) : box_color(selection_, n.depth);
+        Rgba8 c = by_value ? box_value_color(node_value(i, mode), range_)
+                           : box_color(selection_, n.depth);
         colors_[i] = c;
         if (i == highlighted) {
             c = kHighlightColor;

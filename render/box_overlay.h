@@ -4,17 +4,17 @@
 // instanced draw call (24 line vertices generated in the vertex shader), depth-tested against the
 // mesh. Which boxes are drawn is a BoxSelection: a depth range, or only the leaves within it,
 // coloured by depth through the viridis map over the selected range, by a value, or in one colour.
-#include "core/bvh/build_params.h"
-#include "core/bvh/bvh.h"
-#include "core/render/image.h"
-#include "render/box_batch.h"
-#include "render/overlay_nodes.h"
-
 #include <cstdint>
 #include <glm/glm.hpp>
 #include <optional>
 #include <string>
 #include <vector>
+
+#include "core/bvh/build_params.h"
+#include "core/bvh/bvh.h"
+#include "core/render/image.h"
+#include "render/box_batch.h"
+#include "render/overlay_nodes.h"
 
 namespace accelscope {
 
@@ -33,7 +33,8 @@ struct BoxSelection {
     bool color_by_depth = true;  // colour by `mode`'s value; false: one colour
     BoxColorMode mode = BoxColorMode::Depth;
     glm::vec3 color{1.0f, 0.55f, 0.1f};  // when not colouring by depth
-    bool hide_unlit = false;  // with a highlighted node: boxes outside its subtree hidden, not dimmed
+    bool hide_unlit =
+        false;  // with a highlighted node: boxes outside its subtree hidden, not dimmed
     friend bool operator==(const BoxSelection&, const BoxSelection&) = default;
 };
 
@@ -68,8 +69,8 @@ class BoxOverlay {
     // Rebuilds the instance buffer when the selection changed.
     void select(const BoxSelection& selection);
     // Highlights the subtree of the node with id `node`: its boxes keep their colours (the node
-    // itself is drawn white), every other box is dimmed (hidden with BoxSelection::hide_unlit). kInvalidId (the default), or an id not in
-    // the table, highlights nothing.
+    // itself is drawn white), every other box is dimmed (hidden with BoxSelection::hide_unlit).
+    // kInvalidId (the default), or an id not in the table, highlights nothing.
     void highlight(uint32_t node);
     // At most max_instances boxes: the shallowest first (instances are ordered by depth).
     void draw(const glm::mat4& view_projection, size_t max_instances = ~size_t(0)) const;

@@ -1,8 +1,8 @@
 #include "render/gl_context.h"
 
-#include "render/gl.h"
-
 #include <epoxy/egl.h>
+
+#include "render/gl.h"
 
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
@@ -14,7 +14,8 @@ namespace accelscope {
 
 namespace {
 
-// The versions to try, best first: llvmpipe gives 4.5 core (4.6 fails); 4.3 is the shaders' minimum.
+// The versions to try, best first: llvmpipe gives 4.5 core (4.6 fails); 4.3 is the shaders'
+// minimum.
 constexpr std::pair<int, int> kGlVersions[] = {{4, 5}, {4, 3}};
 
 std::string g_glfw_error;  // GLFW reports errors through a callback; keep the last for messages
@@ -38,7 +39,8 @@ std::string current_gl_version() {
 
 // --- window -------------------------------------------------------------------------------------
 
-std::unique_ptr<WindowContext> WindowContext::create(const GlContextOptions& o, std::string& error) {
+std::unique_ptr<WindowContext> WindowContext::create(const GlContextOptions& o,
+                                                     std::string& error) {
     glfwSetErrorCallback(on_glfw_error);
     if (!glfwInit()) {
         error = "cannot initialise GLFW: " + g_glfw_error;
@@ -52,7 +54,8 @@ std::unique_ptr<WindowContext> WindowContext::create(const GlContextOptions& o, 
         glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
         glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
         glfwWindowHint(GLFW_OPENGL_DEBUG_CONTEXT, o.debug ? GLFW_TRUE : GLFW_FALSE);
-        ctx->window_ = glfwCreateWindow(int(o.width), int(o.height), o.title.c_str(), nullptr, nullptr);
+        ctx->window_ =
+            glfwCreateWindow(int(o.width), int(o.height), o.title.c_str(), nullptr, nullptr);
         if (ctx->window_) break;
     }
     if (!ctx->window_) {
@@ -91,7 +94,8 @@ std::unique_ptr<HeadlessContext> HeadlessContext::create(const GlContextOptions&
         error = "EGL_MESA_platform_surfaceless is not available (needs Mesa's EGL)";
         return nullptr;
     }
-    EGLDisplay dpy = eglGetPlatformDisplayEXT(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
+    EGLDisplay dpy =
+        eglGetPlatformDisplayEXT(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
     EGLint major = 0, minor = 0;
     if (dpy == EGL_NO_DISPLAY || !eglInitialize(dpy, &major, &minor)) {
         error = "cannot initialise the EGL surfaceless display";
@@ -115,10 +119,14 @@ std::unique_ptr<HeadlessContext> HeadlessContext::create(const GlContextOptions&
     }
     EGLContext context = EGL_NO_CONTEXT;
     for (const auto& [gl_major, gl_minor] : kGlVersions) {
-        const EGLint attribs[] = {EGL_CONTEXT_MAJOR_VERSION, gl_major,
-                                  EGL_CONTEXT_MINOR_VERSION, gl_minor,
-                                  EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
-                                  EGL_CONTEXT_OPENGL_DEBUG, o.debug ? EGL_TRUE : EGL_FALSE,
+        const EGLint attribs[] = {EGL_CONTEXT_MAJOR_VERSION,
+                                  gl_major,
+                                  EGL_CONTEXT_MINOR_VERSION,
+                                  gl_minor,
+                                  EGL_CONTEXT_OPENGL_PROFILE_MASK,
+                                  EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
+                                  EGL_CONTEXT_OPENGL_DEBUG,
+                                  o.debug ? EGL_TRUE : EGL_FALSE,
                                   EGL_NONE};
         context = eglCreateContext(dpy, EGL_NO_CONFIG_KHR, EGL_NO_CONTEXT, attribs);
         if (context != EGL_NO_CONTEXT) break;

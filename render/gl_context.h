@@ -23,7 +23,8 @@ std::string current_gl_version();
 class WindowContext {
   public:
     // Needs a display (X11 under GLFW 3.3). On failure returns nullptr and sets error.
-    static std::unique_ptr<WindowContext> create(const GlContextOptions& options, std::string& error);
+    static std::unique_ptr<WindowContext> create(const GlContextOptions& options,
+                                                 std::string& error);
     ~WindowContext();
     WindowContext(const WindowContext&) = delete;
     WindowContext& operator=(const WindowContext&) = delete;
@@ -45,7 +46,8 @@ class HeadlessContext {
   public:
     // EGL with EGL_MESA_platform_surfaceless and a config-less context made current with no
     // surface: render into an OffscreenTarget. On failure returns nullptr and sets error.
-    static std::unique_ptr<HeadlessContext> create(const GlContextOptions& options, std::string& error);
+    static std::unique_ptr<HeadlessContext> create(const GlContextOptions& options,
+                                                   std::string& error);
     ~HeadlessContext();
     HeadlessContext(const HeadlessContext&) = delete;
     HeadlessContext& operator=(const HeadlessContext&) = delete;
@@ -54,7 +56,8 @@ class HeadlessContext {
 
   private:
     HeadlessContext() = default;
-    void* display_ = nullptr;  // EGLDisplay and EGLContext, kept opaque so users need no EGL headers
+    void* display_ =
+        nullptr;  // EGLDisplay and EGLContext, kept opaque so users need no EGL headers
     void* context_ = nullptr;
 };
 

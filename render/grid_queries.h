@@ -1,11 +1,11 @@
 #pragma once
 // Per-cell facts the explorer shows and selects by for a uniform grid (ALGORITHMS.md section 2):
 // the non-empty cells, and the cell containing a point.
-#include "core/grid/grid.h"
-
 #include <cstdint>
 #include <glm/glm.hpp>
 #include <vector>
+
+#include "core/grid/grid.h"
 
 namespace accelscope {
 

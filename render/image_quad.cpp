@@ -12,9 +12,11 @@ ImageQuad::~ImageQuad() {
 }
 
 std::string ImageQuad::init() {
-    if (std::string err = program_.build("image", shaders::k_image_vert, shaders::k_image_frag); !err.empty())
+    if (std::string err = program_.build("image", shaders::k_image_vert, shaders::k_image_frag);
+        !err.empty())
         return err;
-    glCreateVertexArrays(1, &vao_);  // core profile: a draw needs a bound VAO, even without attributes
+    glCreateVertexArrays(1,
+                         &vao_);  // core profile: a draw needs a bound VAO, even without attributes
     return {};
 }
 
@@ -31,8 +33,8 @@ void ImageQuad::upload(const Image& image) {
     }
     glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
     glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
-    glTextureSubImage2D(texture_, 0, 0, 0, GLsizei(width_), GLsizei(height_), GL_RGBA, GL_UNSIGNED_BYTE,
-                        image.data());
+    glTextureSubImage2D(texture_, 0, 0, 0, GLsizei(width_), GLsizei(height_), GL_RGBA,
+                        GL_UNSIGNED_BYTE, image.data());
 }
 
 void ImageQuad::draw(uint32_t width, uint32_t height) const {

@@ -1,11 +1,11 @@
 #pragma once
 // An Image as a texture drawn over the whole viewport, one texel per pixel when the sizes match
 // (texelFetch, no filtering): how the explorer shows the CPU ray tracer's image.
-#include "core/render/image.h"
-#include "render/shader_program.h"
-
 #include <cstdint>
 #include <string>
+
+#include "core/render/image.h"
+#include "render/shader_program.h"
 
 namespace accelscope {
 

@@ -23,12 +23,14 @@ KdIndex index_kd(const KdTree& tree) {
     }
     for (size_t k = n; k-- > 0;) {
         const KdNode& node = tree.nodes[k];
-        index.refs[k] = node.is_leaf() ? node.count() : index.refs[k + 1] + index.refs[node.right()];
+        index.refs[k] =
+            node.is_leaf() ? node.count() : index.refs[k + 1] + index.refs[node.right()];
     }
     return index;
 }
 
-double kd_sah_contribution(const KdTree& tree, const KdIndex& index, uint32_t node, const SahCost& cost) {
+double kd_sah_contribution(const KdTree& tree, const KdIndex& index, uint32_t node,
+                           const SahCost& cost) {
     if (node >= tree.nodes.size()) return 0.0;
     const KdNode& n = tree.nodes[node];
     const double root = tree.bounds.area();

@@ -1,11 +1,11 @@
 #include "render/line_batch.h"
 
+#include <cstddef>
+#include <glm/gtc/type_ptr.hpp>
+
 #include "render/gl.h"
 #include "render/shaders/box_frag.glsl.h"
 #include "render/shaders/line_vert.glsl.h"
-
-#include <cstddef>
-#include <glm/gtc/type_ptr.hpp>
 
 namespace accelscope {
 
@@ -16,7 +16,8 @@ LineBatch::~LineBatch() {
 
 std::string LineBatch::init() {
     // The box program's fragment shader passes the colour through: shared.
-    if (std::string err = program_.build("line", shaders::k_line_vert, shaders::k_box_frag); !err.empty())
+    if (std::string err = program_.build("line", shaders::k_line_vert, shaders::k_box_frag);
+        !err.empty())
         return err;
     glCreateVertexArrays(1, &vao_);
     glCreateBuffers(1, &vbo_);
@@ -52,7 +53,8 @@ void LineBatch::upload() {
 void LineBatch::draw(const glm::mat4& view_projection) const {
     if (uploaded_ == 0) return;
     program_.use();
-    glUniformMatrix4fv(program_.uniform("u_view_proj"), 1, GL_FALSE, glm::value_ptr(view_projection));
+    glUniformMatrix4fv(program_.uniform("u_view_proj"), 1, GL_FALSE,
+                       glm::value_ptr(view_projection));
     glBindVertexArray(vao_);
     glDisable(GL_DEPTH_TEST);
     // Width 1: wide lines are an error in forward-compatible core contexts; colour carries meaning.

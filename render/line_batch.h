@@ -1,12 +1,12 @@
 #pragma once
 // Coloured line segments in world space, one draw call, drawn over everything (no depth test):
 // the traversal stepper's ray, its current [t_min, t_max] segment and the hit marker.
-#include "core/render/image.h"
-#include "render/shader_program.h"
-
 #include <glm/glm.hpp>
 #include <string>
 #include <vector>
+
+#include "core/render/image.h"
+#include "render/shader_program.h"
 
 namespace accelscope {
 

@@ -6,7 +6,8 @@
 
 namespace accelscope {
 
-std::vector<Triangle> cluster_simplify(std::span<const Triangle> tris, const Aabb& bounds, uint32_t cells) {
+std::vector<Triangle> cluster_simplify(std::span<const Triangle> tris, const Aabb& bounds,
+                                       uint32_t cells) {
     cells = std::max(cells, 1u);
     const glm::vec3 ext = bounds.extent();
     const float longest = std::max({ext.x, ext.y, ext.z});
@@ -14,7 +15,8 @@ std::vector<Triangle> cluster_simplify(std::span<const Triangle> tris, const Aab
     const float inv = float(cells) / longest;
     const glm::uvec3 res = glm::max(glm::uvec3(glm::ceil(ext * inv)), glm::uvec3(1));
     const auto cell_of = [&](const glm::vec3& p) -> uint64_t {
-        const glm::uvec3 c = glm::min(glm::uvec3(glm::max((p - bounds.min) * inv, glm::vec3(0.0f))), res - 1u);
+        const glm::uvec3 c =
+            glm::min(glm::uvec3(glm::max((p - bounds.min) * inv, glm::vec3(0.0f))), res - 1u);
         return (uint64_t(c.z) * res.y + c.y) * res.x + c.x;
     };
     // Corners sorted by cell: each run is one cluster, represented by its mean position.
@@ -27,8 +29,9 @@ std::vector<Triangle> cluster_simplify(std::span<const Triangle> tris, const Aab
         const glm::vec3* v = &tris[t].v0;
         for (uint32_t k = 0; k < 3; ++k) corners[t * 3 + k] = {cell_of(v[k]), uint32_t(t * 3 + k)};
     }
-    std::sort(corners.begin(), corners.end(),
-              [](const Corner& a, const Corner& b) { return a.cell < b.cell || (a.cell == b.cell && a.index < b.index); });
+    std::sort(corners.begin(), corners.end(), [](const Corner& a, const Corner& b) {
+        return a.cell < b.cell || (a.cell == b.cell && a.index < b.index);
+    });
     std::vector<uint32_t> cluster(corners.size());
     std::vector<glm::vec3> position;
     for (size_t i = 0; i < corners.size();) {
@@ -56,16 +59,19 @@ std::vector<Triangle> cluster_simplify(std::span<const Triangle> tris, const Aab
     std::vector<Triangle> out;
     out.reserve(keep.size());
     for (size_t i = 0; i < keep.size(); ++i) {
-        if (i > 0 && keep[i][0] == keep[i - 1][0] && keep[i][1] == keep[i - 1][1] && keep[i][2] == keep[i - 1][2])
+        if (i > 0 && keep[i][0] == keep[i - 1][0] && keep[i][1] == keep[i - 1][1] &&
+            keep[i][2] == keep[i - 1][2])
             continue;
         // The original corner order keeps the triangle's winding.
         const uint32_t t = keep[i][3];
-        out.push_back(Triangle{position[cluster[t * 3]], position[cluster[t * 3 + 1]], position[cluster[t * 3 + 2]]});
+        out.push_back(Triangle{position[cluster[t * 3]], position[cluster[t * 3 + 1]],
+                               position[cluster[t * 3 + 2]]});
     }
     return out;
 }
 
-std::vector<Triangle> simplify_to(std::span<const Triangle> tris, const Aabb& bounds, size_t target) {
+std::vector<Triangle> simplify_to(std::span<const Triangle> tris, const Aabb& bounds,
+                                  size_t target) {
     if (tris.size() <= target) return std::vector<Triangle>(tris.begin(), tris.end());
     // A closed surface clustered with n cells across keeps about c * n^2 triangles: start near the
     // target's n and refine while the result stays within it.

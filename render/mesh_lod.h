@@ -4,20 +4,22 @@
 // of the corners in its cell of a uniform grid over the scene box; triangles whose three corners
 // fall into fewer than three distinct cells vanish, duplicates are dropped. O(N log N) (one sort),
 // about 0.2 s for a million triangles, and the silhouette stays within a cell of the original.
-#include "core/geometry/aabb.h"
-#include "core/geometry/triangle.h"
-
 #include <cstdint>
 #include <span>
 #include <vector>
 
+#include "core/geometry/aabb.h"
+#include "core/geometry/triangle.h"
+
 namespace accelscope {
 
 // Clustering with `cells` cells along the longest axis of `bounds` (cubic cells; >= 1).
-std::vector<Triangle> cluster_simplify(std::span<const Triangle> tris, const Aabb& bounds, uint32_t cells);
+std::vector<Triangle> cluster_simplify(std::span<const Triangle> tris, const Aabb& bounds,
+                                       uint32_t cells);
 
 // The finest clustering with at most `target` triangles (grids tried coarse-to-fine by halving
 // the cell size); the input itself when it already has no more than `target`.
-std::vector<Triangle> simplify_to(std::span<const Triangle> tris, const Aabb& bounds, size_t target);
+std::vector<Triangle> simplify_to(std::span<const Triangle> tris, const Aabb& bounds,
+                                  size_t target);
 
 }  // namespace accelscope

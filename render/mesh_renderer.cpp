@@ -1,19 +1,19 @@
 #include "render/mesh_renderer.h"
 
+#include <algorithm>
+#include <array>
+#include <bit>
+#include <glm/gtc/type_ptr.hpp>
+
 #include "render/gl.h"
 #include "render/mesh_lod.h"
 #include "render/shaders/mesh_frag.glsl.h"
 #include "render/shaders/mesh_vert.glsl.h"
 
-#include <glm/gtc/type_ptr.hpp>
-
-#include <algorithm>
-#include <array>
-#include <bit>
-
 namespace accelscope {
 
-static_assert(sizeof(Triangle) == 9 * sizeof(float), "triangles are uploaded as they lie in memory");
+static_assert(sizeof(Triangle) == 9 * sizeof(float),
+              "triangles are uploaded as they lie in memory");
 
 std::vector<glm::vec3> smooth_normals(std::span<const Triangle> tris) {
     const size_t corners = tris.size() * 3;
@@ -26,7 +26,8 @@ std::vector<glm::vec3> smooth_normals(std::span<const Triangle> tris) {
     std::vector<glm::vec3> face(tris.size());
     for (size_t t = 0; t < tris.size(); ++t) {
         const Triangle& tri = tris[t];
-        face[t] = glm::cross(tri.v1 - tri.v0, tri.v2 - tri.v0);  // length = 2 x area: area weighting
+        face[t] =
+            glm::cross(tri.v1 - tri.v0, tri.v2 - tri.v0);  // length = 2 x area: area weighting
         const glm::vec3* v = &tri.v0;
         for (size_t k = 0; k < 3; ++k) {
             // +0.0f turns -0 into +0 so both spellings of zero share a vertex.
@@ -46,7 +47,8 @@ std::vector<glm::vec3> smooth_normals(std::span<const Triangle> tris) {
         for (size_t k = i; k < j; ++k) {
             const glm::vec3 own = face[keys[k].corner / 3];
             const float own_len = glm::length(own);
-            normals[keys[k].corner] = len > 0.0f ? sum / len : (own_len > 0.0f ? own / own_len : glm::vec3(0, 0, 1));
+            normals[keys[k].corner] =
+                len > 0.0f ? sum / len : (own_len > 0.0f ? own / own_len : glm::vec3(0, 0, 1));
         }
         i = j;
     }
@@ -82,14 +84,16 @@ void MeshRenderer::create(Buffers& b) const {
 void MeshRenderer::fill(Buffers& b, std::span<const Triangle> tris) {
     b.triangles = tris.size();
     // glNamedBufferData rather than immutable storage: a new scene re-specifies the same buffer.
-    glNamedBufferData(b.vbo, GLsizeiptr(tris.size_bytes()), tris.empty() ? nullptr : tris.data(), GL_STATIC_DRAW);
+    glNamedBufferData(b.vbo, GLsizeiptr(tris.size_bytes()), tris.empty() ? nullptr : tris.data(),
+                      GL_STATIC_DRAW);
     const std::vector<glm::vec3> normals = smooth_normals(tris);
     glNamedBufferData(b.normal_vbo, GLsizeiptr(normals.size() * sizeof(glm::vec3)),
                       normals.empty() ? nullptr : normals.data(), GL_STATIC_DRAW);
 }
 
 std::string MeshRenderer::init() {
-    if (std::string err = program_.build("mesh", shaders::k_mesh_vert, shaders::k_mesh_frag); !err.empty())
+    if (std::string err = program_.build("mesh", shaders::k_mesh_vert, shaders::k_mesh_frag);
+        !err.empty())
         return err;
     create(full_);
     create(lod_);
@@ -98,13 +102,14 @@ std::string MeshRenderer::init() {
 
 void MeshRenderer::upload(const Scene& scene, bool lod) {
     fill(full_, scene.triangles);
-    fill(lod_, lod && scene.size() > kLodThreshold ? simplify_to(scene.triangles, scene.bounds, kLodTriangles)
-                                            : std::vector<Triangle>{});
+    fill(lod_, lod && scene.size() > kLodThreshold
+                   ? simplify_to(scene.triangles, scene.bounds, kLodTriangles)
+                   : std::vector<Triangle>{});
     ++generation_;
 }
 
-void MeshRenderer::draw(const glm::mat4& view, const glm::mat4& projection, bool wireframe, bool smooth,
-                        bool lod) const {
+void MeshRenderer::draw(const glm::mat4& view, const glm::mat4& projection, bool wireframe,
+                        bool smooth, bool lod) const {
     const Buffers& b = lod && has_lod() ? lod_ : full_;
     if (b.triangles == 0) return;
     program_.use();
@@ -132,7 +137,8 @@ void MeshRenderer::draw(const glm::mat4& view, const glm::mat4& projection, bool
 }
 
 void MeshRenderer::draw_range(const glm::mat4& view, const glm::mat4& projection, size_t first,
-                              size_t count, const glm::vec3& color, float alpha, bool smooth) const {
+                              size_t count, const glm::vec3& color, float alpha,
+                              bool smooth) const {
     first = std::min(first, full_.triangles);
     count = std::min(count, full_.triangles - first);
     if (count == 0) return;

@@ -2,14 +2,14 @@
 // Rasterises the scene's triangle soup: flat or smooth shading with a headlight, optional wireframe
 // drawn as a second pass (glPolygonMode lines over a polygon-offset fill, so lines win the depth
 // test). Smooth shading reads per-vertex normals computed once at upload (smooth_normals).
-#include "core/scene/scene.h"
-#include "render/shader_program.h"
-
-#include <glm/glm.hpp>
 #include <cstdint>
+#include <glm/glm.hpp>
 #include <span>
 #include <string>
 #include <vector>
+
+#include "core/scene/scene.h"
+#include "render/shader_program.h"
 
 namespace accelscope {
 
@@ -17,7 +17,9 @@ namespace accelscope {
 // the face normals of all triangles with a corner at the same position (bit-exact), normalised; a
 // corner whose average vanishes gets its own face's normal.
 std::vector<glm::vec3> smooth_normals(std::span<const Triangle> tris);
-inline std::vector<glm::vec3> smooth_normals(const Scene& scene) { return smooth_normals(scene.triangles); }
+inline std::vector<glm::vec3> smooth_normals(const Scene& scene) {
+    return smooth_normals(scene.triangles);
+}
 
 class MeshRenderer {
   public:
@@ -33,8 +35,8 @@ class MeshRenderer {
     // kLodTriangles), which the view draws while the camera moves, unless `lod` is false.
     void upload(const Scene& scene, bool lod = true);
     // `lod`: draw the level of detail instead (when there is one).
-    void draw(const glm::mat4& view, const glm::mat4& projection, bool wireframe, bool smooth = false,
-              bool lod = false) const;
+    void draw(const glm::mat4& view, const glm::mat4& projection, bool wireframe,
+              bool smooth = false, bool lod = false) const;
     // Triangles [first, first + count) of the full mesh in one colour; alpha < 1 draws them as a
     // ghost (blended, no depth writes, so whatever is drawn opaque before shows through). The
     // incremental build view draws the inserted triangles (uploaded in insertion order) opaque

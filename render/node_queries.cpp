@@ -21,7 +21,8 @@ BvhIndex index_bvh(const Bvh& bvh, size_t triangles) {
     const std::vector<uint32_t> order = subtree_nodes(bvh, 0);
     for (auto it = order.rbegin(); it != order.rend(); ++it) {
         const BvhNode& node = bvh.nodes[*it];
-        index.prims[*it] = node.is_leaf() ? node.count() : index.prims[node.left()] + index.prims[node.right()];
+        index.prims[*it] =
+            node.is_leaf() ? node.count() : index.prims[node.left()] + index.prims[node.right()];
     }
     return index;
 }

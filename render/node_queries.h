@@ -1,11 +1,11 @@
 #pragma once
 // Per-node facts the explorer shows and selects by, computed from a Bvh's child links: the
 // subtree of a node, its term of the whole-tree SAH cost, and which leaf holds each primitive.
-#include "core/bvh/build_params.h"
-#include "core/bvh/bvh.h"
-
 #include <cstdint>
 #include <vector>
+
+#include "core/bvh/build_params.h"
+#include "core/bvh/bvh.h"
 
 namespace accelscope {
 

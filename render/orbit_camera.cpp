@@ -1,9 +1,8 @@
 #include "render/orbit_camera.h"
 
-#include <glm/gtc/matrix_transform.hpp>
-
 #include <algorithm>
 #include <cmath>
+#include <glm/gtc/matrix_transform.hpp>
 
 namespace accelscope {
 
@@ -19,7 +18,9 @@ void OrbitCamera::reset(const Aabb& scene_bounds) {
     camera_ = Camera::benchmark(bounds_);
 }
 
-void OrbitCamera::orbit(float dx, float dy) { orbit_radians(-dx * kRadiansPerPixel, dy * kRadiansPerPixel); }
+void OrbitCamera::orbit(float dx, float dy) {
+    orbit_radians(-dx * kRadiansPerPixel, dy * kRadiansPerPixel);
+}
 
 void OrbitCamera::orbit_radians(float yaw, float pitch) {
     const glm::vec3 up = glm::normalize(camera_.up);
@@ -30,10 +31,10 @@ void OrbitCamera::orbit_radians(float yaw, float pitch) {
     offset = glm::vec3(glm::rotate(glm::mat4(1.0f), yaw, up) * glm::vec4(offset, 0.0f));
     // Pitch about the camera's right axis, clamped short of the poles.
     const float polar = std::acos(std::clamp(glm::dot(offset / dist, up), -1.0f, 1.0f));
-    const float new_polar =
-        std::clamp(polar - pitch, kPoleMargin, float(M_PI) - kPoleMargin);
+    const float new_polar = std::clamp(polar - pitch, kPoleMargin, float(M_PI) - kPoleMargin);
     const glm::vec3 right = glm::normalize(glm::cross(-offset, up));
-    offset = glm::vec3(glm::rotate(glm::mat4(1.0f), polar - new_polar, right) * glm::vec4(offset, 0.0f));
+    offset =
+        glm::vec3(glm::rotate(glm::mat4(1.0f), polar - new_polar, right) * glm::vec4(offset, 0.0f));
     camera_.eye = camera_.target + offset;
 }
 
@@ -43,8 +44,8 @@ void OrbitCamera::pan(float dx, float dy, float viewport_height) {
     const glm::vec3 up = glm::cross(right, forward);
     // World units per pixel at the target's distance, so the point under the cursor follows it.
     const float dist = glm::length(camera_.target - camera_.eye);
-    const float scale =
-        2.0f * dist * std::tan(glm::radians(camera_.vfov_degrees) * 0.5f) / std::max(viewport_height, 1.0f);
+    const float scale = 2.0f * dist * std::tan(glm::radians(camera_.vfov_degrees) * 0.5f) /
+                        std::max(viewport_height, 1.0f);
     const glm::vec3 move = (-dx * right + dy * up) * scale;
     camera_.eye += move;
     camera_.target += move;
@@ -75,7 +76,8 @@ void OrbitCamera::fly(const glm::vec3& move, float seconds) {
     const glm::vec3 forward = glm::normalize(camera_.target - camera_.eye);
     const glm::vec3 right = glm::normalize(glm::cross(forward, camera_.up));
     const glm::vec3 up = glm::normalize(camera_.up);
-    const glm::vec3 step = (move.x * right + move.y * up + move.z * forward) * (fly_speed() * seconds);
+    const glm::vec3 step =
+        (move.x * right + move.y * up + move.z * forward) * (fly_speed() * seconds);
     camera_.eye += step;
     camera_.target += step;
 }
@@ -85,12 +87,14 @@ void OrbitCamera::look(float dx, float dy) {
     glm::vec3 offset = camera_.target - camera_.eye;
     const float dist = glm::length(offset);
     if (dist <= 0.0f) return;
-    offset = glm::vec3(glm::rotate(glm::mat4(1.0f), -dx * kRadiansPerPixel, up) * glm::vec4(offset, 0.0f));
+    offset = glm::vec3(glm::rotate(glm::mat4(1.0f), -dx * kRadiansPerPixel, up) *
+                       glm::vec4(offset, 0.0f));
     const float polar = std::acos(std::clamp(glm::dot(offset / dist, up), -1.0f, 1.0f));
     const float new_polar =
         std::clamp(polar + dy * kRadiansPerPixel, kPoleMargin, float(M_PI) - kPoleMargin);
     const glm::vec3 right = glm::normalize(glm::cross(offset, up));
-    offset = glm::vec3(glm::rotate(glm::mat4(1.0f), polar - new_polar, right) * glm::vec4(offset, 0.0f));
+    offset =
+        glm::vec3(glm::rotate(glm::mat4(1.0f), polar - new_polar, right) * glm::vec4(offset, 0.0f));
     camera_.target = camera_.eye + offset;
 }
 

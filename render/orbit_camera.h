@@ -1,12 +1,12 @@
 #pragma once
-// The explorer's camera: a core Camera (eye, target, up, vertical fov) moved by orbit, pan and zoom.
-// Its view and projection reproduce the core camera's rays exactly (glm::lookAt builds the same
-// frame as CameraRays: forward, right = forward x up, up' = right x forward; glm::perspective the
-// same tan(fov/2) scaling), so the raster view and the CPU ray tracer show the same picture.
+// The explorer's camera: a core Camera (eye, target, up, vertical fov) moved by orbit, pan and
+// zoom. Its view and projection reproduce the core camera's rays exactly (glm::lookAt builds the
+// same frame as CameraRays: forward, right = forward x up, up' = right x forward; glm::perspective
+// the same tan(fov/2) scaling), so the raster view and the CPU ray tracer show the same picture.
+#include <glm/glm.hpp>
+
 #include "core/geometry/aabb.h"
 #include "core/render/camera.h"
-
-#include <glm/glm.hpp>
 
 namespace accelscope {
 

@@ -12,7 +12,12 @@ std::vector<OverlayNode> overlay_nodes(const Bvh& bvh, const SahCost& cost) {
     for (uint32_t i = 0; i < bvh.nodes.size(); ++i) {
         const BvhNode& n = bvh.nodes[i];
         OverlayNode& o = out[i];
-        o = OverlayNode{n.bmin, n.bmax, i, index.depth[i], {kInvalidId, kInvalidId}, index.prims[i],
+        o = OverlayNode{n.bmin,
+                        n.bmax,
+                        i,
+                        index.depth[i],
+                        {kInvalidId, kInvalidId},
+                        index.prims[i],
                         sah_contribution(bvh, i, cost)};
         if (!n.is_leaf()) o.child = {n.left(), n.right()};
     }

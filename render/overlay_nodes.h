@@ -6,21 +6,21 @@
 //            to the voxel), a leaf's voxel; entry i = node i (ALGORITHMS.md section 3).
 //   grid:    the non-empty cells (ALGORITHMS.md section 2), all at depth 0 with no children, in
 //            increasing cell index; id = the cell index, prims = its reference count.
-#include "core/bvh/build_params.h"
-#include "core/bvh/bvh.h"
-#include "core/grid/grid.h"
-#include "core/kdtree/kd_node.h"
-
 #include <array>
 #include <cstdint>
 #include <glm/glm.hpp>
 #include <vector>
 
+#include "core/bvh/build_params.h"
+#include "core/bvh/bvh.h"
+#include "core/grid/grid.h"
+#include "core/kdtree/kd_node.h"
+
 namespace accelscope {
 
 struct OverlayNode {
     glm::vec3 bmin{0.0f}, bmax{0.0f};
-    uint32_t id = 0;     // the structure's node id (grid: cell index); increasing along the table
+    uint32_t id = 0;  // the structure's node id (grid: cell index); increasing along the table
     uint32_t depth = 0;
     std::array<uint32_t, 2> child{kInvalidId, kInvalidId};  // table indices; kInvalidId: a leaf
     uint32_t prims = 0;  // primitives (kd: references) in the subtree; grid: the cell's references
@@ -31,7 +31,8 @@ struct OverlayNode {
 
 std::vector<OverlayNode> overlay_nodes(const Bvh& bvh, const SahCost& cost);
 std::vector<OverlayNode> overlay_nodes(const KdTree& tree, const SahCost& cost);
-// sah: the cell's term of the grid cost figure, (K_T + K_I * refs) * SA(cell) / SA(grid) (grid_stats.h).
+// sah: the cell's term of the grid cost figure, (K_T + K_I * refs) * SA(cell) / SA(grid)
+// (grid_stats.h).
 std::vector<OverlayNode> overlay_nodes(const Grid& grid, const SahCost& cost);
 
 }  // namespace accelscope

@@ -3,13 +3,13 @@
 // ray the CPU renderer traces there), its closest hit, and the part of the structure it selects:
 // a BVH's leaf holding the hit triangle, a kd-tree's leaf whose voxel contains the hit point, a
 // grid's cell containing the hit point.
+#include <cstdint>
+
 #include "core/accel/accel.h"
 #include "core/bvh/bvh.h"
 #include "core/render/camera.h"
 #include "core/scene/scene.h"
 #include "render/node_queries.h"
-
-#include <cstdint>
 
 namespace accelscope {
 
@@ -22,7 +22,7 @@ struct Pick {
 Pick pick_pixel(const Scene& scene, const Bvh& bvh, const BvhIndex& index, const Camera& camera,
                 uint32_t x, uint32_t y, uint32_t width, uint32_t height);
 // Any kind; `bvh_index` is needed (and read) only for a BVH.
-Pick pick_pixel(const Scene& scene, const Accel& accel, const BvhIndex* bvh_index, const Camera& camera,
-                uint32_t x, uint32_t y, uint32_t width, uint32_t height);
+Pick pick_pixel(const Scene& scene, const Accel& accel, const BvhIndex* bvh_index,
+                const Camera& camera, uint32_t x, uint32_t y, uint32_t width, uint32_t height);
 
 }  // namespace accelscope

@@ -7,17 +7,17 @@
 // size (1/64 + 1/4 + 1 of the rays: 27% more work in all), and each finished pass is handed out
 // as soon as it is done, so a moved camera shows a coarse image after a few milliseconds instead
 // of a stale one until the full image is ready. The viewport draws any pass stretched over it.
-#include "core/accel/accel.h"
-#include "core/bvh/bvh.h"
-#include "core/render/render_settings.h"
-#include "core/scene/scene.h"
-
 #include <atomic>
 #include <functional>
 #include <memory>
 #include <mutex>
 #include <optional>
 #include <thread>
+
+#include "core/accel/accel.h"
+#include "core/bvh/bvh.h"
+#include "core/render/render_settings.h"
+#include "core/scene/scene.h"
 
 namespace accelscope {
 
@@ -37,7 +37,8 @@ class RaytraceJob {
 
     // Renders `settings` of `scene` (which must outlive the job) over `bvh`, unless these are the
     // settings and tree of the render running or last finished. Returns whether it started one.
-    bool request(const Scene& scene, std::shared_ptr<const Bvh> bvh, const RenderSettings& settings) {
+    bool request(const Scene& scene, std::shared_ptr<const Bvh> bvh,
+                 const RenderSettings& settings) {
         return request(scene, Accel{StructureKind::Bvh, std::move(bvh), {}, {}}, settings);
     }
     // The same over a structure of any kind (shared: the job holds it while rendering).
@@ -50,10 +51,13 @@ class RaytraceJob {
     // The newest finished pass not yet taken (an older one not taken is dropped); each is handed
     // out once.
     std::optional<RaytracePass> take();
-    // Passes at 1/8 and 1/2 resolution before the full one (on by default); off: the full image only.
+    // Passes at 1/8 and 1/2 resolution before the full one (on by default); off: the full image
+    // only.
     void set_progressive(bool on) { progressive_ = on; }
     // Called on the worker thread with every finished pass, before it can be taken (tests, logs).
-    void set_pass_callback(std::function<void(const RaytracePass&)> fn) { on_pass_ = std::move(fn); }
+    void set_pass_callback(std::function<void(const RaytracePass&)> fn) {
+        on_pass_ = std::move(fn);
+    }
     // Passes the running / last request has finished.
     uint32_t passes_done() const { return passes_done_.load(); }
 
@@ -72,7 +76,7 @@ class RaytraceJob {
     std::atomic<uint32_t> passes_done_{0};
     std::atomic<bool> running_{false};
     std::atomic<double> progress_{0.0};
-    std::optional<RenderSettings> last_;  // what the running / last render was asked
+    std::optional<RenderSettings> last_;    // what the running / last render was asked
     const void* last_structure_ = nullptr;  // the running / last request's structure
 };
 

@@ -1,6 +1,7 @@
 #pragma once
-// Reads the bound read framebuffer (an OffscreenTarget, or the window's back buffer before the swap)
-// into an Image with y = 0 at the top, the camera's and PNG's convention (GL's rows go bottom-up).
+// Reads the bound read framebuffer (an OffscreenTarget, or the window's back buffer before the
+// swap) into an Image with y = 0 at the top, the camera's and PNG's convention (GL's rows go
+// bottom-up).
 #include "core/render/image.h"
 
 namespace accelscope {

@@ -23,7 +23,8 @@ SceneView::~SceneView() {
 }
 
 // Clear and mesh into the bound framebuffer.
-void SceneView::draw_mesh_pass(uint32_t width, uint32_t height, const ViewSettings& s, bool lod) const {
+void SceneView::draw_mesh_pass(uint32_t width, uint32_t height, const ViewSettings& s,
+                               bool lod) const {
     glViewport(0, 0, GLsizei(width), GLsizei(height));
     glClearColor(s.background.r, s.background.g, s.background.b, 1.0f);
     glClearDepth(1.0);
@@ -35,7 +36,8 @@ void SceneView::draw_mesh_pass(uint32_t width, uint32_t height, const ViewSettin
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
     if (s.show_mesh)
-        mesh_.draw(camera_.view(), camera_.projection(float(width) / float(height)), s.wireframe, s.smooth, lod);
+        mesh_.draw(camera_.view(), camera_.projection(float(width) / float(height)), s.wireframe,
+                   s.smooth, lod);
     ++mesh_passes_;
     lod_passes_ += lod;
 }
@@ -60,9 +62,11 @@ bool SceneView::refresh_cache(const CacheKey& key) const {
     glCreateRenderbuffers(1, &cache_color_);
     glCreateRenderbuffers(1, &cache_depth_);
     glNamedRenderbufferStorage(cache_color_, GL_RGBA8, GLsizei(key.width), GLsizei(key.height));
-    glNamedRenderbufferStorage(cache_depth_, GLenum(key.depth_format), GLsizei(key.width), GLsizei(key.height));
+    glNamedRenderbufferStorage(cache_depth_, GLenum(key.depth_format), GLsizei(key.width),
+                               GLsizei(key.height));
     glNamedFramebufferRenderbuffer(cache_fbo_, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, cache_color_);
-    const GLenum attach = key.depth_format == GL_DEPTH24_STENCIL8 ? GL_DEPTH_STENCIL_ATTACHMENT : GL_DEPTH_ATTACHMENT;
+    const GLenum attach =
+        key.depth_format == GL_DEPTH24_STENCIL8 ? GL_DEPTH_STENCIL_ATTACHMENT : GL_DEPTH_ATTACHMENT;
     glNamedFramebufferRenderbuffer(cache_fbo_, attach, GL_RENDERBUFFER, cache_depth_);
     cache_key_ = CacheKey{};  // contents undefined until the next mesh pass
     if (glCheckNamedFramebufferStatus(cache_fbo_, GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
@@ -86,12 +90,17 @@ int draw_framebuffer_depth_format() {
     glGetIntegerv(GL_SAMPLES, &samples);
     if (samples > 0) return 0;  // a multisampled frame cannot take a single-sampled depth blit
     GLint type = GL_NONE;
-    glGetFramebufferAttachmentParameteriv(GL_DRAW_FRAMEBUFFER, depth_att, GL_FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE, &type);
+    glGetFramebufferAttachmentParameteriv(GL_DRAW_FRAMEBUFFER, depth_att,
+                                          GL_FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE, &type);
     if (type == GL_NONE) return 0;
-    glGetFramebufferAttachmentParameteriv(GL_DRAW_FRAMEBUFFER, depth_att, GL_FRAMEBUFFER_ATTACHMENT_DEPTH_SIZE, &depth_bits);
-    glGetFramebufferAttachmentParameteriv(GL_DRAW_FRAMEBUFFER, stencil_att, GL_FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE, &type);
+    glGetFramebufferAttachmentParameteriv(GL_DRAW_FRAMEBUFFER, depth_att,
+                                          GL_FRAMEBUFFER_ATTACHMENT_DEPTH_SIZE, &depth_bits);
+    glGetFramebufferAttachmentParameteriv(GL_DRAW_FRAMEBUFFER, stencil_att,
+                                          GL_FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE, &type);
     if (type != GL_NONE)
-        glGetFramebufferAttachmentParameteriv(GL_DRAW_FRAMEBUFFER, stencil_att, GL_FRAMEBUFFER_ATTACHMENT_STENCIL_SIZE, &stencil_bits);
+        glGetFramebufferAttachmentParameteriv(GL_DRAW_FRAMEBUFFER, stencil_att,
+                                              GL_FRAMEBUFFER_ATTACHMENT_STENCIL_SIZE,
+                                              &stencil_bits);
     if (depth_bits == 24 && stencil_bits == 8) return GL_DEPTH24_STENCIL8;
     if (depth_bits == 24 && stencil_bits == 0) return GL_DEPTH_COMPONENT24;
     return 0;
@@ -113,8 +122,17 @@ void SceneView::draw(uint32_t width, uint32_t height, const ViewSettings& s) con
     const size_t max_boxes = s.lod_while_moving && moving ? ViewSettings::kMovingBoxes : ~size_t(0);
     bool drawn = false;
     if (cache_on_) {
-        CacheKey key{view, proj, width, height, s.show_mesh, s.wireframe, s.smooth, lod, s.background,
-                     mesh_.generation(), draw_framebuffer_depth_format()};
+        CacheKey key{view,
+                     proj,
+                     width,
+                     height,
+                     s.show_mesh,
+                     s.wireframe,
+                     s.smooth,
+                     lod,
+                     s.background,
+                     mesh_.generation(),
+                     draw_framebuffer_depth_format()};
         GLint target = 0;
         glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &target);
         if (refresh_cache(key)) {
@@ -128,14 +146,17 @@ void SceneView::draw(uint32_t width, uint32_t height, const ViewSettings& s) con
             glDisable(GL_SCISSOR_TEST);  // blits are scissored
             const bool frame_hit = frame_valid_ && frame_show_boxes_ == s.show_boxes &&
                                    frame_boxes_generation_ == boxes_.generation();
-            // Depth always comes from the mesh pass; colour from the boxes-over-mesh image when valid.
-            glBlitNamedFramebuffer(cache_fbo_, GLuint(target), 0, 0, GLint(width), GLint(height), 0, 0,
-                                   GLint(width), GLint(height),
-                                   frame_hit ? GL_DEPTH_BUFFER_BIT : GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT,
-                                   GL_NEAREST);
+            // Depth always comes from the mesh pass; colour from the boxes-over-mesh image when
+            // valid.
+            glBlitNamedFramebuffer(
+                cache_fbo_, GLuint(target), 0, 0, GLint(width), GLint(height), 0, 0, GLint(width),
+                GLint(height),
+                frame_hit ? GL_DEPTH_BUFFER_BIT : GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT,
+                GL_NEAREST);
             if (frame_hit) {
-                glBlitNamedFramebuffer(frame_fbo_, GLuint(target), 0, 0, GLint(width), GLint(height), 0, 0,
-                                       GLint(width), GLint(height), GL_COLOR_BUFFER_BIT, GL_NEAREST);
+                glBlitNamedFramebuffer(frame_fbo_, GLuint(target), 0, 0, GLint(width),
+                                       GLint(height), 0, 0, GLint(width), GLint(height),
+                                       GL_COLOR_BUFFER_BIT, GL_NEAREST);
                 return;
             }
             drawn = true;
@@ -155,7 +176,8 @@ void SceneView::draw(uint32_t width, uint32_t height, const ViewSettings& s) con
     glDisable(GL_DEPTH_TEST);
     // A frame with only part of the boxes (a moving camera) is not kept: the next still frame
     // draws them all.
-    if (cache_on_ && drawn && frame_fbo_ && (!s.show_boxes || max_boxes >= boxes_.instance_count())) {
+    if (cache_on_ && drawn && frame_fbo_ &&
+        (!s.show_boxes || max_boxes >= boxes_.instance_count())) {
         // Keep this frame's 3D view for the next frames while nothing changes.
         GLint target = 0;
         glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &target);

@@ -6,13 +6,13 @@
 // into the frame and draw the boxes over it, depth-tested against the cached depth. A second
 // colour target keeps the mesh with the boxes drawn over it, reused while the box instances and the
 // mesh pass are unchanged (a still camera: one blit a frame).
+#include <cstdint>
+#include <string>
+
 #include "render/box_overlay.h"
 #include "render/mesh_renderer.h"
 #include "render/offscreen_target.h"
 #include "render/orbit_camera.h"
-
-#include <cstdint>
-#include <string>
 
 namespace accelscope {
 

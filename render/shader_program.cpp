@@ -1,8 +1,8 @@
 #include "render/shader_program.h"
 
-#include "render/gl.h"
-
 #include <utility>
+
+#include "render/gl.h"
 
 namespace accelscope {
 

@@ -6,8 +6,8 @@
 
 namespace accelscope {
 
-inline void advance_auto_play(bool& playing, double& clock, float speed, double dt, size_t& position,
-                              size_t end) {
+inline void advance_auto_play(bool& playing, double& clock, float speed, double dt,
+                              size_t& position, size_t end) {
     if (!playing) return;
     clock += dt * double(speed);
     const auto advance = size_t(clock);

@@ -1,14 +1,14 @@
 // Boxes panel: which node boxes the overlay draws and how they are coloured, with a legend. For a
 // kd-tree the boxes are its split planes and leaf voxels; a grid's non-empty cells are always
 // coloured by reference count (render/overlay_nodes.h).
+#include <algorithm>
+
 #include "core/render/color_map.h"
 #include "render/box_overlay.h"
 #include "ui/imgui_include.h"
 #include "ui/panels.h"
 #include "ui/param_widgets.h"
 #include "ui/range_slider.h"
-
-#include <algorithm>
 
 namespace accelscope {
 
@@ -42,7 +42,8 @@ void draw_value_legend(BoxColorMode mode, const char* count_name, const BoxValue
     const float width = ImGui::GetContentRegionAvail().x, height = 14.0f;
     ImDrawList* dl = ImGui::GetWindowDrawList();
     for (int i = 0; i < kSteps; ++i) {
-        const float x0 = origin.x + width * float(i) / kSteps, x1 = origin.x + width * float(i + 1) / kSteps;
+        const float x0 = origin.x + width * float(i) / kSteps,
+                    x1 = origin.x + width * float(i + 1) / kSteps;
         dl->AddRectFilled(ImVec2(x0, origin.y), ImVec2(x1, origin.y + height),
                           to_imgui(viridis((float(i) + 0.5f) / float(kSteps))));
     }
@@ -91,8 +92,8 @@ void draw_boxes_panel(ExplorerState& state) {
         s.depth_max = uint32_t(hi);
     }
     if (ImGui::IsItemHovered())
-        ImGui::SetTooltip("drag either handle: boxes from depth %d to %d (0 = root, deepest %u)", lo, hi,
-                          state.tree_depth);
+        ImGui::SetTooltip("drag either handle: boxes from depth %d to %d (0 = root, deepest %u)",
+                          lo, hi, state.tree_depth);
     ImGui::Checkbox("leaves only", &s.leaves_only);
     ImGui::Checkbox("hide boxes outside the selected subtree", &s.hide_unlit);
     tooltip("with a node selected: draw only its subtree (otherwise the rest is dimmed)");

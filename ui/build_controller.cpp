@@ -1,9 +1,9 @@
 #include "ui/build_controller.h"
 
-#include "ui/build_structure.h"
-
 #include <chrono>
 #include <cstdio>
+
+#include "ui/build_structure.h"
 
 namespace accelscope {
 
@@ -13,26 +13,30 @@ bool same_cost(const SahCost& a, const SahCost& b) { return a.kt == b.kt && a.ki
 
 bool same_params(const BvhBuildParams& a, const BvhBuildParams& b) {
     return a.builder == b.builder && same_cost(a.cost, b.cost) && a.max_leaf == b.max_leaf &&
-           a.min_leaf == b.min_leaf && a.bins == b.bins && a.max_depth == b.max_depth && a.parallel == b.parallel;
+           a.min_leaf == b.min_leaf && a.bins == b.bins && a.max_depth == b.max_depth &&
+           a.parallel == b.parallel;
 }
 
 bool same_params(const KdBuildParams& a, const KdBuildParams& b) {
-    return same_cost(a.cost, b.cost) && a.empty_bonus == b.empty_bonus && a.max_depth == b.max_depth &&
-           a.min_leaf == b.min_leaf && a.ropes == b.ropes;
+    return same_cost(a.cost, b.cost) && a.empty_bonus == b.empty_bonus &&
+           a.max_depth == b.max_depth && a.min_leaf == b.min_leaf && a.ropes == b.ropes;
 }
 
 bool same_params(const GridBuildParams& a, const GridBuildParams& b) {
-    return a.lambda == b.lambda && a.exact_overlap == b.exact_overlap && a.max_resolution == b.max_resolution &&
-           a.parallel == b.parallel;
+    return a.lambda == b.lambda && a.exact_overlap == b.exact_overlap &&
+           a.max_resolution == b.max_resolution && a.parallel == b.parallel;
 }
 
 // Only the parameters of the kind built count (another kind's edits do not rebuild).
 bool same_params(const AccelBuildParams& a, const AccelBuildParams& b) {
     if (a.kind != b.kind) return false;
     switch (a.kind) {
-        case StructureKind::Bvh: return same_params(a.bvh, b.bvh);
-        case StructureKind::Kdtree: return same_params(a.kd, b.kd);
-        case StructureKind::Grid: return same_params(a.grid, b.grid);
+        case StructureKind::Bvh:
+            return same_params(a.bvh, b.bvh);
+        case StructureKind::Kdtree:
+            return same_params(a.kd, b.kd);
+        case StructureKind::Grid:
+            return same_params(a.grid, b.grid);
     }
     return true;
 }
@@ -44,8 +48,8 @@ std::string seconds_text(double s) {
 }
 
 std::string built_text(const BuiltStructure& s) {
-    return "built " + s.name + " in " + seconds_text(s.seconds) + ", " + std::to_string(s.summary.nodes) +
-           (s.kind == StructureKind::Grid ? " cells" : " nodes");
+    return "built " + s.name + " in " + seconds_text(s.seconds) + ", " +
+           std::to_string(s.summary.nodes) + (s.kind == StructureKind::Grid ? " cells" : " nodes");
 }
 
 }  // namespace
@@ -56,8 +60,11 @@ void BuildController::build_now(ExplorerState& state, const AccelBuildParams& pa
     sync_active(state);
 }
 
-void BuildController::start(ExplorerState& state, const AccelBuildParams& params, bool replace_active) {
-    if (job_.running()) state.log.info(structure_title(job_.params()) + " build cancelled: replaced by a new build");
+void BuildController::start(ExplorerState& state, const AccelBuildParams& params,
+                            bool replace_active) {
+    if (job_.running())
+        state.log.info(structure_title(job_.params()) +
+                       " build cancelled: replaced by a new build");
     job_.start(scene_, params);
     replace_active_ = replace_active;
     replace_serial_ = state.structures.active_serial();
@@ -75,8 +82,9 @@ void BuildController::take_outcome(ExplorerState& state) {
         state.log.error(what + " build gave an empty structure (no triangles)");
         return;
     }
-    const BuiltStructure& s = replace_active_ ? state.structures.replace(replace_serial_, std::move(out->structure))
-                                              : state.structures.add(std::move(out->structure));
+    const BuiltStructure& s =
+        replace_active_ ? state.structures.replace(replace_serial_, std::move(out->structure))
+                        : state.structures.add(std::move(out->structure));
     state.log.info(built_text(s) + (replace_active_ ? " (auto-rebuild)" : ""));
 }
 
@@ -102,7 +110,8 @@ bool BuildController::update(ExplorerState& state, Clock::time_point now) {
     if (state.build_requested) {
         state.build_requested = false;
         change_pending_ = false;
-        if (validate(next_build_params(state)).empty()) start(state, next_build_params(state), false);
+        if (validate(next_build_params(state)).empty())
+            start(state, next_build_params(state), false);
     }
     const AccelBuildParams params = next_build_params(state);
     if (!params_seen_ || !same_params(last_params_, params)) {

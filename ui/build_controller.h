@@ -4,11 +4,11 @@
 // (Build button; auto-rebuild a short while after the last parameter change, cancelling a running
 // build), cancels, moves finished builds into the structure list, logs what happened, and keeps
 // the state's view of the active structure (stats, has_bvh, ...) in step with the list.
+#include <chrono>
+
 #include "core/scene/scene.h"
 #include "ui/build_job.h"
 #include "ui/explorer_state.h"
-
-#include <chrono>
 
 namespace accelscope {
 
@@ -40,13 +40,13 @@ class BuildController {
 
     const Scene& scene_;
     BuildJob job_;
-    bool replace_active_ = false;    // the running build replaces the structure active at its start
-    uint32_t replace_serial_ = 0;    // that structure (0: none, the result is added)
-    bool params_seen_ = false;       // last_params_ holds a value
-    AccelBuildParams last_params_;   // the parameters the last update saw
-    bool change_pending_ = false;    // auto-rebuild: a change waits for the delay
+    bool replace_active_ = false;   // the running build replaces the structure active at its start
+    uint32_t replace_serial_ = 0;   // that structure (0: none, the result is added)
+    bool params_seen_ = false;      // last_params_ holds a value
+    AccelBuildParams last_params_;  // the parameters the last update saw
+    bool change_pending_ = false;   // auto-rebuild: a change waits for the delay
     Clock::time_point changed_at_;
-    uint32_t synced_serial_ = 0;     // the active structure the state shows (0: none)
+    uint32_t synced_serial_ = 0;  // the active structure the state shows (0: none)
 };
 
 }  // namespace accelscope

@@ -1,8 +1,8 @@
 #include "ui/build_job.h"
 
-#include "ui/build_structure.h"
-
 #include <chrono>
+
+#include "ui/build_structure.h"
 
 namespace accelscope {
 
@@ -12,7 +12,8 @@ BuildJob::~BuildJob() {
 }
 
 void BuildJob::join_returned() {
-    std::erase_if(stopping_, [](const Stopping& s) { return s.shared->done.load(std::memory_order_acquire); });
+    std::erase_if(stopping_,
+                  [](const Stopping& s) { return s.shared->done.load(std::memory_order_acquire); });
 }
 
 void BuildJob::start(const Scene& scene, const AccelBuildParams& params) {
@@ -31,7 +32,8 @@ void BuildJob::start(const Scene& scene, const AccelBuildParams& params) {
         job.progress = [shared](double f) {
             // Tasks report from several threads: keep the largest fraction seen.
             double seen = shared->progress.load(std::memory_order_relaxed);
-            while (f > seen && !shared->progress.compare_exchange_weak(seen, f, std::memory_order_relaxed)) {
+            while (f > seen &&
+                   !shared->progress.compare_exchange_weak(seen, f, std::memory_order_relaxed)) {
             }
         };
         BuildOutcome out;
@@ -50,9 +52,7 @@ void BuildJob::cancel() {
     if (running()) thread_.request_stop();
 }
 
-bool BuildJob::running() const {
-    return shared_ && !shared_->done.load(std::memory_order_acquire);
-}
+bool BuildJob::running() const { return shared_ && !shared_->done.load(std::memory_order_acquire); }
 
 double BuildJob::progress() const {
     return shared_ ? shared_->progress.load(std::memory_order_relaxed) : 0.0;

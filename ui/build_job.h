@@ -3,16 +3,16 @@
 // (core build_accel and its statistics) with a JobControl whose progress
 // the UI reads each frame and whose stop token Cancel requests. The UI thread never waits for a
 // build: a build replaced by a new one is asked to stop and joined once it has returned.
-#include "core/accel/accel_build.h"
-#include "core/scene/scene.h"
-#include "ui/structure_list.h"
-
 #include <atomic>
 #include <memory>
 #include <mutex>
 #include <optional>
 #include <thread>
 #include <vector>
+
+#include "core/accel/accel_build.h"
+#include "core/scene/scene.h"
+#include "ui/structure_list.h"
 
 namespace accelscope {
 
@@ -57,7 +57,7 @@ class BuildJob {
     std::shared_ptr<Shared> shared_;
     AccelBuildParams params_;
     std::vector<Stopping> stopping_;  // replaced builds, asked to stop, not yet returned
-    std::jthread thread_;  // last member: joined before the rest is destroyed
+    std::jthread thread_;             // last member: joined before the rest is destroyed
 };
 
 }  // namespace accelscope

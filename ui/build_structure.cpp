@@ -4,7 +4,8 @@
 
 namespace accelscope {
 
-BuiltStructure build_structure(const Scene& scene, const AccelBuildParams& params, const JobControl& job) {
+BuiltStructure build_structure(const Scene& scene, const AccelBuildParams& params,
+                               const JobControl& job) {
     const auto t0 = std::chrono::steady_clock::now();
     BuiltStructure s;
     s.kind = params.kind;

@@ -11,6 +11,7 @@ namespace accelscope {
 
 // Unnamed (StructureList names it). When the job was stopped the structure is empty and its
 // statistics are not computed.
-BuiltStructure build_structure(const Scene& scene, const AccelBuildParams& params, const JobControl& job = {});
+BuiltStructure build_structure(const Scene& scene, const AccelBuildParams& params,
+                               const JobControl& job = {});
 
 }  // namespace accelscope

@@ -2,6 +2,13 @@
 // What the explorer's panels read and edit. Panels never run algorithms (ARCHITECTURE.md): they
 // edit parameters and raise requests; the app acts on them between UI and drawing, so one build
 // function serves the panel, the CLI and the tests alike.
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <unordered_set>
+#include <vector>
+
 #include "core/accel/accel.h"
 #include "core/accel/accel_build.h"
 #include "core/bvh/build_params.h"
@@ -16,13 +23,6 @@
 #include "ui/replay_state.h"
 #include "ui/stepper_state.h"
 #include "ui/structure_list.h"
-
-#include <array>
-#include <cstdint>
-#include <memory>
-#include <string>
-#include <unordered_set>
-#include <vector>
 
 namespace accelscope {
 
@@ -49,8 +49,8 @@ struct ExplorerState {
     std::string scene_name;
     uint64_t scene_triangles = 0;
 
-    // Structure: the kind and parameters of the next build (params: a BVH's; kd_params, grid_params:
-    // ALGORITHMS.md sections 3 and 2), and what the last build gave.
+    // Structure: the kind and parameters of the next build (params: a BVH's; kd_params,
+    // grid_params: ALGORITHMS.md sections 3 and 2), and what the last build gave.
     StructureKind kind = StructureKind::Bvh;
     BvhBuildParams params;
     KdBuildParams kd_params;
@@ -80,9 +80,9 @@ struct ExplorerState {
     bool frame_all_requested = false;        // View panel: fit the scene bounds
     bool frame_selection_requested = false;  // View panel: fit the selected node's box
     bool fly_camera = false;                 // WASD/QE + right-drag look instead of orbit/pan
-    uint32_t tree_depth = 0;   // deepest node of the current tree (slider range)
-    uint64_t boxes_drawn = 0;  // instances in the overlay after the last selection
-    BoxValueRange box_range;   // the overlay's SAH-cost / primitive-count range (legend)
+    uint32_t tree_depth = 0;                 // deepest node of the current tree (slider range)
+    uint64_t boxes_drawn = 0;                // instances in the overlay after the last selection
+    BoxValueRange box_range;  // the overlay's SAH-cost / primitive-count range (legend)
 
     // Inspection of the active structure: a shared copy of it and its lookups (set by the app
     // whenever the active structure changes; the ray-traced view's job holds it while rendering),
@@ -93,7 +93,8 @@ struct ExplorerState {
     std::shared_ptr<const BvhIndex> tree_index;
     Accel accel;                              // empty kind-less default: Bvh with no tree
     std::shared_ptr<const KdIndex> kd_index;  // accel is a kd-tree
-    std::shared_ptr<const std::vector<uint32_t>> grid_cells;  // accel is a grid: its non-empty cells, increasing
+    std::shared_ptr<const std::vector<uint32_t>>
+        grid_cells;  // accel is a grid: its non-empty cells, increasing
     uint32_t selected_node = kInvalidId;
     bool reveal_selected = false;  // tree view: open the selected node's ancestors and scroll to it
     std::unordered_set<uint32_t> tree_open;
@@ -101,10 +102,12 @@ struct ExplorerState {
     // Ray-traced view: the viewport shows the CPU renderer's image in raytrace_mode.
     bool raytrace = false;
     RenderMode raytrace_mode = RenderMode::Shaded;
-    bool raytrace_running = false;     // set by the app each frame
-    double raytrace_progress = 0.0;    // 0..1 of the running render
-    uint32_t raytrace_scale = 0;       // heatmap modes: the count at the top of the shown image's colour bar
-    uint32_t raytrace_pass_scale = 1;  // the shown image is at 1/scale of the view's resolution (progressive)
+    bool raytrace_running = false;   // set by the app each frame
+    double raytrace_progress = 0.0;  // 0..1 of the running render
+    uint32_t raytrace_scale =
+        0;  // heatmap modes: the count at the top of the shown image's colour bar
+    uint32_t raytrace_pass_scale =
+        1;  // the shown image is at 1/scale of the view's resolution (progressive)
 
     // Traversal stepper (panel "Stepper").
     StepperState stepper;
@@ -121,13 +124,13 @@ struct ExplorerState {
     // Scenes and the menu bar: the shown scene's spec, the recent specs (newest first), the
     // panels shown (View menu; index as panel_names() in ui/panels.h) and the requests the menu,
     // the file browser and drag-and-drop raise for the app.
-    std::string scene_spec;            // as load_scene takes it ("" = the bundled default)
+    std::string scene_spec;                     // as load_scene takes it ("" = the bundled default)
     std::vector<std::string> scene_extensions;  // supported file extensions (file browser filter)
     std::vector<std::string> procedural_specs;  // "procedural:NAME" entries the browser lists
     std::vector<std::string> recent;
     std::array<bool, kPanelCount> panel_open = make_panels_open();
-    std::string open_requested;        // a SCENE spec to load ("" = none)
-    bool loading = false;              // set by the app while a scene loads
+    std::string open_requested;  // a SCENE spec to load ("" = none)
+    bool loading = false;        // set by the app while a scene loads
     std::string loading_spec;
     bool screenshot_requested = false;  // File > Screenshot (as F12)
     bool quit_requested = false;        // File > Quit
@@ -139,9 +142,13 @@ inline AccelBuildParams next_build_params(const ExplorerState& s) {
 }
 
 // The stepper's overlay is shown: its panel is open and it has a traced ray.
-inline bool stepper_shown(const ExplorerState& s) { return s.panel_open[kStepperPanel] && s.stepper.has_trace(); }
+inline bool stepper_shown(const ExplorerState& s) {
+    return s.panel_open[kStepperPanel] && s.stepper.has_trace();
+}
 
 // The optimisation replay's overlay is shown: its panel is open and it has a recording.
-inline bool replay_shown(const ExplorerState& s) { return s.panel_open[kReplayPanel] && s.replay.has_recording(); }
+inline bool replay_shown(const ExplorerState& s) {
+    return s.panel_open[kReplayPanel] && s.replay.has_recording();
+}
 
 }  // namespace accelscope

@@ -16,12 +16,13 @@ class FileBrowser {
     };
 
     // `extensions`: lower case with the dot (".obj"), as supported_extensions() gives them.
-    explicit FileBrowser(std::vector<std::string> extensions) : extensions_(std::move(extensions)) {}
+    explicit FileBrowser(std::vector<std::string> extensions)
+        : extensions_(std::move(extensions)) {}
 
     // Lists `dir` (made absolute); on failure keeps the previous folder and returns the error.
     std::string open(const std::filesystem::path& dir);
     std::string refresh() { return open(dir_); }
-    std::string up();                              // the parent folder
+    std::string up();                             // the parent folder
     std::string enter(const std::string& child);  // a sub-folder of the current one
 
     bool accepts(const std::filesystem::path& file) const;  // supported extension?

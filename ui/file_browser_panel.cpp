@@ -1,11 +1,11 @@
 // "Open scene" panel: the file browser (ui/file_browser.h) on the current folder, a path field,
 // the procedural scenes and the recent ones; choosing one raises state.open_requested.
+#include <cstring>
+#include <memory>
+
 #include "ui/file_browser.h"
 #include "ui/imgui_include.h"
 #include "ui/panels.h"
-
-#include <cstring>
-#include <memory>
 
 namespace accelscope {
 
@@ -48,7 +48,8 @@ void draw_file_browser_panel(ExplorerState& state) {
         std::error_code ec;
         if (std::filesystem::is_directory(typed, ec))
             navigated(browser->open(typed));
-        else if (std::strncmp(path, "procedural:", 11) == 0 || std::filesystem::is_regular_file(typed, ec))
+        else if (std::strncmp(path, "procedural:", 11) == 0 ||
+                 std::filesystem::is_regular_file(typed, ec))
             state.open_requested = path;
         else
             error = std::string(path) + ": no such file or folder";
@@ -78,7 +79,8 @@ void draw_file_browser_panel(ExplorerState& state) {
     ImGui::EndChild();
     if (!enter.empty()) navigated(browser->enter(enter));
     ImGui::TextDisabled("double-click a file to open it, a folder to enter it");
-    if (ImGui::BeginCombo("Recent", state.recent.empty() ? "(none)" : state.recent.front().c_str())) {
+    if (ImGui::BeginCombo("Recent",
+                          state.recent.empty() ? "(none)" : state.recent.front().c_str())) {
         for (const std::string& spec : state.recent)
             if (ImGui::Selectable(spec.c_str())) state.open_requested = spec;
         ImGui::EndCombo();

@@ -1,11 +1,11 @@
 #pragma once
 // What the node inspector shows of a uniform grid cell (ALGORITHMS.md section 2): its
 // coordinates, box and references. Gathered here, drawn by the panel.
-#include "core/grid/grid.h"
-
 #include <cstdint>
 #include <glm/glm.hpp>
 #include <vector>
+
+#include "core/grid/grid.h"
 
 namespace accelscope {
 

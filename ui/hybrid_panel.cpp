@@ -2,12 +2,12 @@
 // (ALGORITHMS.md section 8). Both predicted total-time lines T(R) = build + R * per-ray over the
 // ray count on log-log axes, the sampled point (the grid's cost measured on the ray sample), the
 // measured totals at R when verified, the break-even R* and the choice.
-#include "ui/imgui_include.h"
-#include "ui/panels.h"
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+
+#include "ui/imgui_include.h"
+#include "ui/panels.h"
 
 namespace accelscope {
 
@@ -23,20 +23,27 @@ struct LogPlot {
     ImVec2 at(double rays, double seconds) const {
         const double fx = (std::log10(rays) - x0) / (x1 - x0);
         const double fy = (std::log10(std::max(seconds, 1e-30)) - y0) / (y1 - y0);
-        return ImVec2(origin.x + float(fx) * size.x, origin.y + size.y - float(std::clamp(fy, 0.0, 1.0)) * size.y);
+        return ImVec2(origin.x + float(fx) * size.x,
+                      origin.y + size.y - float(std::clamp(fy, 0.0, 1.0)) * size.y);
     }
 };
 
 void draw_plot(const HybridPanelState& s, const HybridDecision& d) {
     const double r0 = HybridPanelState::kMinRays, r1 = HybridPanelState::kMaxRays;
-    double lo = std::min(total_time(d.grid_build_s, d.grid_ray_s, r0), total_time(d.hier_build_s, d.hier_ray_s, r0));
-    double hi = std::max(total_time(d.grid_build_s, d.grid_ray_s, r1), total_time(d.hier_build_s, d.hier_ray_s, r1));
+    double lo = std::min(total_time(d.grid_build_s, d.grid_ray_s, r0),
+                         total_time(d.hier_build_s, d.hier_ray_s, r0));
+    double hi = std::max(total_time(d.grid_build_s, d.grid_ray_s, r1),
+                         total_time(d.hier_build_s, d.hier_ray_s, r1));
     if (s.verification) {
         lo = std::min({lo, s.verification->total_grid_s, s.verification->total_hier_s});
         hi = std::max({hi, s.verification->total_grid_s, s.verification->total_hier_s});
     }
-    LogPlot p{ImGui::GetCursorScreenPos(), ImVec2(ImGui::GetContentRegionAvail().x, 180.0f), std::log10(r0),
-              std::log10(r1), std::floor(std::log10(lo)), std::ceil(std::log10(hi))};
+    LogPlot p{ImGui::GetCursorScreenPos(),
+              ImVec2(ImGui::GetContentRegionAvail().x, 180.0f),
+              std::log10(r0),
+              std::log10(r1),
+              std::floor(std::log10(lo)),
+              std::ceil(std::log10(hi))};
     if (p.y1 <= p.y0) p.y1 = p.y0 + 1.0;
     ImDrawList* dl = ImGui::GetWindowDrawList();
     const ImVec2 end(p.origin.x + p.size.x, p.origin.y + p.size.y);
@@ -69,14 +76,19 @@ void draw_plot(const HybridPanelState& s, const HybridDecision& d) {
     // R, the sampled point (the grid's measured sample) and the measured totals at R.
     const float xr = p.at(d.rays, 1.0).x;
     dl->AddLine(ImVec2(xr, p.origin.y), ImVec2(xr, end.y), IM_COL32(255, 255, 120, 120), 1.0f);
-    dl->AddCircleFilled(p.at(double(d.sample_rays), total_time(d.grid_build_s, d.grid_ray_s, d.sample_rays)), 4.0f,
-                        kGridColor);
+    dl->AddCircleFilled(
+        p.at(double(d.sample_rays), total_time(d.grid_build_s, d.grid_ray_s, d.sample_rays)), 4.0f,
+        kGridColor);
     if (s.verification) {
-        dl->AddRectFilled(ImVec2(p.at(d.rays, s.verification->total_grid_s).x - 4, p.at(d.rays, s.verification->total_grid_s).y - 4),
-                          ImVec2(p.at(d.rays, s.verification->total_grid_s).x + 4, p.at(d.rays, s.verification->total_grid_s).y + 4),
+        dl->AddRectFilled(ImVec2(p.at(d.rays, s.verification->total_grid_s).x - 4,
+                                 p.at(d.rays, s.verification->total_grid_s).y - 4),
+                          ImVec2(p.at(d.rays, s.verification->total_grid_s).x + 4,
+                                 p.at(d.rays, s.verification->total_grid_s).y + 4),
                           kGridColor);
-        dl->AddRectFilled(ImVec2(p.at(d.rays, s.verification->total_hier_s).x - 4, p.at(d.rays, s.verification->total_hier_s).y - 4),
-                          ImVec2(p.at(d.rays, s.verification->total_hier_s).x + 4, p.at(d.rays, s.verification->total_hier_s).y + 4),
+        dl->AddRectFilled(ImVec2(p.at(d.rays, s.verification->total_hier_s).x - 4,
+                                 p.at(d.rays, s.verification->total_hier_s).y - 4),
+                          ImVec2(p.at(d.rays, s.verification->total_hier_s).x + 4,
+                                 p.at(d.rays, s.verification->total_hier_s).y + 4),
                           kHierColor);
     }
     char label[64];
@@ -100,8 +112,9 @@ void draw_hybrid_panel(ExplorerState& state) {
         return;
     }
     HybridPanelState& s = state.hybrid;
-    ImGui::TextWrapped("Grid or hierarchy (HKH11): build the grid, trace a ray sample through it, predict the "
-                       "BVH's costs from calibrated constants, compare the total times at R rays.");
+    ImGui::TextWrapped(
+        "Grid or hierarchy (HKH11): build the grid, trace a ray sample through it, predict the "
+        "BVH's costs from calibrated constants, compare the total times at R rays.");
     float log_r = float(std::log10(s.rays));
     if (ImGui::SliderFloat("log10 R", &log_r, float(std::log10(HybridPanelState::kMinRays)),
                            float(std::log10(HybridPanelState::kMaxRays)), "%.1f"))
@@ -124,8 +137,8 @@ void draw_hybrid_panel(ExplorerState& state) {
     draw_plot(s, d);
     ImGui::TextColored(ImVec4(1.0f, 0.6f, 0.16f, 1), "grid");
     ImGui::SameLine();
-    ImGui::Text("%ux%ux%u: build %.3g s (measured), %.3g us/ray (sample of %u)", d.grid_res.x, d.grid_res.y,
-                d.grid_res.z, d.grid_build_s, d.grid_ray_s * 1e6, d.sample_rays);
+    ImGui::Text("%ux%ux%u: build %.3g s (measured), %.3g us/ray (sample of %u)", d.grid_res.x,
+                d.grid_res.y, d.grid_res.z, d.grid_build_s, d.grid_ray_s * 1e6, d.sample_rays);
     ImGui::TextColored(ImVec4(0.31f, 0.63f, 1.0f, 1), "BVH");
     ImGui::SameLine();
     ImGui::Text("build %.3g s, %.3g us/ray (predicted)", d.hier_build_s, d.hier_ray_s * 1e6);
@@ -138,10 +151,12 @@ void draw_hybrid_panel(ExplorerState& state) {
     if (s.verification) {
         const HybridVerification& v = *s.verification;
         ImGui::Separator();
-        ImGui::Text("measured at R: grid %.4g s, BVH %.4g s -> best %s%s", v.total_grid_s, v.total_hier_s,
-                    choice_name(v.best), v.extrapolated ? " (scaled from fewer rays)" : "");
-        ImGui::Text("prediction error: grid %+.0f%%, BVH %+.0f%%; choice %s", v.err_total_grid * 100.0,
-                    v.err_total_hier * 100.0, v.choice_correct ? "right" : "wrong");
+        ImGui::Text("measured at R: grid %.4g s, BVH %.4g s -> best %s%s", v.total_grid_s,
+                    v.total_hier_s, choice_name(v.best),
+                    v.extrapolated ? " (scaled from fewer rays)" : "");
+        ImGui::Text("prediction error: grid %+.0f%%, BVH %+.0f%%; choice %s",
+                    v.err_total_grid * 100.0, v.err_total_hier * 100.0,
+                    v.choice_correct ? "right" : "wrong");
     }
     ImGui::TextDisabled("constants: %s", s.constants_source.c_str());
     ImGui::End();

@@ -3,16 +3,16 @@
 // for the loaded scene (ALGORITHMS.md section 8). The panel sets the expected ray count and asks;
 // the app (app/explorer_hybrid.h) runs core decide() (and verify()) on a background job and puts
 // the result here.
-#include "core/hybrid/decide.h"
-
 #include <optional>
 #include <string>
+
+#include "core/hybrid/decide.h"
 
 namespace accelscope {
 
 struct HybridPanelState {
-    double rays = 1e5;     // R, the expected ray count
-    bool verify = false;   // also build the BVH and trace, to show the measured points
+    double rays = 1e5;       // R, the expected ray count
+    bool verify = false;     // also build the BVH and trace, to show the measured points
     bool requested = false;  // Decide button; the app clears it
     bool running = false;    // set by the app
     double progress = 0.0;

@@ -1,8 +1,8 @@
 #include "ui/inspector_widgets.h"
 
-#include "ui/imgui_include.h"
-
 #include <cstdio>
+
+#include "ui/imgui_include.h"
 
 namespace accelscope {
 
@@ -27,7 +27,8 @@ void hex_dump(const void* p, size_t size, size_t offset) {
         char text[128];
         int len = std::snprintf(text, sizeof text, "%08zx ", offset + line);
         for (size_t i = line; i < size && i < line + 16; ++i)
-            len += std::snprintf(text + len, sizeof text - size_t(len), "%s%02x", (i % 4 == 0) ? " " : "", b[i]);
+            len += std::snprintf(text + len, sizeof text - size_t(len), "%s%02x",
+                                 (i % 4 == 0) ? " " : "", b[i]);
         ImGui::TextUnformatted(text);
     }
 }

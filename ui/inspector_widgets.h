@@ -1,11 +1,11 @@
 #pragma once
 // Widgets the node inspector's sections share: a clickable link to a relative, a hex dump of a
 // node's bytes, and a line of primitive ids.
-#include "ui/explorer_state.h"
-
 #include <cstddef>
 #include <cstdint>
 #include <vector>
+
+#include "ui/explorer_state.h"
 
 namespace accelscope {
 

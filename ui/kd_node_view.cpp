@@ -5,8 +5,8 @@
 
 namespace accelscope {
 
-KdNodeView kd_node_view(const KdTree& tree, const KdIndex& index, uint32_t node, const SahCost& cost,
-                        size_t max_prims) {
+KdNodeView kd_node_view(const KdTree& tree, const KdIndex& index, uint32_t node,
+                        const SahCost& cost, size_t max_prims) {
     KdNodeView v;
     if (node >= tree.nodes.size()) return v;
     v.node = node;
@@ -20,7 +20,8 @@ KdNodeView kd_node_view(const KdTree& tree, const KdIndex& index, uint32_t node,
     v.refs = index.refs[node];
     if (v.leaf) {
         const uint32_t n = std::min<uint32_t>(v.raw.count(), uint32_t(max_prims));
-        v.prims.assign(tree.prim_index.begin() + v.raw.offset(), tree.prim_index.begin() + v.raw.offset() + n);
+        v.prims.assign(tree.prim_index.begin() + v.raw.offset(),
+                       tree.prim_index.begin() + v.raw.offset() + n);
     } else {
         v.left = node + 1;  // the left child is the next node (depth-first order)
         v.right = v.raw.right();

@@ -21,7 +21,8 @@ void draw_menu_bar(ExplorerState& state) {
         ImGui::EndMenu();
     }
     if (ImGui::BeginMenu("View")) {
-        for (size_t i = 0; i < kPanelCount; ++i) ImGui::MenuItem(panel_names()[i], nullptr, &state.panel_open[i]);
+        for (size_t i = 0; i < kPanelCount; ++i)
+            ImGui::MenuItem(panel_names()[i], nullptr, &state.panel_open[i]);
         ImGui::EndMenu();
     }
     if (state.loading) {

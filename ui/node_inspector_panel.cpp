@@ -3,6 +3,10 @@
 // step 1), links to its relatives (clicking one selects it), and its bytes as laid out in memory.
 // A kd-tree node: the same with its 8 bytes decoded field by field; a grid cell: its box and
 // references.
+#include <algorithm>
+#include <cstring>
+#include <vector>
+
 #include "core/bvh/insertion_replay.h"
 #include "ui/active_structure.h"
 #include "ui/grid_cell_view.h"
@@ -10,10 +14,6 @@
 #include "ui/inspector_widgets.h"
 #include "ui/kd_node_view.h"
 #include "ui/panels.h"
-
-#include <algorithm>
-#include <cstring>
-#include <vector>
 
 namespace accelscope {
 
@@ -33,9 +33,11 @@ void draw_kd_node(ExplorerState& state) {
     if (v.leaf)
         prim_list(v.raw.count(), v.prims);
     else
-        ImGui::Text("%u references in its subtree, split %c = %.6g", v.refs, "xyz"[v.raw.axis()], double(v.raw.split()));
+        ImGui::Text("%u references in its subtree, split %c = %.6g", v.refs, "xyz"[v.raw.axis()],
+                    double(v.raw.split()));
     const double total = active ? active->summary.cost : 0.0;
-    ImGui::Text("SAH contribution %.5f (%.2f%% of %.3f)", v.sah, total > 0.0 ? 100.0 * v.sah / total : 0.0, total);
+    ImGui::Text("SAH contribution %.5f (%.2f%% of %.3f)", v.sah,
+                total > 0.0 ? 100.0 * v.sah / total : 0.0, total);
     const size_t count = tree.nodes.size();
     inspector_link(state, "parent", v.parent, count);
     ImGui::SameLine();
@@ -48,7 +50,8 @@ void draw_kd_node(ExplorerState& state) {
     hex_dump(v.bytes.data(), v.bytes.size(), size_t(v.node) * sizeof(KdNode));
     // Field by field (core decode_kd_node): where the bits sit, what they mean, then the bits.
     for (const KdNodeField& f : v.fields) {
-        ImGui::Text("%-15s word %u [%u:%u] -> %s", f.name.c_str(), f.word, f.hi, f.lo, f.meaning.c_str());
+        ImGui::Text("%-15s word %u [%u:%u] -> %s", f.name.c_str(), f.word, f.hi, f.lo,
+                    f.meaning.c_str());
         ImGui::TextDisabled("  %s", f.bits.c_str());
     }
 }
@@ -101,20 +104,23 @@ void draw_node_inspector_panel(ExplorerState& state) {
     ImGui::Text("surface area %.4g", double(node.box().area()));
     if (node.is_leaf()) {
         const auto first = bvh->prim_index.begin() + node.first;
-        prim_list(node.count(), std::vector<uint32_t>(first, first + std::min(node.count(), kShownPrims)));
+        prim_list(node.count(),
+                  std::vector<uint32_t>(first, first + std::min(node.count(), kShownPrims)));
     } else {
-        ImGui::Text("%u primitives in its subtree, split axis %c", index.prims[n], "xyz?"[node.axis()]);
+        ImGui::Text("%u primitives in its subtree, split axis %c", index.prims[n],
+                    "xyz?"[node.axis()]);
     }
     const double sah = sah_contribution(*bvh, n, state.built_params.cost);
     ImGui::Text("SAH contribution %.5f (%.2f%% of %.3f)", sah,
-                state.stats.sah_cost > 0.0 ? 100.0 * sah / state.stats.sah_cost : 0.0, state.stats.sah_cost);
+                state.stats.sah_cost > 0.0 ? 100.0 * sah / state.stats.sah_cost : 0.0,
+                state.stats.sah_cost);
 
     if (!node.is_leaf()) {
         // BHH13 inefficiency (section 5 step 1) from the node's and its children's boxes; the
         // measure the optimisation selects by is marked.
-        const InefficiencyMeasures m =
-            inefficiency_measures(double(node.box().area()), double(bvh->nodes[node.left()].box().area()),
-                                  double(bvh->nodes[node.right()].box().area()));
+        const InefficiencyMeasures m = inefficiency_measures(
+            double(node.box().area()), double(bvh->nodes[node.left()].box().area()),
+            double(bvh->nodes[node.right()].box().area()));
         const InsertionMeasure used = state.params.insertion.measure;
         const auto row = [&](const char* name, double v, InsertionMeasure which) {
             ImGui::Text("%s%-6s %.5g", used == which ? "* " : "  ", name, v);
@@ -127,8 +133,9 @@ void draw_node_inspector_panel(ExplorerState& state) {
         ImGui::SameLine();
         row("M_comb", m.comb, InsertionMeasure::Comb);
         if (ImGui::IsItemHovered())
-            ImGui::SetTooltip("M_sum = SA(N) / mean SA(children), M_min = SA(N) / min SA(children), "
-                              "M_area = SA(N), M_comb = M_sum * M_min * M_area; * = the measure selected");
+            ImGui::SetTooltip(
+                "M_sum = SA(N) / mean SA(children), M_min = SA(N) / min SA(children), "
+                "M_area = SA(N), M_comb = M_sum * M_min * M_area; * = the measure selected");
     }
 
     const size_t count = bvh->nodes.size();
@@ -145,12 +152,12 @@ void draw_node_inspector_panel(ExplorerState& state) {
     hex_dump(&node, sizeof(BvhNode), size_t(n) * sizeof(BvhNode));
     ImGui::TextDisabled("row 1: bmin f32 x3, first u32");
     ImGui::TextDisabled("row 2: bmax f32 x3, count_axis u32");
-    ImGui::Text("first      %u (%s)", node.first, node.is_leaf() ? "offset into prim_index" : "left child");
+    ImGui::Text("first      %u (%s)", node.first,
+                node.is_leaf() ? "offset into prim_index" : "left child");
     ImGui::Text("count_axis 0x%08x: count %u, axis %u", node.count_axis, node.count(), node.axis());
     ImGui::Text("parents[%u]: 4 bytes at offset %zu", n, size_t(n) * sizeof(uint32_t));
     hex_dump(&parent, sizeof parent, size_t(n) * sizeof(uint32_t));
-    if (parent == kInvalidId)
-        ImGui::TextDisabled("0xffffffff: the root has no parent");
+    if (parent == kInvalidId) ImGui::TextDisabled("0xffffffff: the root has no parent");
     ImGui::End();
 }
 

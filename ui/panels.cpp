@@ -1,15 +1,16 @@
 #include "ui/panels.h"
 
-#include "ui/imgui_include.h"
-
 #include <algorithm>
 #include <optional>
+
+#include "ui/imgui_include.h"
 
 namespace accelscope {
 
 const std::array<const char*, kPanelCount>& panel_names() {
     static const std::array<const char*, kPanelCount> names = {
-        "Structure", "Boxes", "View", "Statistics", "Structures", "Messages", "Tree", "Node inspector", "Stepper", "Replay", "Hybrid", "Open scene"};
+        "Structure", "Boxes",          "View",    "Statistics", "Structures", "Messages",
+        "Tree",      "Node inspector", "Stepper", "Replay",     "Hybrid",     "Open scene"};
     return names;
 }
 
@@ -19,7 +20,8 @@ void draw_panels(ExplorerState& state) {
     // may move the panels afterwards. A hidden panel (View menu) is not begun at all.
     constexpr float kWidth = 330.0f;
     const ImVec2 display = ImGui::GetIO().DisplaySize;
-    const auto place = [&](size_t panel, ImVec2 pos, ImVec2 size, std::optional<bool> collapsed = {}) {
+    const auto place = [&](size_t panel, ImVec2 pos, ImVec2 size,
+                           std::optional<bool> collapsed = {}) {
         if (!state.panel_open[panel]) return false;
         ImGui::SetNextWindowPos(pos, ImGuiCond_FirstUseEver);
         ImGui::SetNextWindowSize(size, ImGuiCond_FirstUseEver);
@@ -47,11 +49,15 @@ void draw_panels(ExplorerState& state) {
     // Tree view and node inspector side by side at the top, between the two columns.
     if (place(6, ImVec2(350, 30), ImVec2(290, 250))) draw_tree_panel(state);
     if (place(7, ImVec2(650, 30), ImVec2(330, 340))) draw_node_inspector_panel(state);
-    // The stepper (closed at first: View > Stepper, or `view --stepper-pixel`) over the right column.
-    if (place(kStepperPanel, ImVec2(std::max(350.0f, display.x - 490.0f), 30), ImVec2(480, std::max(300.0f, display.y - 40.0f))))
+    // The stepper (closed at first: View > Stepper, or `view --stepper-pixel`) over the right
+    // column.
+    if (place(kStepperPanel, ImVec2(std::max(350.0f, display.x - 490.0f), 30),
+              ImVec2(480, std::max(300.0f, display.y - 40.0f))))
         draw_stepper_panel(state);
-    // The optimisation replay (closed at first: View > Replay, or `view --replay`), also on the right.
-    if (place(kReplayPanel, ImVec2(std::max(350.0f, display.x - 490.0f), 30), ImVec2(480, std::max(300.0f, display.y - 40.0f))))
+    // The optimisation replay (closed at first: View > Replay, or `view --replay`), also on the
+    // right.
+    if (place(kReplayPanel, ImVec2(std::max(350.0f, display.x - 490.0f), 30),
+              ImVec2(480, std::max(300.0f, display.y - 40.0f))))
         draw_replay_panel(state);
     // The hybrid decision (closed at first: View > Hybrid, or `view --hybrid R`) in the middle.
     if (place(kHybridPanel, ImVec2(350, 30), ImVec2(520, 540))) draw_hybrid_panel(state);

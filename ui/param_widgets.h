@@ -1,17 +1,18 @@
 #pragma once
 // Small ImGui widgets the parameter panels share: every field limited to the range core
 // validate() accepts, so a panel never holds a value a build would refuse.
-#include "ui/imgui_include.h"
-
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
+
+#include "ui/imgui_include.h"
 
 namespace accelscope {
 
 // An unsigned field edited as an int, clamped to [lo, hi] (InputInt itself does not clamp); the
 // tooltip gives the help text and the range.
-inline void input_uint(const char* label, uint32_t& value, uint32_t lo, uint32_t hi, const char* help) {
+inline void input_uint(const char* label, uint32_t& value, uint32_t lo, uint32_t hi,
+                       const char* help) {
     int v = int(value);
     if (ImGui::InputInt(label, &v)) value = uint32_t(std::clamp<int64_t>(v, lo, hi));
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s (%u..%u)", help, lo, hi);

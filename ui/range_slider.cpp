@@ -18,7 +18,8 @@ int range_slider_pick(int lo, int hi, float at) {
     return std::abs(at - float(lo)) <= std::abs(at - float(hi)) ? 0 : 1;
 }
 
-bool range_slider_int(const char* label, int& lo, int& hi, int min, int max, RangeSliderTrack* track) {
+bool range_slider_int(const char* label, int& lo, int& hi, int min, int max,
+                      RangeSliderTrack* track) {
     ImGuiWindow* window = ImGui::GetCurrentWindow();
     if (window->SkipItems) return false;
     if (max < min) max = min;
@@ -40,11 +41,14 @@ bool range_slider_int(const char* label, int& lo, int& hi, int min, int max, Ran
     // labels are.
     char values[48];
     std::snprintf(values, sizeof values, "%d..%d  ", min, max);
-    const float width = std::max(ImGui::CalcItemWidth() - ImGui::CalcTextSize(values).x, 4.0f * style.GrabMinSize);
+    const float width =
+        std::max(ImGui::CalcItemWidth() - ImGui::CalcTextSize(values).x, 4.0f * style.GrabMinSize);
     const ImVec2 pos = window->DC.CursorPos;
     const ImRect frame(pos, ImVec2(pos.x + width, pos.y + text_size.y + 2 * style.FramePadding.y));
-    const ImRect total(frame.Min, ImVec2(frame.Max.x + (text_size.x > 0 ? style.ItemInnerSpacing.x + text_size.x : 0),
-                                          frame.Max.y));
+    const ImRect total(
+        frame.Min,
+        ImVec2(frame.Max.x + (text_size.x > 0 ? style.ItemInnerSpacing.x + text_size.x : 0),
+               frame.Max.y));
     ImGui::ItemSize(total, style.FramePadding.y);
     if (!ImGui::ItemAdd(total, id, &frame)) return false;
 
@@ -54,7 +58,9 @@ bool range_slider_int(const char* label, int& lo, int& hi, int min, int max, Ran
     const int span = std::max(max - min, 1);
     auto x_of = [&](int v) { return x0 + (x1 - x0) * float(v - min) / float(span); };
     if (track) *track = RangeSliderTrack{x0, x1, 0.5f * (frame.Min.y + frame.Max.y)};
-    auto value_at = [&](float x) { return float(min) + (x - x0) / std::max(x1 - x0, 1.0f) * float(span); };
+    auto value_at = [&](float x) {
+        return float(min) + (x - x0) / std::max(x1 - x0, 1.0f) * float(span);
+    };
 
     bool hovered = false, held = false;
     ImGui::ButtonBehavior(frame, id, &hovered, &held, ImGuiButtonFlags_PressedOnClick);
@@ -72,7 +78,9 @@ bool range_slider_int(const char* label, int& lo, int& hi, int min, int max, Ran
 
     // Frame, the selected span, the two handles.
     ImDrawList* draw = window->DrawList;
-    const ImU32 bg = ImGui::GetColorU32(held ? ImGuiCol_FrameBgActive : hovered ? ImGuiCol_FrameBgHovered : ImGuiCol_FrameBg);
+    const ImU32 bg = ImGui::GetColorU32(held      ? ImGuiCol_FrameBgActive
+                                        : hovered ? ImGuiCol_FrameBgHovered
+                                                  : ImGuiCol_FrameBg);
     ImGui::RenderFrame(frame.Min, frame.Max, bg, true, style.FrameRounding);
     const float y0 = frame.Min.y + 2.0f, y1 = frame.Max.y - 2.0f;
     draw->AddRectFilled(ImVec2(x_of(lo), y0 + 3.0f), ImVec2(x_of(hi), y1 - 3.0f),
@@ -81,7 +89,8 @@ bool range_slider_int(const char* label, int& lo, int& hi, int min, int max, Ran
     for (int k = 0; k < 2; ++k) {
         const float cx = x_of(k == 0 ? lo : hi);
         draw->AddRectFilled(ImVec2(cx - grab_w * 0.5f, y0), ImVec2(cx + grab_w * 0.5f, y1),
-                            ImGui::GetColorU32(active_handle == k ? ImGuiCol_SliderGrabActive : ImGuiCol_SliderGrab),
+                            ImGui::GetColorU32(active_handle == k ? ImGuiCol_SliderGrabActive
+                                                                  : ImGuiCol_SliderGrab),
                             style.GrabRounding);
     }
     // The values go beside the bar, where no handle can cover them (text_size leaves room).

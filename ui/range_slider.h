@@ -11,7 +11,8 @@ struct RangeSliderTrack {
 
 // Edits [lo, hi] within [min, max]; returns true when either value changed. Values outside the
 // range are clamped into it first. `track` (optional) receives the handles' track, for the tests.
-bool range_slider_int(const char* label, int& lo, int& hi, int min, int max, RangeSliderTrack* track = nullptr);
+bool range_slider_int(const char* label, int& lo, int& hi, int min, int max,
+                      RangeSliderTrack* track = nullptr);
 
 // The handle a press at slider position `at` (in value units) picks: 0 = lo, 1 = hi. Exposed for
 // the tests.

@@ -12,7 +12,8 @@ inline constexpr Rgba8 kSibling{60, 230, 80, 255};     // the chosen position: t
 inline constexpr Rgba8 kParent{255, 255, 255, 255};    // the new parent F (a freed node)
 inline constexpr Rgba8 kRefit{80, 160, 255, 255};      // the node a refit event names
 inline constexpr Rgba8 kTree{150, 120, 220, 255};      // incremental build: the tree built so far
-inline constexpr Rgba8 kGlobalUpdate{255, 170, 60, 255};  // incremental build: global updates (curve)
+inline constexpr Rgba8 kGlobalUpdate{255, 170, 60,
+                                     255};  // incremental build: global updates (curve)
 
 // A candidate's colour: x = its induced cost's place in the search's range (0 = lowest). The
 // darkest fifth of viridis is left out: it would vanish against the dark background.

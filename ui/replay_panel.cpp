@@ -120,9 +120,11 @@ void cost_curve(ReplayState& s) {
     // Incremental builds: the global updates as shaded spans (under the curve).
     for (const auto& g : r.global_updates) {
         const Rgba8 c = replay_colors::kGlobalUpdate;
-        dl->AddRectFilled(ImVec2(px(g.begin), p0.y + 1), ImVec2(std::max(px(g.end), px(g.begin) + 1.0f), p1.y - 1),
+        dl->AddRectFilled(ImVec2(px(g.begin), p0.y + 1),
+                          ImVec2(std::max(px(g.end), px(g.begin) + 1.0f), p1.y - 1),
                           IM_COL32(c.r, c.g, c.b, 60));
-        dl->AddLine(ImVec2(px(g.begin), p0.y + 1), ImVec2(px(g.begin), p1.y - 1), IM_COL32(c.r, c.g, c.b, 255), 1.5f);
+        dl->AddLine(ImVec2(px(g.begin), p0.y + 1), ImVec2(px(g.begin), p1.y - 1),
+                    IM_COL32(c.r, c.g, c.b, 255), 1.5f);
     }
     dl->AddText(ImVec2(origin.x, p0.y), IM_COL32(200, 200, 200, 255), top);
     dl->AddText(ImVec2(origin.x, p1.y - ImGui::GetTextLineHeight()), IM_COL32(200, 200, 200, 255),
@@ -163,17 +165,19 @@ void cost_curve(ReplayState& s) {
         s.playing = false;
     }
     if (ImGui::IsItemHovered())
-        ImGui::SetTooltip(r.global_updates.empty()
-                              ? "click or drag to move the replay there; faint lines: pass ends"
-                              : "click or drag to move the replay there; orange spans: global updates "
-                                "(BHH13 passes), faint lines: pass ends");
+        ImGui::SetTooltip(
+            r.global_updates.empty()
+                ? "click or drag to move the replay there; faint lines: pass ends"
+                : "click or drag to move the replay there; orange spans: global updates "
+                  "(BHH13 passes), faint lines: pass ends");
     ImGui::SetCursorScreenPos(ImVec2(origin.x, p1.y + 2));
     ImGui::TextDisabled("events 0 .. %zu (x); the marker: event %zu, cost %.6g", r.events.size(),
                         s.position, s.step.cost);
 }
 
 void search_events_combo(ReplayState& s) {
-    static constexpr SearchEvents kOptions[] = {SearchEvents::Auto, SearchEvents::On, SearchEvents::Off};
+    static constexpr SearchEvents kOptions[] = {SearchEvents::Auto, SearchEvents::On,
+                                                SearchEvents::Off};
     const auto name = [](SearchEvents e) {
         return e == SearchEvents::Auto ? "auto" : e == SearchEvents::On ? "on" : "off";
     };
@@ -183,9 +187,10 @@ void search_events_combo(ReplayState& s) {
         ImGui::EndCombo();
     }
     if (ImGui::IsItemHovered())
-        ImGui::SetTooltip("record the candidates and refits of every insertion's search (about 100 events of "
-                          "16 bytes per triangle); auto: on up to %zu triangles",
-                          kRecordSearchEventsMaxPrims);
+        ImGui::SetTooltip(
+            "record the candidates and refits of every insertion's search (about 100 events of "
+            "16 bytes per triangle); auto: on up to %zu triangles",
+            kRecordSearchEventsMaxPrims);
 }
 
 // The streaming preview: BHH15 on a background job, chunks nearest the camera first, the view
@@ -197,8 +202,9 @@ void stream_controls(ReplayState& s, const std::string& err) {
     int chunks = int(st.chunks);
     if (ImGui::InputInt("chunks", &chunks))
         st.chunks = uint32_t(std::clamp<int64_t>(chunks, 1, ReplayState::Stream::kMaxChunks));
-    if (ImGui::IsItemHovered()) ImGui::SetTooltip("the scene arrives in this many chunks, nearest the camera first (1..%u)",
-                                                  ReplayState::Stream::kMaxChunks);
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("the scene arrives in this many chunks, nearest the camera first (1..%u)",
+                          ReplayState::Stream::kMaxChunks);
     ImGui::SliderFloat("delay", &st.delay_ms, 0.0f, ReplayState::Stream::kMaxDelayMs, "%.0f ms",
                        ImGuiSliderFlags_AlwaysClamp);
     tooltip("pause after each chunk: how fast the geometry arrives");
@@ -206,8 +212,9 @@ void stream_controls(ReplayState& s, const std::string& err) {
     if (ImGui::Button(st.running ? "Restart" : "Start")) st.start_requested = true;
     ImGui::EndDisabled();
     if (ImGui::IsItemHovered())
-        ImGui::SetTooltip("build the scene's BVH incrementally from the camera outwards (the BHH15 parameters "
-                          "above, order aside), ray-tracing the view from the tree after every chunk");
+        ImGui::SetTooltip(
+            "build the scene's BVH incrementally from the camera outwards (the BHH15 parameters "
+            "above, order aside), ray-tracing the view from the tree after every chunk");
     ImGui::SameLine();
     ImGui::BeginDisabled(!st.running);
     if (ImGui::Button("Stop")) st.stop_requested = true;
@@ -223,11 +230,15 @@ void stream_controls(ReplayState& s, const std::string& err) {
             st.shown = false;
             st.stop_requested = true;
         }
-        ImGui::ProgressBar(st.total ? float(double(st.inserted) / double(st.total)) : 0.0f, ImVec2(-1.0f, 0.0f));
+        ImGui::ProgressBar(st.total ? float(double(st.inserted) / double(st.total)) : 0.0f,
+                           ImVec2(-1.0f, 0.0f));
         ImGui::Text("%llu / %llu triangles, chunk %u / %u, %u previews, %.2f s%s",
-                    static_cast<unsigned long long>(st.inserted), static_cast<unsigned long long>(st.total),
-                    st.chunks_done, st.chunks, st.renders, st.seconds,
-                    st.finished ? ", done" : st.running ? "" : ", stopped");
+                    static_cast<unsigned long long>(st.inserted),
+                    static_cast<unsigned long long>(st.total), st.chunks_done, st.chunks,
+                    st.renders, st.seconds,
+                    st.finished  ? ", done"
+                    : st.running ? ""
+                                 : ", stopped");
     }
     ImGui::TreePop();
 }
@@ -253,9 +264,10 @@ void draw_replay_panel(ExplorerState& state) {
     const bool incremental_source = s.source == RecordingKind::IncrementalBuild;
     const bool can_record = incremental_source || state.tree;
     if (!can_record)
-        ImGui::TextDisabled(state.structures.active()
-                                ? "the active structure is not a BVH: BHH13 optimises BVHs (make a BVH active)"
-                                : "build a BVH first: BHH13 optimises the active structure");
+        ImGui::TextDisabled(
+            state.structures.active()
+                ? "the active structure is not a BVH: BHH13 optimises BVHs (make a BVH active)"
+                : "build a BVH first: BHH13 optimises the active structure");
     if (ImGui::TreeNode(incremental_source ? "BHH15 parameters" : "BHH13 parameters")) {
         draw_insertion_parameters(state.params, {false, incremental_source, false});
         if (incremental_source) search_events_combo(s);
@@ -267,11 +279,12 @@ void draw_replay_panel(ExplorerState& state) {
     if (ImGui::Button("Record")) s.record_requested = true;
     ImGui::EndDisabled();
     if (ImGui::IsItemHovered())
-        ImGui::SetTooltip(incremental_source
-                              ? "build the scene's BVH incrementally on a background job, recording every "
-                                "insertion and global update"
-                              : "optimise a copy of the active structure's tree, recording every step (the "
-                                "structure itself is unchanged)");
+        ImGui::SetTooltip(
+            incremental_source
+                ? "build the scene's BVH incrementally on a background job, recording every "
+                  "insertion and global update"
+                : "optimise a copy of the active structure's tree, recording every step (the "
+                  "structure itself is unchanged)");
     if (!err.empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.4f, 1), "%s", err.c_str());
     if (incremental_source) stream_controls(s, err);
     if (s.recording) {
@@ -283,24 +296,30 @@ void draw_replay_panel(ExplorerState& state) {
         if (incremental_source)
             ImGui::TextDisabled("record to replay the incremental build of the scene");
         else
-            ImGui::TextDisabled("record to replay the optimisation of %s",
-                                state.structures.active() ? state.structures.active()->name.c_str() : "-");
+            ImGui::TextDisabled(
+                "record to replay the optimisation of %s",
+                state.structures.active() ? state.structures.active()->name.c_str() : "-");
         ImGui::End();
         return;
     }
     const InsertionRecording& r = *s.rec;
     const bool incremental = s.incremental();
-    if (!incremental_source) ImGui::SameLine();  // beside Record (incremental: below the streaming preview)
+    if (!incremental_source)
+        ImGui::SameLine();  // beside Record (incremental: below the streaming preview)
     if (ImGui::Button("Add result as a structure")) s.add_structure_requested = true;
     if (ImGui::IsItemHovered())
-        ImGui::SetTooltip(incremental ? "put the built (compacted) tree into the Structures list"
-                                      : "put the optimised (compacted) tree into the Structures list");
+        ImGui::SetTooltip(incremental
+                              ? "put the built (compacted) tree into the Structures list"
+                              : "put the optimised (compacted) tree into the Structures list");
     if (incremental) {
-        ImGui::TextDisabled("BHH15 on the scene, %.3f s: %zu events (%zu bytes, %.1f per triangle)%s", r.seconds,
-                            r.events.size(), r.bytes(), double(r.events.size()) / double(std::max<size_t>(1, r.order.size())),
-                            r.has_search_events ? "" : ", searches not recorded");
-        ImGui::TextDisabled("%zu triangles, %zu global updates, %zu passes, final cost %.6g", r.order.size(),
-                            r.global_updates.size(), r.log.passes.size(), r.log.final_cost);
+        ImGui::TextDisabled(
+            "BHH15 on the scene, %.3f s: %zu events (%zu bytes, %.1f per triangle)%s", r.seconds,
+            r.events.size(), r.bytes(),
+            double(r.events.size()) / double(std::max<size_t>(1, r.order.size())),
+            r.has_search_events ? "" : ", searches not recorded");
+        ImGui::TextDisabled("%zu triangles, %zu global updates, %zu passes, final cost %.6g",
+                            r.order.size(), r.global_updates.size(), r.log.passes.size(),
+                            r.log.final_cost);
     } else {
         ImGui::TextDisabled("on %s, %.3f s: %zu events (%zu bytes)", s.structure_name.c_str(),
                             r.seconds, r.events.size(), r.bytes());
@@ -359,13 +378,16 @@ void draw_replay_panel(ExplorerState& state) {
     ImGui::Text("event %zu / %zu, pass %u of %zu, %s", s.position, end, st.pass,
                 r.log.passes.size(), phase_text(st.phase));
     if (incremental) {
-        ImGui::Text("triangles inserted %llu / %zu", static_cast<unsigned long long>(st.prims_inserted),
-                    r.order.size());
+        ImGui::Text("triangles inserted %llu / %zu",
+                    static_cast<unsigned long long>(st.prims_inserted), r.order.size());
         if (st.global_update != SIZE_MAX)
-            ImGui::Text("in global update %zu / %zu", st.global_update + 1, r.global_updates.size());
+            ImGui::Text("in global update %zu / %zu", st.global_update + 1,
+                        r.global_updates.size());
         if (st.leaf != kInvalidId)
             ImGui::Text("triangle %u as leaf %u%s", st.prim, st.leaf,
-                        st.phase == InsertionStep::Phase::Added && st.parent != kInvalidId ? "" : " (searching)");
+                        st.phase == InsertionStep::Phase::Added && st.parent != kInvalidId
+                            ? ""
+                            : " (searching)");
     }
     if (st.update != SIZE_MAX)
         ImGui::Text("update %zu / %zu: node %u removed", st.update + 1, r.updates.size(),

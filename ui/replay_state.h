@@ -56,15 +56,16 @@ struct ReplayState {
         bool start_requested = false, stop_requested = false, add_requested = false;
         uint32_t chunks = 32;    // [1, kMaxChunks]
         float delay_ms = 50.0f;  // pause after each chunk [0, kMaxDelayMs]: the arrival rate
-        uint32_t stop_after = 0; // > 0: stop once this many chunks are in (a partial scene to look at)
-        bool shown = false;      // the viewport shows the preview (until closed)
+        uint32_t stop_after =
+            0;               // > 0: stop once this many chunks are in (a partial scene to look at)
+        bool shown = false;  // the viewport shows the preview (until closed)
         // Set by the app.
         bool running = false;
         uint64_t inserted = 0, total = 0;
         uint32_t chunks_done = 0;
-        uint32_t renders = 0;    // previews rendered (passes of a newer tree)
-        double seconds = 0.0;    // since the start (build and pauses)
-        bool finished = false;   // all chunks inserted and the final global update done
+        uint32_t renders = 0;   // previews rendered (passes of a newer tree)
+        double seconds = 0.0;   // since the start (build and pauses)
+        bool finished = false;  // all chunks inserted and the final global update done
 
         static constexpr uint32_t kMaxChunks = 4096;
         static constexpr float kMaxDelayMs = 2000.0f;
@@ -80,7 +81,16 @@ struct ReplayState {
 // Moves of the replay position (buttons, keys and auto-play go through this).
 // NextInsertion and NextGlobalUpdate: incremental builds (the end of the next primitive's
 // insertion, of the next global update).
-enum class ReplayMove : uint8_t { Start, Back, Forward, NextUpdate, NextPass, NextInsertion, NextGlobalUpdate, End };
+enum class ReplayMove : uint8_t {
+    Start,
+    Back,
+    Forward,
+    NextUpdate,
+    NextPass,
+    NextInsertion,
+    NextGlobalUpdate,
+    End
+};
 void replay_move(ReplayState& s, ReplayMove move);
 
 }  // namespace accelscope

@@ -1,9 +1,9 @@
 // Statistics panel: the scene, the active structure of any kind (core compute_accel_stats: the
 // common figures, then the kind's own) and the frame time.
+#include <string>
+
 #include "ui/imgui_include.h"
 #include "ui/panels.h"
-
-#include <string>
 
 namespace accelscope {
 
@@ -33,9 +33,12 @@ void draw_statistics_panel(const ExplorerState& state) {
             const AccelStats& a = active->summary;
             row("structure", "%s", active->name.c_str());
             if (a.grid) {
-                row("resolution", "%s", (std::to_string(a.grid->res.x) + "x" + std::to_string(a.grid->res.y) + "x" +
-                                         std::to_string(a.grid->res.z)).c_str());
-                row("non-empty cells", "%s", (std::to_string(a.leaves) + " of " + std::to_string(a.nodes)).c_str());
+                row("resolution", "%s",
+                    (std::to_string(a.grid->res.x) + "x" + std::to_string(a.grid->res.y) + "x" +
+                     std::to_string(a.grid->res.z))
+                        .c_str());
+                row("non-empty cells", "%s",
+                    (std::to_string(a.leaves) + " of " + std::to_string(a.nodes)).c_str());
                 row("refs / triangle", "%.2f", a.grid->refs_per_triangle);
                 row("max refs in a cell", "%u", a.grid->max_refs);
                 row("expected cost", "%.3f", a.cost);
@@ -46,7 +49,9 @@ void draw_statistics_panel(const ExplorerState& state) {
                 if (a.bvh) row("mean leaf depth", "%.2f", a.bvh->depth_avg);
                 if (a.kd)
                     row("dup refs / empty", "%s",
-                        (std::to_string(a.kd->duplicated_refs) + " / " + std::to_string(a.kd->empty_leaves)).c_str());
+                        (std::to_string(a.kd->duplicated_refs) + " / " +
+                         std::to_string(a.kd->empty_leaves))
+                            .c_str());
                 row("SAH cost", "%.3f", a.cost);
             }
             row("memory", "%.2f MiB", double(a.memory_bytes) / (1024.0 * 1024.0));

@@ -3,15 +3,15 @@
 // forward and back, run to the next leaf, hit or the end, scrub, or auto-play. Shows the state of
 // each step: the current node and how it was reached, the stack with entry distances, the
 // interval still searched, the closest hit, the running counts and what the algorithm does next.
+#include <cmath>
+#include <cstdio>
+
 #include "core/observer/event_names.h"
 #include "core/stepper/step_explanation.h"
 #include "ui/imgui_include.h"
 #include "ui/panels.h"
 #include "ui/param_widgets.h"
 #include "ui/stepper_colors.h"
-
-#include <cmath>
-#include <cstdio>
 
 namespace accelscope {
 
@@ -55,7 +55,8 @@ std::string t_text(float t) {
 // Every traversal, grouped by structure ("bvh: stackless", "kdtree: ropes", "grid: dda").
 bool traversal_combo(const char* label, Traversal& t) {
     bool changed = false;
-    const std::string shown = std::string(structure_name(structure_of(t))) + ": " + traversal_name(t);
+    const std::string shown =
+        std::string(structure_name(structure_of(t))) + ": " + traversal_name(t);
     if (ImGui::BeginCombo(label, shown.c_str())) {
         for (StructureKind k : structure_kinds()) {
             ImGui::TextDisabled("%s", structure_name(k));
@@ -72,14 +73,22 @@ bool traversal_combo(const char* label, Traversal& t) {
 
 void ray_section(StepperState& s) {
     switch (s.source) {
-        case StepperRaySource::None: ImGui::TextDisabled("no ray yet"); break;
-        case StepperRaySource::Pixel: ImGui::Text("primary ray through pixel %u, %u", s.pixel_x, s.pixel_y); break;
-        case StepperRaySource::Secondary: ImGui::Text("secondary ray from a hit"); break;
-        case StepperRaySource::Typed: ImGui::Text("typed ray"); break;
+        case StepperRaySource::None:
+            ImGui::TextDisabled("no ray yet");
+            break;
+        case StepperRaySource::Pixel:
+            ImGui::Text("primary ray through pixel %u, %u", s.pixel_x, s.pixel_y);
+            break;
+        case StepperRaySource::Secondary:
+            ImGui::Text("secondary ray from a hit");
+            break;
+        case StepperRaySource::Typed:
+            ImGui::Text("typed ray");
+            break;
     }
     if (s.source != StepperRaySource::None)
-        ImGui::TextDisabled("o (%.4g, %.4g, %.4g)  d (%.4g, %.4g, %.4g)", s.ray.origin.x, s.ray.origin.y,
-                            s.ray.origin.z, s.ray.dir.x, s.ray.dir.y, s.ray.dir.z);
+        ImGui::TextDisabled("o (%.4g, %.4g, %.4g)  d (%.4g, %.4g, %.4g)", s.ray.origin.x,
+                            s.ray.origin.y, s.ray.origin.z, s.ray.dir.x, s.ray.dir.y, s.ray.dir.z);
     if (s.pick_armed) {
         if (ImGui::Button("Cancel pick")) s.pick_armed = false;
         ImGui::SameLine();
@@ -120,8 +129,8 @@ void ray_section(StepperState& s) {
     }
 }
 
-void state_section(const char* title, const StepperState& s, const TraceRecording& rec, const TraceState& st,
-                   size_t applied) {
+void state_section(const char* title, const StepperState& s, const TraceRecording& rec,
+                   const TraceState& st, size_t applied) {
     ImGui::Text("%s: event %zu / %zu", title, applied, rec.events.size());
     if (st.current != kInvalidId) {
         ImGui::Text("node %u, %s", st.current, visit_state_name(st.state));
@@ -144,16 +153,20 @@ void state_section(const char* title, const StepperState& s, const TraceRecordin
     if (rec.traversal != "stackless" && rec.traversal != "dda" && rec.traversal != "sequential" &&
         rec.traversal != "restart" && rec.traversal != "push-down" && rec.traversal != "ropes") {
         // Top of the stack first: the node popped next.
-        ImGui::Text("stack (%zu)%s", st.stack.size(), st.stack.empty() ? ": empty" : ", top first:");
+        ImGui::Text("stack (%zu)%s", st.stack.size(),
+                    st.stack.empty() ? ": empty" : ", top first:");
         int shown = 0;
-        for (auto it = st.stack.rbegin(); it != st.stack.rend() && shown < kShownStack; ++it, ++shown)
+        for (auto it = st.stack.rbegin(); it != st.stack.rend() && shown < kShownStack;
+             ++it, ++shown)
             ImGui::BulletText("node %u, entry t %s", it->node, t_text(it->t).c_str());
         if (st.stack.size() > size_t(kShownStack))
             ImGui::TextDisabled("  ... %zu more", st.stack.size() - size_t(kShownStack));
     } else {
-        ImGui::TextDisabled("no stack: %s", rec.traversal == "stackless" ? "the state and parent links say where to go"
-                                             : rec.traversal == "dda" ? "the DDA walks cell by cell"
-                                                                      : "the tree is re-entered for each leaf");
+        ImGui::TextDisabled("no stack: %s", rec.traversal == "stackless"
+                                                ? "the state and parent links say where to go"
+                                            : rec.traversal == "dda"
+                                                ? "the DDA walks cell by cell"
+                                                : "the tree is re-entered for each leaf");
     }
     if (applied > 0) {
         const Event& e = rec.events[applied - 1];
@@ -195,9 +208,11 @@ void draw_stepper_panel(ExplorerState& state) {
     // kd-tree / grid, or one the stepper builds with default parameters.
     if (!state.tree && (structure_of(s.traversal) == StructureKind::Bvh ||
                         (s.side_by_side && structure_of(s.traversal_b) == StructureKind::Bvh)))
-        ImGui::TextColored(ImVec4(1, 0.85f, 0.2f, 1), "a BVH traversal needs a BVH as the active structure");
-    if (!s.waiting_for.empty()) ImGui::TextColored(ImVec4(1, 0.85f, 0.2f, 1), "building the %s for the stepper ...",
-                                                   s.waiting_for.c_str());
+        ImGui::TextColored(ImVec4(1, 0.85f, 0.2f, 1),
+                           "a BVH traversal needs a BVH as the active structure");
+    if (!s.waiting_for.empty())
+        ImGui::TextColored(ImVec4(1, 0.85f, 0.2f, 1), "building the %s for the stepper ...",
+                           s.waiting_for.c_str());
 
     if (!s.has_trace()) {
         ImGui::TextDisabled("choose a ray to step through its traversal");
@@ -225,17 +240,19 @@ void draw_stepper_panel(ExplorerState& state) {
         s.position = size_t(std::clamp(pos, 0, int(end)));
         s.playing = false;
     }
-    ImGui::SliderFloat("speed", &s.speed, StepperState::kMinSpeed, StepperState::kMaxSpeed, "%.1f /s",
-                       ImGuiSliderFlags_Logarithmic);
+    ImGui::SliderFloat("speed", &s.speed, StepperState::kMinSpeed, StepperState::kMaxSpeed,
+                       "%.1f /s", ImGuiSliderFlags_Logarithmic);
     legend();
     ImGui::Checkbox("hide the structure's boxes", &s.hide_structure_boxes);
     ImGui::Separator();
     if (s.side_by_side && s.b) {
         const SequenceComparison& c = s.comparison;
         if (c.identical)
-            ImGui::TextColored(ImVec4(0.4f, 0.9f, 0.4f, 1), "identical test sequences: %zu tests", c.tests_a);
+            ImGui::TextColored(ImVec4(0.4f, 0.9f, 0.4f, 1), "identical test sequences: %zu tests",
+                               c.tests_a);
         else
-            ImGui::TextColored(ImVec4(1, 0.5f, 0.3f, 1), "test sequences differ from test %zu (%zu vs %zu tests)",
+            ImGui::TextColored(ImVec4(1, 0.5f, 0.3f, 1),
+                               "test sequences differ from test %zu (%zu vs %zu tests)",
                                c.common + 1, c.tests_a, c.tests_b);
         ImGui::Text("steps: %llu vs %llu (ratio %.2f)", static_cast<unsigned long long>(c.steps_a),
                     static_cast<unsigned long long>(c.steps_b),

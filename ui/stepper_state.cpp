@@ -30,16 +30,24 @@ void stepper_move(StepperState& s, StepperMove move) {
         return lockstep ? std::min(end, tests_applied(s.a->events, events)) : events;
     };
     switch (move) {
-        case StepperMove::Start: s.position = 0; break;
-        case StepperMove::Back: s.position = s.position > 0 ? s.position - 1 : 0; break;
-        case StepperMove::Forward: s.position = std::min(end, s.position + 1); break;
+        case StepperMove::Start:
+            s.position = 0;
+            break;
+        case StepperMove::Back:
+            s.position = s.position > 0 ? s.position - 1 : 0;
+            break;
+        case StepperMove::Forward:
+            s.position = std::min(end, s.position + 1);
+            break;
         case StepperMove::NextLeaf:
             s.position = jump(next_leaf_position(s.a->events, stepper_events_a(s)));
             break;
         case StepperMove::NextHit:
             s.position = jump(next_hit_position(s.a->events, stepper_events_a(s)));
             break;
-        case StepperMove::End: s.position = end; break;
+        case StepperMove::End:
+            s.position = end;
+            break;
     }
     if (move != StepperMove::Forward) s.playing = false;
 }

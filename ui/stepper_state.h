@@ -3,6 +3,11 @@
 // 7 and 9). The panel chooses the ray and the traversals and moves the position; the app
 // (app/explorer_stepper.h) records the traversals of the ray on the active structure, replays
 // the events up to the position, advances auto-play and draws the 3D overlay.
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
 #include "core/accel/traversal.h"
 #include "core/geometry/ray.h"
 #include "core/observer/events.h"
@@ -10,17 +15,12 @@
 #include "core/stepper/test_sequence.h"
 #include "core/stepper/trace_replay.h"
 
-#include <cstdint>
-#include <memory>
-#include <string>
-#include <vector>
-
 namespace accelscope {
 
 // One recorded traversal of the stepper's ray.
 struct TraceRecording {
     StructureKind kind = StructureKind::Bvh;  // the structure it ran on (node ids are its own)
-    std::string traversal;  // its name, as traversal_name() gives it
+    std::string traversal;                    // its name, as traversal_name() gives it
     std::vector<Event> events;
     Hit hit;  // the traversal's result (prim kInvalidId: no hit)
 };
@@ -60,7 +60,7 @@ struct StepperState {
     // Position: events of `a` applied; side by side: tests applied by both (lockstep).
     size_t position = 0;
     bool playing = false;
-    float speed = 8.0f;  // auto-play: positions per second
+    float speed = 8.0f;       // auto-play: positions per second
     double play_clock = 0.0;  // seconds of auto-play not yet turned into positions (app)
 
     // The replayed states at the position and the comparison of the two test sequences (app).

@@ -4,22 +4,30 @@
 
 namespace accelscope {
 
-AccelBuildParams BuiltStructure::build_params() const { return AccelBuildParams{kind, params, kd_params, grid_params}; }
+AccelBuildParams BuiltStructure::build_params() const {
+    return AccelBuildParams{kind, params, kd_params, grid_params};
+}
 
 bool BuiltStructure::empty() const {
     switch (kind) {
-        case StructureKind::Bvh: return bvh.empty();
-        case StructureKind::Kdtree: return !kd || kd->empty();
-        case StructureKind::Grid: return !grid || grid->empty();
+        case StructureKind::Bvh:
+            return bvh.empty();
+        case StructureKind::Kdtree:
+            return !kd || kd->empty();
+        case StructureKind::Grid:
+            return !grid || grid->empty();
     }
     return true;
 }
 
 std::string structure_title(const AccelBuildParams& p) {
     switch (p.kind) {
-        case StructureKind::Bvh: return std::string("BVH ") + builder_name(p.bvh.builder);
-        case StructureKind::Kdtree: return "kd-tree SAH";
-        case StructureKind::Grid: return "grid";
+        case StructureKind::Bvh:
+            return std::string("BVH ") + builder_name(p.bvh.builder);
+        case StructureKind::Kdtree:
+            return "kd-tree SAH";
+        case StructureKind::Grid:
+            return "grid";
     }
     return "?";
 }

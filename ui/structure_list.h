@@ -2,16 +2,16 @@
 // The built structures kept side by side, each named by its kind and serial ("BVH <builder> #2",
 // "kd-tree SAH #3", "grid #4"), one of them active: the box overlay, the statistics and the tree
 // view show the active one.
-#include "core/accel/accel_build.h"
-#include "core/bvh/build_params.h"
-#include "core/bvh/bvh.h"
-#include "core/bvh/bvh_stats.h"
-
 #include <cstddef>
 #include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
+
+#include "core/accel/accel_build.h"
+#include "core/bvh/build_params.h"
+#include "core/bvh/bvh.h"
+#include "core/bvh/bvh_stats.h"
 
 namespace accelscope {
 

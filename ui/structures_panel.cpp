@@ -3,13 +3,13 @@
 // kind as AccelStats computes it, memory, build time, and the kind's own figures: duplicated
 // references and empty leaves of a kd-tree, a grid's resolution), a radio button on each name to
 // make one active and a button to delete one.
-#include "ui/imgui_include.h"
-#include "ui/panels.h"
-#include "ui/param_widgets.h"
-
 #include <cstddef>
 #include <optional>
 #include <vector>
+
+#include "ui/imgui_include.h"
+#include "ui/panels.h"
+#include "ui/param_widgets.h"
 
 namespace accelscope {
 
@@ -24,15 +24,16 @@ void parameters_tooltip(const BuiltStructure& s) {
         }
         case StructureKind::Kdtree: {
             const KdBuildParams& p = s.kd_params;
-            ImGui::SetTooltip("K_T %.3f  K_I %.3f  empty bonus %.3f  max depth %u%s  min leaf %u%s", p.cost.kt,
-                              p.cost.ki, p.empty_bonus, p.max_depth, p.max_depth == 0 ? " (auto)" : "",
-                              p.min_leaf, p.ropes ? "  ropes" : "");
+            ImGui::SetTooltip("K_T %.3f  K_I %.3f  empty bonus %.3f  max depth %u%s  min leaf %u%s",
+                              p.cost.kt, p.cost.ki, p.empty_bonus, p.max_depth,
+                              p.max_depth == 0 ? " (auto)" : "", p.min_leaf,
+                              p.ropes ? "  ropes" : "");
             break;
         }
         case StructureKind::Grid: {
             const GridBuildParams& p = s.grid_params;
-            ImGui::SetTooltip("lambda %.2f  max resolution %u  %s overlap", p.lambda, p.max_resolution,
-                              p.exact_overlap ? "exact" : "bounding-box");
+            ImGui::SetTooltip("lambda %.2f  max resolution %u  %s overlap", p.lambda,
+                              p.max_resolution, p.exact_overlap ? "exact" : "bounding-box");
             break;
         }
     }
@@ -47,8 +48,8 @@ void draw_structures_panel(ExplorerState& state) {
     }
     StructureList& list = state.structures;
     if (list.empty()) ImGui::TextDisabled("nothing built yet: press Build in the Structure panel");
-    constexpr ImGuiTableFlags kFlags = ImGuiTableFlags_RowBg | ImGuiTableFlags_Borders |
-                                       ImGuiTableFlags_SizingFixedFit;
+    constexpr ImGuiTableFlags kFlags =
+        ImGuiTableFlags_RowBg | ImGuiTableFlags_Borders | ImGuiTableFlags_SizingFixedFit;
     std::optional<size_t> remove, activate;
     // The kd-tree and grid columns only when such a structure is in the list; units sit in the
     // headers and the radio button carries the name, so BVHs, kd-trees and grids together fit
@@ -108,7 +109,8 @@ void draw_structures_panel(ExplorerState& state) {
             ImGui::TableNextColumn();
             ImGui::Text("%.3f", a.cost);
             if (a.grid && ImGui::IsItemHovered())
-                ImGui::SetTooltip("expected cost of a random line: K_T * cells + K_I * references stabbed");
+                ImGui::SetTooltip(
+                    "expected cost of a random line: K_T * cells + K_I * references stabbed");
             ImGui::TableNextColumn();
             ImGui::Text("%.2f", double(a.memory_bytes) / (1024.0 * 1024.0));
             ImGui::TableNextColumn();

@@ -2,13 +2,13 @@
 // rows: the visible rows are flattened in depth-first order each frame and ImGuiListClipper draws
 // just the ones on screen, so a tree of millions of nodes costs what its open part costs. A grid
 // has no hierarchy (ALGORITHMS.md section 2): the view lists its non-empty cells instead.
-#include "ui/imgui_include.h"
-#include "ui/panels.h"
-
 #include <algorithm>
 #include <array>
 #include <cstdio>
 #include <vector>
+
+#include "ui/imgui_include.h"
+#include "ui/panels.h"
 
 namespace accelscope {
 
@@ -42,10 +42,12 @@ struct BvhLinks final : LinksOf<Bvh, BvhIndex> {
         if (node.is_leaf()) return {kInvalidId, kInvalidId};
         return {node.left(), node.right()};
     }
-    uint32_t parent(uint32_t n) const override { return n < tree.parents.size() ? tree.parents[n] : kInvalidId; }
+    uint32_t parent(uint32_t n) const override {
+        return n < tree.parents.size() ? tree.parents[n] : kInvalidId;
+    }
     void label(uint32_t n, char* text, size_t size) const override {
-        std::snprintf(text, size, "node %u: %s, depth %u, %u prims", n, tree.nodes[n].is_leaf() ? "leaf" : "inner",
-                      index.depth[n], index.prims[n]);
+        std::snprintf(text, size, "node %u: %s, depth %u, %u prims", n,
+                      tree.nodes[n].is_leaf() ? "leaf" : "inner", index.depth[n], index.prims[n]);
     }
 };
 
@@ -60,10 +62,11 @@ struct KdLinks final : LinksOf<KdTree, KdIndex> {
     void label(uint32_t n, char* text, size_t size) const override {
         const KdNode& node = tree.nodes[n];
         if (node.is_leaf())
-            std::snprintf(text, size, "node %u: leaf, depth %u, %u prims", n, index.depth[n], node.count());
+            std::snprintf(text, size, "node %u: leaf, depth %u, %u prims", n, index.depth[n],
+                          node.count());
         else
-            std::snprintf(text, size, "node %u: split %c = %.4g, depth %u, %u refs", n, "xyz"[node.axis()],
-                          double(node.split()), index.depth[n], index.refs[n]);
+            std::snprintf(text, size, "node %u: split %c = %.4g, depth %u, %u refs", n,
+                          "xyz"[node.axis()], double(node.split()), index.depth[n], index.refs[n]);
     }
 };
 
@@ -89,8 +92,9 @@ void open_ancestors(const TreeLinks& t, uint32_t node, std::unordered_set<uint32
 void draw_row(ExplorerState& state, const TreeLinks& t, uint32_t n) {
     const bool leaf = t.children(n)[0] == kInvalidId;
     const bool open = !leaf && state.tree_open.contains(n);
-    ImGuiTreeNodeFlags flags = ImGuiTreeNodeFlags_OpenOnArrow | ImGuiTreeNodeFlags_OpenOnDoubleClick |
-                               ImGuiTreeNodeFlags_NoTreePushOnOpen | ImGuiTreeNodeFlags_SpanAvailWidth;
+    ImGuiTreeNodeFlags flags =
+        ImGuiTreeNodeFlags_OpenOnArrow | ImGuiTreeNodeFlags_OpenOnDoubleClick |
+        ImGuiTreeNodeFlags_NoTreePushOnOpen | ImGuiTreeNodeFlags_SpanAvailWidth;
     if (leaf) flags |= ImGuiTreeNodeFlags_Leaf;
     if (n == state.selected_node) flags |= ImGuiTreeNodeFlags_Selected;
     const float indent = float(t.depth(n)) * kIndentPerLevel;
@@ -128,20 +132,24 @@ void draw_tree(ExplorerState& state, const TreeLinks& t, size_t node_count) {
     ImGui::BeginChild("rows", ImVec2(0, 0), false, ImGuiWindowFlags_HorizontalScrollbar);
     const float row_height = ImGui::GetTextLineHeightWithSpacing();
     if (reveal)
-        if (const auto it = std::find(rows.begin(), rows.end(), state.selected_node); it != rows.end())
+        if (const auto it = std::find(rows.begin(), rows.end(), state.selected_node);
+            it != rows.end())
             scroll_to_row(size_t(it - rows.begin()), row_height);
     ImGuiListClipper clipper;
     clipper.Begin(int(rows.size()), row_height);
     while (clipper.Step())
-        for (int i = clipper.DisplayStart; i < clipper.DisplayEnd; ++i) draw_row(state, t, rows[size_t(i)]);
+        for (int i = clipper.DisplayStart; i < clipper.DisplayEnd; ++i)
+            draw_row(state, t, rows[size_t(i)]);
     clipper.End();
     ImGui::EndChild();
 }
 
 // A grid: its non-empty cells, one selectable row each.
 void draw_grid_cells(ExplorerState& state, const Grid& grid, const std::vector<uint32_t>& cells) {
-    ImGui::TextWrapped("A uniform grid has no hierarchy: its %zu non-empty cells of %llu (%ux%ux%u):", cells.size(),
-                       static_cast<unsigned long long>(grid.cell_count()), grid.res.x, grid.res.y, grid.res.z);
+    ImGui::TextWrapped(
+        "A uniform grid has no hierarchy: its %zu non-empty cells of %llu (%ux%ux%u):",
+        cells.size(), static_cast<unsigned long long>(grid.cell_count()), grid.res.x, grid.res.y,
+        grid.res.z);
     const bool reveal = state.reveal_selected;
     state.reveal_selected = false;
     ImGui::BeginChild("cells", ImVec2(0, 0), false);
@@ -157,8 +165,8 @@ void draw_grid_cells(ExplorerState& state, const Grid& grid, const std::vector<u
             const uint32_t c = cells[size_t(i)];
             const glm::uvec3 xyz = grid.cell_coords(c);
             char text[96];
-            std::snprintf(text, sizeof text, "cell %u (%u, %u, %u): %u refs", c, xyz.x, xyz.y, xyz.z,
-                          grid.cell_ref_count(c));
+            std::snprintf(text, sizeof text, "cell %u (%u, %u, %u): %u refs", c, xyz.x, xyz.y,
+                          xyz.z, grid.cell_ref_count(c));
             ImGui::PushID(int(c));
             if (ImGui::Selectable(text, c == state.selected_node)) state.selected_node = c;
             ImGui::PopID();

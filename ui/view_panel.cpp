@@ -1,13 +1,13 @@
 // View panel: what the 3D view shows and the camera reset (to the benchmark camera, the one the
 // CPU renderer and the benchmarks use).
+#include <algorithm>
+
 #include "core/render/color_map.h"
 #include "core/render/render_modes.h"
-#include "ui/imgui_include.h"
 #include "render/mesh_renderer.h"
 #include "ui/active_structure.h"
+#include "ui/imgui_include.h"
 #include "ui/panels.h"
-
-#include <algorithm>
 
 namespace accelscope {
 
@@ -45,15 +45,18 @@ void draw_view_panel(ExplorerState& state) {
     if (state.raytrace) {
         if (ImGui::BeginCombo("mode", render_mode_name(state.raytrace_mode))) {
             for (RenderMode m : render_modes())
-                if (ImGui::Selectable(render_mode_name(m), m == state.raytrace_mode)) state.raytrace_mode = m;
+                if (ImGui::Selectable(render_mode_name(m), m == state.raytrace_mode))
+                    state.raytrace_mode = m;
             ImGui::EndCombo();
         }
         if (state.raytrace_running)
             ImGui::ProgressBar(float(state.raytrace_progress), ImVec2(-1, 0), "tracing");
         else
             ImGui::TextDisabled("traced");
-        if (state.raytrace_pass_scale > 1) ImGui::TextDisabled("showing the 1/%u resolution pass", state.raytrace_pass_scale);
-        if (is_heatmap(state.raytrace_mode)) draw_heatmap_bar(heatmap_label(state.raytrace_mode), state.raytrace_scale);
+        if (state.raytrace_pass_scale > 1)
+            ImGui::TextDisabled("showing the 1/%u resolution pass", state.raytrace_pass_scale);
+        if (is_heatmap(state.raytrace_mode))
+            draw_heatmap_bar(heatmap_label(state.raytrace_mode), state.raytrace_scale);
     }
     // The raster mesh options; the ray tracer draws the mesh itself.
     ImGui::BeginDisabled(state.raytrace);
@@ -68,9 +71,10 @@ void draw_view_panel(ExplorerState& state) {
     ImGui::ColorEdit3("background", &state.view.background.x, ImGuiColorEditFlags_NoInputs);
     ImGui::Checkbox("simplified mesh while moving", &state.view.lod_while_moving);
     if (ImGui::IsItemHovered())
-        ImGui::SetTooltip("meshes over %zu triangles are drawn as a clustered stand-in of at most %zu triangles\n"
-                          "while the camera moves, and in full as soon as it stops",
-                          MeshRenderer::kLodThreshold, MeshRenderer::kLodTriangles);
+        ImGui::SetTooltip(
+            "meshes over %zu triangles are drawn as a clustered stand-in of at most %zu triangles\n"
+            "while the camera moves, and in full as soon as it stops",
+            MeshRenderer::kLodThreshold, MeshRenderer::kLodTriangles);
     ImGui::EndDisabled();
     if (ImGui::Button("Reset camera")) state.reset_camera_requested = true;
     ImGui::SameLine();

@@ -6,13 +6,18 @@
 
 namespace accelscope {
 
-SahCost AccelBuildParams::cost() const { return kind == StructureKind::Kdtree ? kd.cost : bvh.cost; }
+SahCost AccelBuildParams::cost() const {
+    return kind == StructureKind::Kdtree ? kd.cost : bvh.cost;
+}
 
 std::string validate(const AccelBuildParams& p) {
     switch (p.kind) {
-        case StructureKind::Bvh: return validate(p.bvh);
-        case StructureKind::Kdtree: return validate(p.kd);
-        case StructureKind::Grid: return validate(p.grid);
+        case StructureKind::Bvh:
+            return validate(p.bvh);
+        case StructureKind::Kdtree:
+            return validate(p.kd);
+        case StructureKind::Grid:
+            return validate(p.grid);
     }
     return "unknown structure";
 }
@@ -21,9 +26,15 @@ Accel build_accel(const Scene& scene, const AccelBuildParams& p, const JobContro
     Accel a;
     a.kind = p.kind;
     switch (p.kind) {
-        case StructureKind::Bvh: a.bvh = std::make_shared<const Bvh>(build_bvh(scene, p.bvh, job)); break;
-        case StructureKind::Kdtree: a.kd = std::make_shared<const KdTree>(build_kdtree(scene, p.kd, job)); break;
-        case StructureKind::Grid: a.grid = std::make_shared<const Grid>(build_grid(scene, p.grid, job)); break;
+        case StructureKind::Bvh:
+            a.bvh = std::make_shared<const Bvh>(build_bvh(scene, p.bvh, job));
+            break;
+        case StructureKind::Kdtree:
+            a.kd = std::make_shared<const KdTree>(build_kdtree(scene, p.kd, job));
+            break;
+        case StructureKind::Grid:
+            a.grid = std::make_shared<const Grid>(build_grid(scene, p.grid, job));
+            break;
     }
     return a;
 }
@@ -42,9 +53,12 @@ AccelStats accel_stats_of(const GridStats& g) {
 
 AccelStats compute_accel_stats(const Accel& a, const SahCost& cost) {
     switch (a.kind) {
-        case StructureKind::Bvh: return accel_stats_of(compute_stats(*a.bvh, cost));
-        case StructureKind::Kdtree: return accel_stats_of(compute_kd_stats(*a.kd, cost));
-        case StructureKind::Grid: return accel_stats_of(compute_grid_stats(*a.grid, cost));
+        case StructureKind::Bvh:
+            return accel_stats_of(compute_stats(*a.bvh, cost));
+        case StructureKind::Kdtree:
+            return accel_stats_of(compute_kd_stats(*a.kd, cost));
+        case StructureKind::Grid:
+            return accel_stats_of(compute_grid_stats(*a.grid, cost));
     }
     return {};
 }

@@ -2,6 +2,9 @@
 // Building any structure kind from one parameter set, and the statistics every kind reports
 // (ALGORITHMS.md section 1: the SAH cost for the trees, the expected-cost figure for the grid),
 // with the structure-specific figures beside them.
+#include <optional>
+#include <string>
+
 #include "core/accel/accel.h"
 #include "core/bvh/build_params.h"
 #include "core/bvh/bvh_stats.h"
@@ -11,9 +14,6 @@
 #include "core/kdtree/kd_build_params.h"
 #include "core/kdtree/kd_stats.h"
 #include "core/scene/scene.h"
-
-#include <optional>
-#include <string>
 
 namespace accelscope {
 

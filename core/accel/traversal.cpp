@@ -1,16 +1,18 @@
 #include "core/accel/traversal.h"
 
-#include "core/name_table.h"
-
 #include <array>
+
+#include "core/name_table.h"
 
 namespace accelscope {
 
 namespace {
-constexpr std::array<StructureKind, 3> kKinds{StructureKind::Bvh, StructureKind::Kdtree, StructureKind::Grid};
-constexpr std::array<Traversal, 9> kAll{Traversal::Stack,        Traversal::StackAxis,  Traversal::Stackless,
-                                        Traversal::KdSequential, Traversal::KdRecursive, Traversal::KdRestart,
-                                        Traversal::KdPushDown,   Traversal::KdRopes,    Traversal::GridDda};
+constexpr std::array<StructureKind, 3> kKinds{StructureKind::Bvh, StructureKind::Kdtree,
+                                              StructureKind::Grid};
+constexpr std::array<Traversal, 9> kAll{
+    Traversal::Stack,        Traversal::StackAxis,   Traversal::Stackless,
+    Traversal::KdSequential, Traversal::KdRecursive, Traversal::KdRestart,
+    Traversal::KdPushDown,   Traversal::KdRopes,     Traversal::GridDda};
 
 std::string join(std::span<const Traversal> ts) {
     std::string s;
@@ -25,7 +27,9 @@ constexpr NameTable<StructureKind, 3> kKindNames{kKinds, {"bvh", "kdtree", "grid
 
 std::span<const StructureKind> structure_kinds() { return kKinds; }
 const char* structure_name(StructureKind k) { return kKindNames.name(k); }
-std::optional<StructureKind> parse_structure(std::string_view name) { return kKindNames.parse(name); }
+std::optional<StructureKind> parse_structure(std::string_view name) {
+    return kKindNames.parse(name);
+}
 std::string structure_names() { return kKindNames.joined(); }
 
 std::span<const Traversal> all_traversals() { return kAll; }
@@ -33,9 +37,12 @@ std::span<const Traversal> all_traversals() { return kAll; }
 std::span<const Traversal> traversals_of(StructureKind k) {
     const std::span<const Traversal> all(kAll);
     switch (k) {
-        case StructureKind::Bvh: return all.subspan(0, 3);
-        case StructureKind::Kdtree: return all.subspan(3, 5);
-        case StructureKind::Grid: return all.subspan(8, 1);
+        case StructureKind::Bvh:
+            return all.subspan(0, 3);
+        case StructureKind::Kdtree:
+            return all.subspan(3, 5);
+        case StructureKind::Grid:
+            return all.subspan(8, 1);
     }
     return {};
 }
@@ -48,9 +55,12 @@ StructureKind structure_of(Traversal t) {
 
 Traversal default_traversal(StructureKind k) {
     switch (k) {
-        case StructureKind::Kdtree: return Traversal::KdRecursive;
-        case StructureKind::Grid: return Traversal::GridDda;
-        case StructureKind::Bvh: break;
+        case StructureKind::Kdtree:
+            return Traversal::KdRecursive;
+        case StructureKind::Grid:
+            return Traversal::GridDda;
+        case StructureKind::Bvh:
+            break;
     }
     return Traversal::Stack;
 }

@@ -6,14 +6,14 @@
 //   bvh        stack, stack-axis, stackless                    (core/bvh/traversal_kind.h)
 //   kdtree     sequential, recursive, restart, push-down, ropes (core/kdtree/kd_traversal_kind.h)
 //   grid       dda                                              (core/grid/grid_traverse.h)
-#include "core/bvh/traversal_kind.h"
-#include "core/kdtree/kd_traversal_kind.h"
-
 #include <cstdint>
 #include <optional>
 #include <span>
 #include <string>
 #include <string_view>
+
+#include "core/bvh/traversal_kind.h"
+#include "core/kdtree/kd_traversal_kind.h"
 
 namespace accelscope {
 
@@ -25,9 +25,15 @@ std::optional<StructureKind> parse_structure(std::string_view name);
 std::string structure_names();  // comma-separated
 
 enum class Traversal : uint8_t {
-    Stack, StackAxis, Stackless,                                    // BVH
-    KdSequential, KdRecursive, KdRestart, KdPushDown, KdRopes,      // kd-tree
-    GridDda,                                                        // uniform grid
+    Stack,
+    StackAxis,
+    Stackless,  // BVH
+    KdSequential,
+    KdRecursive,
+    KdRestart,
+    KdPushDown,
+    KdRopes,  // kd-tree
+    GridDda,  // uniform grid
 };
 
 std::span<const Traversal> all_traversals();
@@ -40,7 +46,9 @@ std::string traversal_names(StructureKind k);  // comma-separated names of k's t
 std::string all_traversal_names();
 
 inline Traversal to_traversal(BvhTraversal t) { return Traversal(uint8_t(t)); }
-inline Traversal to_traversal(KdTraversal t) { return Traversal(uint8_t(Traversal::KdSequential) + uint8_t(t)); }
+inline Traversal to_traversal(KdTraversal t) {
+    return Traversal(uint8_t(Traversal::KdSequential) + uint8_t(t));
+}
 // The BVH / kd-tree traversal a unified one names (nullopt: another structure's).
 std::optional<BvhTraversal> bvh_traversal(Traversal t);
 std::optional<KdTraversal> kd_traversal(Traversal t);

@@ -1,15 +1,14 @@
 #include "core/bvh/build_binned_sah.h"
 
-#include "core/bvh/build_top_down.h"
-#include "core/bvh/sah_split.h"
-
+#include <immintrin.h>
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_reduce.h>
 
-#include <immintrin.h>
-
 #include <limits>
+
+#include "core/bvh/build_top_down.h"
+#include "core/bvh/sah_split.h"
 
 namespace accelscope {
 
@@ -59,8 +58,6 @@ struct Bins {
     }
 };
 
-
-
 // Maps a centroid to its bin on all three axes at once (Wald 2007, eq. 1); clamping in float
 // before the conversion keeps the max boundary and degenerate axes (scale 0) in range.
 struct BinMapping {
@@ -103,7 +100,8 @@ Bvh build_binned_sah(const BuildPrims& prims, const BvhBuildParams& params, cons
         for (int a = 0; a < 3; ++a)
             scale[a] = ext[a] > 0.0f ? float(nbins) * (1.0f - 1e-6f) / ext[a] : 0.0f;
         const glm::vec3& o = req.centroid_bounds.min;
-        const BinMapping map{_mm_setr_ps(o.x, o.y, o.z, 0.0f), _mm_setr_ps(scale.x, scale.y, scale.z, 0.0f),
+        const BinMapping map{_mm_setr_ps(o.x, o.y, o.z, 0.0f),
+                             _mm_setr_ps(scale.x, scale.y, scale.z, 0.0f),
                              _mm_set1_ps(float(nbins - 1))};
 
         auto bin_range = [&](size_t b, size_t e, Bins& bins) {
@@ -171,8 +169,8 @@ Bvh build_binned_sah(const BuildPrims& prims, const BvhBuildParams& params, cons
                 mx = _mm_max_ps(mx, bins.boxes[base + p - 1].max);
                 cnt += bins.counts[base + p - 1];
                 if (cnt == 0 || right_count[p] == 0) continue;
-                const float cost = sah_split_cost(params.cost, inv_area, to_aabb(mn, mx).area(), cnt,
-                                                  right_area[p], right_count[p]);
+                const float cost = sah_split_cost(params.cost, inv_area, to_aabb(mn, mx).area(),
+                                                  cnt, right_area[p], right_count[p]);
                 if (cost < best_cost) {
                     best_cost = cost;
                     best_axis = a;
@@ -185,7 +183,9 @@ Bvh build_binned_sah(const BuildPrims& prims, const BvhBuildParams& params, cons
 
         // Partition in place (Hoare-style, like std::partition) and gather both children's
         // bounds in the same pass, sparing the framework a pass over the primitives.
-        auto goes_left = [&](uint32_t id) { return map.bin(centroid(load_box(boxes[id])), best_axis) < int(best_plane); };
+        auto goes_left = [&](uint32_t id) {
+            return map.bin(centroid(load_box(boxes[id])), best_axis) < int(best_plane);
+        };
         Bounds4 left, right;
         size_t lo = 0, hi = n;
         while (true) {

@@ -11,12 +11,9 @@ struct BuilderEntry {
     const char* name;
 };
 constexpr BuilderEntry kBuilders[] = {
-    {BvhBuilder::MedianSpatial, "median-spatial"},
-    {BvhBuilder::MedianObject, "median-object"},
-    {BvhBuilder::SweepSah, "sweep-sah"},
-    {BvhBuilder::BinnedSah, "binned-sah"},
-    {BvhBuilder::InsertionOpt, "insertion-opt"},
-    {BvhBuilder::Incremental, "incremental"},
+    {BvhBuilder::MedianSpatial, "median-spatial"}, {BvhBuilder::MedianObject, "median-object"},
+    {BvhBuilder::SweepSah, "sweep-sah"},           {BvhBuilder::BinnedSah, "binned-sah"},
+    {BvhBuilder::InsertionOpt, "insertion-opt"},   {BvhBuilder::Incremental, "incremental"},
 };
 }  // namespace
 

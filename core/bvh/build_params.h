@@ -1,12 +1,12 @@
 #pragma once
 // Parameters of every BVH builder (ALGORITHMS.md sections 1 and 4), with documented defaults.
 // The UI edits this struct, the CLI parses it, JSON reports echo it.
-#include "core/bvh/insertion_params.h"
-
 #include <cstdint>
 #include <optional>
 #include <string>
 #include <string_view>
+
+#include "core/bvh/insertion_params.h"
 
 namespace accelscope {
 
@@ -27,15 +27,16 @@ enum class BvhBuilder {
 
 struct BvhBuildParams {
     BvhBuilder builder = BvhBuilder::BinnedSah;
-    SahCost cost;             // used by the SAH builders' split and termination decisions
-    uint32_t max_leaf = 4;    // a leaf never holds more (range 1..kMaxLeafLimit)
-    uint32_t min_leaf = 1;    // SAH builders do not split nodes with <= min_leaf primitives
-    uint32_t bins = 16;       // binned SAH: bins per axis (range 2..kMaxBins)
-    uint32_t max_depth = 64;  // inner-node depth limit; deeper nodes become leaves (range 1..kMaxDepth)
-    bool parallel = true;     // oneTBB tasks for the top levels (and parallel binning of big nodes)
+    SahCost cost;           // used by the SAH builders' split and termination decisions
+    uint32_t max_leaf = 4;  // a leaf never holds more (range 1..kMaxLeafLimit)
+    uint32_t min_leaf = 1;  // SAH builders do not split nodes with <= min_leaf primitives
+    uint32_t bins = 16;     // binned SAH: bins per axis (range 2..kMaxBins)
+    uint32_t max_depth =
+        64;  // inner-node depth limit; deeper nodes become leaves (range 1..kMaxDepth)
+    bool parallel = true;  // oneTBB tasks for the top levels (and parallel binning of big nodes)
     // insertion-opt: the builder of the initial tree (any top-down builder or incremental).
     BvhBuilder insertion_from = BvhBuilder::BinnedSah;
-    InsertionOptParams insertion;  // insertion-opt passes; incremental: its global updates
+    InsertionOptParams insertion;   // insertion-opt passes; incremental: its global updates
     IncrementalParams incremental;  // incremental: order, update schedule, parallel variant
 
     static constexpr uint32_t kMaxLeafLimit = 1u << 20;

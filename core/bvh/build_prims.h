@@ -1,11 +1,11 @@
 #pragma once
 // What a BVH builder sees of the scene: one box and one centroid per primitive. Builders work on
 // boxes only, so the same builders serve triangles, instances or any other primitive type.
+#include <vector>
+
 #include "core/geometry/aabb.h"
 #include "core/huge_page_allocator.h"
 #include "core/scene/scene.h"
-
-#include <vector>
 
 namespace accelscope {
 

@@ -1,9 +1,9 @@
 #include "core/bvh/build_sweep_sah.h"
 
+#include <limits>
+
 #include "core/bvh/build_top_down.h"
 #include "core/bvh/sah_split.h"
-
-#include <limits>
 
 namespace accelscope {
 

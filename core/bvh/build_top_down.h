@@ -8,13 +8,8 @@
 // ids[mid, n) right), or mid = 0 to ask for a leaf. The framework overrides a leaf request when
 // the node holds more than max_leaf primitives (and the depth limit allows a split) with an
 // object-median split, and it rejects a split that leaves one side empty the same way.
-#include "core/bvh/build_params.h"
-#include "core/bvh/build_prims.h"
-#include "core/bvh/bvh.h"
-#include "core/job.h"
-
-#include <tbb/parallel_invoke.h>
 #include <tbb/blocked_range.h>
+#include <tbb/parallel_invoke.h>
 #include <tbb/parallel_reduce.h>
 
 #include <algorithm>
@@ -22,6 +17,11 @@
 #include <memory>
 #include <numeric>
 #include <span>
+
+#include "core/bvh/build_params.h"
+#include "core/bvh/build_prims.h"
+#include "core/bvh/bvh.h"
+#include "core/job.h"
 
 namespace accelscope {
 
@@ -203,7 +203,8 @@ Bvh build_top_down(const BuildPrims& prims, const BvhBuildParams& params, const 
         };
         auto right_task = [&] {
             if (!s.has_child_bounds)
-                s.right = detail::range_bounds({bvh.prim_index.data() + mid, end - mid}, prims, par);
+                s.right =
+                    detail::range_bounds({bvh.prim_index.data() + mid, end - mid}, prims, par);
             child(left + 1, mid, end, s.right);
         };
         if (par) {

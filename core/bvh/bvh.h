@@ -16,18 +16,18 @@
 //   axis-ordered stack traversal use to order children by the ray direction's sign.
 //   parents[] is kept beside the nodes (not inside them) so the hot traversal loop reads
 //   64 bytes per child pair; parents[0] == kInvalidId.
+#include <cstdint>
+#include <vector>
+
 #include "core/geometry/aabb.h"
 #include "core/geometry/ray.h"
 #include "core/huge_page_allocator.h"
-
-#include <cstdint>
-#include <vector>
 
 namespace accelscope {
 
 struct BvhNode {
     glm::vec3 bmin;
-    uint32_t first;       // inner: index of the left child; leaf: offset into prim_index
+    uint32_t first;  // inner: index of the left child; leaf: offset into prim_index
     glm::vec3 bmax;
     uint32_t count_axis;  // bits 2..31: primitive count (0 = inner node); bits 0..1: split axis
 

@@ -54,7 +54,8 @@ InsertionRecording record_incremental_build(const BuildPrims& prims, const Incre
         const auto leaf = uint32_t(builder.tree().nodes.size());
         recorder.leaf_added(leaf, prim);
         builder.insert(std::span<const uint32_t>(&prim, 1), filter, quiet);
-        if (leaf >= builder.tree().nodes.size() || builder.tree().nodes[leaf].prim != prim) return r;
+        if (leaf >= builder.tree().nodes.size() || builder.tree().nodes[leaf].prim != prim)
+            return r;
         if ((k & 4095) == 0) job.report(0.9 * double(k) / double(n));
     }
     builder.finish(filter, quiet);

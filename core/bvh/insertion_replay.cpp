@@ -93,7 +93,8 @@ bool index_insertion_recording(InsertionRecording& r) {
                     e.node >= t.nodes.size() || e.node == t.root)
                     return fail();
                 const DynNode& d = t.nodes[e.node];
-                if (!d.is_leaf() || d.parent != kInvalidId || d.prim != std::bit_cast<uint32_t>(e.a))
+                if (!d.is_leaf() || d.parent != kInvalidId ||
+                    d.prim != std::bit_cast<uint32_t>(e.a))
                     return fail();
                 if (in_global) {
                     global.end = i;
@@ -260,7 +261,8 @@ bool describe_incremental_insertion(const InsertionRecording& r, size_t last, In
     s.candidates_begin = q.added + 1;
     s.candidates_end = std::min(last + 1, q.inserted);
     uint64_t popped = q.candidates_before;
-    for (size_t i = q.added; i <= last; ++i) popped += r.events[i].type == EventType::CandidatePopped;
+    for (size_t i = q.added; i <= last; ++i)
+        popped += r.events[i].type == EventType::CandidatePopped;
     s.candidates = popped;
     candidate_range(r, q.added + 1, q.inserted, s);
     if (last == q.inserted) {
@@ -294,7 +296,8 @@ uint64_t candidates_between(const InsertionRecording& r, size_t position) {
         from = (q - 1)->added;
         count = (q - 1)->candidates_before;
     }
-    for (size_t i = from; i < position; ++i) count += r.events[i].type == EventType::CandidatePopped;
+    for (size_t i = from; i < position; ++i)
+        count += r.events[i].type == EventType::CandidatePopped;
     return count;
 }
 
@@ -380,11 +383,13 @@ std::string explain_insertion_event(const InsertionRecording& r, size_t i) {
     const Event& e = r.events[i];
     const InsertionStep s = describe_insertion_step(r, i + 1);
     const char* which = s.search == 1 ? "second" : "first";
-    const bool adding = s.phase == InsertionStep::Phase::Adding || s.phase == InsertionStep::Phase::Added;
+    const bool adding =
+        s.phase == InsertionStep::Phase::Adding || s.phase == InsertionStep::Phase::Added;
     switch (e.type) {
         case EventType::LeafAdded:
             if (s.phase == InsertionStep::Phase::Added)
-                return format("insert triangle %u (leaf %u) as the root: the tree was empty", s.prim, e.node);
+                return format("insert triangle %u (leaf %u) as the root: the tree was empty",
+                              s.prim, e.node);
             return format(
                 "insert triangle %u (leaf %u): search the tree for the sibling of least induced "
                 "cost (BHH15, branch and bound from the root)",
@@ -404,8 +409,9 @@ std::string explain_insertion_event(const InsertionRecording& r, size_t i) {
             return format("pass %u done: cost C(T) = %.6g", s.pass, double(e.a));
         case EventType::Refit:
             if (adding)
-                return format("refit node %u: an ancestor of the new parent grows (inserting leaf %u)",
-                              e.node, s.leaf);
+                return format(
+                    "refit node %u: an ancestor of the new parent grows (inserting leaf %u)",
+                    e.node, s.leaf);
             if (s.phase == InsertionStep::Phase::Removing)
                 return format(
                     "refit node %u: an ancestor of the removed parent shrinks (removing node %u)",

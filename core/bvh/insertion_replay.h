@@ -131,7 +131,7 @@ struct InsertionStep {
         Searching,  // search `search` of the update: candidates popped / refits of its insertion
         Inserted,   // node_inserted of search `search` applied
         Adding,     // incremental build: leaf_added applied, its search / refits under way
-        Added,      // incremental build: the new leaf's node_inserted applied (or it became the root)
+        Added,  // incremental build: the new leaf's node_inserted applied (or it became the root)
     };
     Phase phase = Phase::Start;
     size_t update = SIZE_MAX;       // index into InsertionRecording::updates (SIZE_MAX: none)

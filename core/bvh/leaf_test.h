@@ -17,7 +17,8 @@ inline void test_leaf(const Bvh& bvh, const Triangle* tris, const WatertightRay&
     for (uint32_t i = 0, n = leaf.count(); i < n; ++i) {
         const uint32_t prim = ids[i];
         TriangleHit th;
-        const bool h = intersect_triangle(wr, tris[prim], tmin, hit.t, th) && closer(th.t, prim, hit);
+        const bool h =
+            intersect_triangle(wr, tris[prim], tmin, hit.t, th) && closer(th.t, prim, hit);
         obs.prim_test(prim, h, h ? th.t : 0.0f);
         if (h) {
             hit.t = th.t;
@@ -33,7 +34,8 @@ inline void test_leaf(const Bvh& bvh, const Triangle* tris, const WatertightRay&
 template <class Observer>
 inline bool test_leaf_any(const Bvh& bvh, const Triangle* tris, const WatertightRay& wr,
                           const BvhNode& leaf, float tmin, float tmax, Observer& obs) {
-    return test_prims_any(bvh.prim_index.data() + leaf.first, leaf.count(), tris, wr, tmin, tmax, obs);
+    return test_prims_any(bvh.prim_index.data() + leaf.first, leaf.count(), tris, wr, tmin, tmax,
+                          obs);
 }
 
 }  // namespace accelscope::detail

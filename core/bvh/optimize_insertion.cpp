@@ -1,9 +1,9 @@
 #include "core/bvh/optimize_insertion.h"
 
-#include "core/bvh/optimize_insertion_parallel.h"
-
 #include <bit>
 #include <cmath>
+
+#include "core/bvh/optimize_insertion_parallel.h"
 
 namespace accelscope {
 

@@ -139,8 +139,8 @@ void forward_events(const std::vector<Event>& events, Observer& obs) {
 
 // The passes so far, for the termination rule; shared by the sequential and parallel optimisers.
 struct PassHistory {
-    std::vector<double> costs;            // costs[k]: after pass k (index 0: the start)
-    std::vector<double> selected{0.0};    // nodes selected in all after pass k
+    std::vector<double> costs;          // costs[k]: after pass k (index 0: the start)
+    std::vector<double> selected{0.0};  // nodes selected in all after pass k
     double inner_nodes = 1.0;
 
     PassHistory(double initial_cost, double inner) : costs{initial_cost}, inner_nodes(inner) {}
@@ -149,8 +149,8 @@ struct PassHistory {
     // progress; true when the termination rule stops the optimisation: min_improvement per sweep
     // over the last `window` passes, scaled to the window's share of the inner nodes (see
     // InsertionOptParams::min_improvement).
-    bool end_pass(const InsertionOptParams& p, const InsertionPassLog& pl, size_t batch, InsertionOptLog& log,
-                  const JobControl& job) {
+    bool end_pass(const InsertionOptParams& p, const InsertionPassLog& pl, size_t batch,
+                  InsertionOptLog& log, const JobControl& job) {
         log.passes.push_back(pl);
         costs.push_back(pl.cost_after);
         selected.push_back(selected.back() + double(batch));
@@ -158,7 +158,8 @@ struct PassHistory {
         if (costs.size() <= p.window) return false;
         const size_t w = costs.size() - 1 - p.window;
         const double ref = costs[w];
-        const double sweeps = p.per_sweep ? std::min(1.0, (selected.back() - selected[w]) / inner_nodes) : 1.0;
+        const double sweeps =
+            p.per_sweep ? std::min(1.0, (selected.back() - selected[w]) / inner_nodes) : 1.0;
         return ref - costs.back() <= p.min_improvement * sweeps * ref;
     }
 };

@@ -27,11 +27,13 @@ struct RoundUpdate {
 
 }  // namespace
 
-InsertionOptLog optimize_insertion_parallel(DynamicBvh& t, const InsertionOptParams& p, const SahCost& c,
-                                            const JobControl& job) {
+InsertionOptLog optimize_insertion_parallel(DynamicBvh& t, const InsertionOptParams& p,
+                                            const SahCost& c, const JobControl& job) {
     using clock = std::chrono::steady_clock;
     const auto t_start = clock::now();
-    const auto since = [](clock::time_point a) { return std::chrono::duration<double>(clock::now() - a).count(); };
+    const auto since = [](clock::time_point a) {
+        return std::chrono::duration<double>(clock::now() - a).count();
+    };
     InsertionOptLog log;
     log.initial_cost = log.final_cost = t.cost(c);
     if (t.nodes.size() < 5 || p.max_passes == 0) {
@@ -43,7 +45,8 @@ InsertionOptLog optimize_insertion_parallel(DynamicBvh& t, const InsertionOptPar
     NullObserver quiet;
     InsertionSearchScratch scratch;
     tbb::enumerable_thread_specific<InsertionSearchScratch> scratches;
-    std::vector<uint32_t> stamp(t.nodes.size(), 0), seen(t.nodes.size(), 0), mark(t.nodes.size(), 0);
+    std::vector<uint32_t> stamp(t.nodes.size(), 0), seen(t.nodes.size(), 0),
+        mark(t.nodes.size(), 0);
     std::vector<uint8_t> rejected(t.nodes.size(), 0);
     std::vector<float> areas;  // select_insertion_batch's scratch
     uint32_t trial_id = 0, mark_id = 0;
@@ -110,7 +113,8 @@ InsertionOptLog optimize_insertion_parallel(DynamicBvh& t, const InsertionOptPar
                 t.end_trial();
                 continue;
             }
-            // 2. All re-insertion positions, concurrently, on the tree without the round's subtrees.
+            // 2. All re-insertion positions, concurrently, on the tree without the round's
+            // subtrees.
             tbb::parallel_for(size_t(0), 2 * round.size(), [&](size_t k) {
                 RoundUpdate& u = round[k / 2];
                 const uint32_t x = u.removal.detached[k % 2];
@@ -125,7 +129,8 @@ InsertionOptLog optimize_insertion_parallel(DynamicBvh& t, const InsertionOptPar
                 for (int k = 0; k < 2; ++k) {
                     const uint32_t x = u.removal.detached[k];
                     InsertionCandidate best = u.best[k];
-                    if (mark[best.sibling] == commit_id) best = find_best_sibling(t, t.nodes[x].box, scratch);
+                    if (mark[best.sibling] == commit_id)
+                        best = find_best_sibling(t, t.nodes[x].box, scratch);
                     t.insert(x, best.sibling, u.removal.freed[k], m);
                 }
             if (p.reject_worse && !lowers_cost()) {

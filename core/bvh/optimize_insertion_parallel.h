@@ -37,7 +37,7 @@
 
 namespace accelscope {
 
-InsertionOptLog optimize_insertion_parallel(DynamicBvh& t, const InsertionOptParams& p, const SahCost& c,
-                                            const JobControl& job = {});
+InsertionOptLog optimize_insertion_parallel(DynamicBvh& t, const InsertionOptParams& p,
+                                            const SahCost& c, const JobControl& job = {});
 
 }  // namespace accelscope

@@ -13,7 +13,8 @@ std::vector<uint32_t> nearest_first_order(const BuildPrims& prims, const glm::ve
     }
     std::vector<uint32_t> ids(prims.size());
     std::iota(ids.begin(), ids.end(), 0u);
-    std::sort(ids.begin(), ids.end(), [&](uint32_t a, uint32_t b) { return d[a] < d[b] || (d[a] == d[b] && a < b); });
+    std::sort(ids.begin(), ids.end(),
+              [&](uint32_t a, uint32_t b) { return d[a] < d[b] || (d[a] == d[b] && a < b); });
     return ids;
 }
 

@@ -17,7 +17,6 @@ inline constexpr int kBvhStackSize = 128;  // > max_depth limit, so it cannot ov
 // or edge-sharing triangles) is still entered, so the tie rule of closer() sees every candidate.
 inline float cull_distance(float hit_t) { return hit_t * kSlabFarScale; }
 
-
 // Closest hit in [ray.tmin, min(ray.tmax, hit.t)]. `hit` may carry an earlier hit to beat.
 template <class Observer = NullObserver>
 bool intersect_closest(const Bvh& bvh, const Triangle* tris, const Ray& ray, Hit& hit,
@@ -52,9 +51,11 @@ bool intersect_closest(const Bvh& bvh, const Triangle* tris, const Ray& ray, Hit
             const uint32_t l = node.left(), r = node.right();
             float tl0, tl1, tr0, tr1;
             const float cull = cull_distance(hit.t);
-            const bool hl = intersect_box(rb, nodes[l].bmin, nodes[l].bmax, ray.tmin, cull, tl0, tl1);
+            const bool hl =
+                intersect_box(rb, nodes[l].bmin, nodes[l].bmax, ray.tmin, cull, tl0, tl1);
             obs.box_test(l, tl0, tl1, hl);
-            const bool hr = intersect_box(rb, nodes[r].bmin, nodes[r].bmax, ray.tmin, cull, tr0, tr1);
+            const bool hr =
+                intersect_box(rb, nodes[r].bmin, nodes[r].bmax, ray.tmin, cull, tr0, tr1);
             obs.box_test(r, tr0, tr1, hr);
             if (hl && hr) {
                 const bool left_first = tl0 <= tr0;
@@ -102,7 +103,8 @@ bool intersect_any(const Bvh& bvh, const Triangle* tris, const Ray& ray, Observe
     const WatertightRay wr(ray);
     const BvhNode* nodes = bvh.nodes.data();
     float t0, t1;
-    const bool root_hit = intersect_box(rb, nodes[0].bmin, nodes[0].bmax, ray.tmin, ray.tmax, t0, t1);
+    const bool root_hit =
+        intersect_box(rb, nodes[0].bmin, nodes[0].bmax, ray.tmin, ray.tmax, t0, t1);
     obs.box_test(0, t0, t1, root_hit);
     if (!root_hit) return false;
     uint32_t stack[kBvhStackSize];
@@ -118,9 +120,11 @@ bool intersect_any(const Bvh& bvh, const Triangle* tris, const Ray& ray, Observe
         } else {
             const uint32_t l = node.left(), r = node.right();
             float a0, a1, b0, b1;
-            const bool hl = intersect_box(rb, nodes[l].bmin, nodes[l].bmax, ray.tmin, ray.tmax, a0, a1);
+            const bool hl =
+                intersect_box(rb, nodes[l].bmin, nodes[l].bmax, ray.tmin, ray.tmax, a0, a1);
             obs.box_test(l, a0, a1, hl);
-            const bool hr = intersect_box(rb, nodes[r].bmin, nodes[r].bmax, ray.tmin, ray.tmax, b0, b1);
+            const bool hr =
+                intersect_box(rb, nodes[r].bmin, nodes[r].bmax, ray.tmin, ray.tmax, b0, b1);
             obs.box_test(r, b0, b1, hr);
             if (hl && hr) {
                 stack[sp++] = r;

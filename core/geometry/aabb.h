@@ -1,8 +1,7 @@
 #pragma once
 // Axis-aligned bounding box and the surface area used by the SAH (ALGORITHMS.md section 1).
-#include <glm/glm.hpp>
-
 #include <algorithm>
+#include <glm/glm.hpp>
 #include <limits>
 
 namespace accelscope {

@@ -9,8 +9,8 @@
 namespace accelscope::detail {
 
 template <class Observer>
-inline bool test_prims_any(const uint32_t* ids, uint32_t n, const Triangle* tris, const WatertightRay& wr,
-                           float tmin, float tmax, Observer& obs) {
+inline bool test_prims_any(const uint32_t* ids, uint32_t n, const Triangle* tris,
+                           const WatertightRay& wr, float tmin, float tmax, Observer& obs) {
     for (uint32_t i = 0; i < n; ++i) {
         TriangleHit th;
         const bool h = intersect_triangle(wr, tris[ids[i]], tmin, tmax, th);

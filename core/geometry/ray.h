@@ -1,10 +1,10 @@
 #pragma once
 // Rays, hits and the conservative ray/box slab test (Ize 2013, "Robust BVH Ray Traversal").
-#include "core/geometry/aabb.h"
-
 #include <cmath>
 #include <cstdint>
 #include <limits>
+
+#include "core/geometry/aabb.h"
 
 namespace accelscope {
 
@@ -19,7 +19,7 @@ struct Ray {
 
 struct Hit {
     float t = std::numeric_limits<float>::infinity();
-    float u = 0.0f, v = 0.0f;  // barycentrics of vertices 1 and 2
+    float u = 0.0f, v = 0.0f;    // barycentrics of vertices 1 and 2
     uint32_t prim = kInvalidId;  // scene triangle index
     bool valid() const { return prim != kInvalidId; }
 };
@@ -41,8 +41,8 @@ struct RayBoxPrecomp {
 
 // Multiplying t_far by 1 + 2*gamma(3) makes the float slab test conservative (Ize 2013, sec. 3.3),
 // so a ray grazing a box the exact arithmetic would hit is never culled.
-inline constexpr float kSlabFarScale = 1.0f + 2.0f * (3.0f * 0.5f * 1.1920929e-7f) /
-                                                  (1.0f - 3.0f * 0.5f * 1.1920929e-7f);
+inline constexpr float kSlabFarScale =
+    1.0f + 2.0f * (3.0f * 0.5f * 1.1920929e-7f) / (1.0f - 3.0f * 0.5f * 1.1920929e-7f);
 
 // Returns true when [tmin, tmax] overlaps the box; t_enter/t_exit receive the clipped interval.
 // NaNs (0 * inf when the origin lies on a slab plane and the direction is 0 on that axis) are

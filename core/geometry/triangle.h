@@ -1,9 +1,9 @@
 #pragma once
 // Triangles and the watertight ray/triangle test of Woop, Benthin and Wald (JCGT 2013),
 // two-sided: rays through a shared edge or vertex of a closed mesh hit at least one triangle.
-#include "core/geometry/ray.h"
-
 #include <cmath>
+
+#include "core/geometry/ray.h"
 
 namespace accelscope {
 

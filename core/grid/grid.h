@@ -6,24 +6,27 @@
 //   refs[cell_start[i] .. cell_start[i + 1]), scene triangle ids in increasing order.
 //
 // Robustness: a cell's references are the triangles overlapping the cell box enlarged by
-// `ref_margin` on every side (a small fraction of the cell size plus a few ulps of the coordinates),
-// so a triangle touching a cell boundary is referenced on both sides, and the floating-point error
-// of the traversal's cell-boundary distances (grid_traverse.h) stays inside that margin.
-#include "core/geometry/aabb.h"
-#include "core/huge_page_allocator.h"
-
+// `ref_margin` on every side (a small fraction of the cell size plus a few ulps of the
+// coordinates), so a triangle touching a cell boundary is referenced on both sides, and the
+// floating-point error of the traversal's cell-boundary distances (grid_traverse.h) stays inside
+// that margin.
 #include <cstdint>
 #include <vector>
+
+#include "core/geometry/aabb.h"
+#include "core/huge_page_allocator.h"
 
 namespace accelscope {
 
 struct Grid {
-    Aabb bounds;                  // the scene box (union of the triangle boxes)
-    glm::uvec3 res{0u};           // cells per axis, each >= 1 (all 0 for an empty grid)
-    glm::vec3 cell_size{0.0f};    // extent / res (0 on a flat axis)
-    glm::vec3 inv_cell_size{0.0f};  // res / extent (0 on a flat axis, so every point maps to cell 0)
-    glm::vec3 ref_margin{0.0f};   // enlargement of the cell boxes used for the references (see above)
-    uint32_t prim_count = 0;      // triangles of the scene the grid was built over
+    Aabb bounds;                // the scene box (union of the triangle boxes)
+    glm::uvec3 res{0u};         // cells per axis, each >= 1 (all 0 for an empty grid)
+    glm::vec3 cell_size{0.0f};  // extent / res (0 on a flat axis)
+    glm::vec3 inv_cell_size{
+        0.0f};  // res / extent (0 on a flat axis, so every point maps to cell 0)
+    glm::vec3 ref_margin{
+        0.0f};                // enlargement of the cell boxes used for the references (see above)
+    uint32_t prim_count = 0;  // triangles of the scene the grid was built over
     // On huge pages (huge_page_allocator.h): written and read in random order.
     BigArray<uint32_t> cell_start;  // cell_count() + 1 offsets into refs
     BigArray<uint32_t> refs;        // triangle ids, grouped by cell

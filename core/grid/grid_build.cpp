@@ -10,7 +10,6 @@
 #include <limits>
 #include <stdexcept>
 
-
 namespace accelscope {
 
 glm::uvec3 grid_resolution(const Aabb& bounds, size_t n, const GridBuildParams& params) {
@@ -36,8 +35,8 @@ glm::uvec3 grid_resolution(const Aabb& bounds, size_t n, const GridBuildParams& 
     for (int iter = 0; iter < 64; ++iter) {
         const double total = want.x * want.y * want.z;
         if (total <= double(GridBuildParams::kMaxCells)) break;
-        const double f = std::pow(double(GridBuildParams::kMaxCells) / total, 1.0 / double(k)) *
-                         (1.0 - 1e-9);
+        const double f =
+            std::pow(double(GridBuildParams::kMaxCells) / total, 1.0 / double(k)) * (1.0 - 1e-9);
         for (int a = 0; a < 3; ++a)
             if (d[a] > 0.0) want[a] = std::max(1.0, std::floor(want[a] * f));
     }
@@ -188,8 +187,8 @@ Grid build_grid(const Triangle* tris, size_t n, const GridBuildParams& params,
     BigArray<uint32_t> counts(cells, 0u);
     const bool exact = params.exact_overlap;
     // One worker (e.g. --threads 1): the sequential loops, without atomics.
-    const bool par = params.parallel &&
-                     tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism) > 1;
+    const bool par = params.parallel && tbb::global_control::active_value(
+                                            tbb::global_control::max_allowed_parallelism) > 1;
     BigArray<uint64_t> masks(exact ? n : 0);
     uint64_t no_mask = 0;
     auto mask_of = [&](size_t i) -> uint64_t& { return exact ? masks[i] : no_mask; };
@@ -221,9 +220,9 @@ Grid build_grid(const Triangle* tris, size_t n, const GridBuildParams& params,
     for (uint64_t c = 0; c < cells; ++c) counts[c] = g.cell_start[c];
     for_triangles(n, par, job, [&](size_t i) {
         for_each_cell_of(g, tris[i], exact, mask_of(i), true, [&](uint32_t cell) {
-            const uint32_t at =
-                par ? std::atomic_ref<uint32_t>(counts[cell]).fetch_add(1u, std::memory_order_relaxed)
-                    : counts[cell]++;
+            const uint32_t at = par ? std::atomic_ref<uint32_t>(counts[cell])
+                                          .fetch_add(1u, std::memory_order_relaxed)
+                                    : counts[cell]++;
             g.refs[at] = uint32_t(i);
         });
     });

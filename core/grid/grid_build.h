@@ -3,12 +3,12 @@
 // references per cell, prefix sum, scatter. A triangle is referenced by the cells in its bounding
 // box (widened by Grid::ref_margin) that it overlaps, by the exact SAT test when
 // params.exact_overlap. References of a cell are in increasing triangle id order.
+#include <cstddef>
+
 #include "core/grid/grid.h"
 #include "core/grid/grid_build_params.h"
 #include "core/job.h"
 #include "core/scene/scene.h"
-
-#include <cstddef>
 
 namespace accelscope {
 

@@ -7,7 +7,7 @@ namespace accelscope {
 
 struct GridBuildParams {
     // Density: the grid has about lambda * N cells (n_axis = round(d_axis * cbrt(lambda N / V))).
-    float lambda = 4.0f;             // range (0, kMaxLambda]
+    float lambda = 4.0f;  // range (0, kMaxLambda]
     // true: a triangle is referenced only by cells its triangle/box SAT test (Akenine-Moeller 2001)
     // says it overlaps; false: by every cell its bounding box overlaps.
     bool exact_overlap = true;

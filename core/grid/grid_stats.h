@@ -23,11 +23,11 @@ namespace accelscope {
 struct GridStats {
     glm::uvec3 res{0u};
     uint64_t cells = 0, nonempty_cells = 0, references = 0, triangles = 0;
-    double refs_per_triangle = 0.0;     // references / triangles
-    double refs_per_nonempty = 0.0;     // mean references of a non-empty cell
-    uint32_t max_refs = 0;              // most references in one cell
-    uint64_t memory_bytes = 0;          // cell_start + refs
-    double expected_cells = 0.0;        // see above
+    double refs_per_triangle = 0.0;  // references / triangles
+    double refs_per_nonempty = 0.0;  // mean references of a non-empty cell
+    uint32_t max_refs = 0;           // most references in one cell
+    uint64_t memory_bytes = 0;       // cell_start + refs
+    double expected_cells = 0.0;     // see above
     double expected_refs = 0.0;
     double cost = 0.0;
 };

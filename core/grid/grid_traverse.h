@@ -106,8 +106,8 @@ namespace detail {
 // this ray and returns true to stop the walk; `done(t_out)` says whether the walk may end after a
 // cell that ends at t_out.
 template <class Observer, class Test, class Done>
-inline void grid_cells(const Grid& g, const Ray& ray, float tfar, GridMailbox& mb, Observer& obs, Test&& test,
-                       Done&& done) {
+inline void grid_cells(const Grid& g, const Ray& ray, float tfar, GridMailbox& mb, Observer& obs,
+                       Test&& test, Done&& done) {
     const RayBoxPrecomp rb(ray);
     float t0, t1;
     const bool in = intersect_box(rb, g.bounds.min, g.bounds.max, ray.tmin, tfar, t0, t1);
@@ -143,7 +143,8 @@ bool intersect_closest_grid(const Grid& g, const Triangle* tris, const Ray& ray,
         g, ray, hit.t, mb, obs,
         [&](const WatertightRay& wr, uint32_t prim) {
             TriangleHit th;
-            const bool h = intersect_triangle(wr, tris[prim], ray.tmin, hit.t, th) && closer(th.t, prim, hit);
+            const bool h =
+                intersect_triangle(wr, tris[prim], ray.tmin, hit.t, th) && closer(th.t, prim, hit);
             obs.prim_test(prim, h, h ? th.t : 0.0f);
             if (h) hit = Hit{th.t, th.u, th.v, prim};
             return false;

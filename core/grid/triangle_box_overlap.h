@@ -2,9 +2,9 @@
 // Exact triangle/box overlap by the separating axis theorem (Akenine-Moeller 2001, "Fast 3D
 // Triangle-Box Overlap Testing"): 13 candidate axes: the 3 box normals, the triangle normal and
 // the 9 cross products of the box normals with the triangle edges. Closed sets: touching counts.
-#include "core/geometry/triangle.h"
-
 #include <cmath>
+
+#include "core/geometry/triangle.h"
 
 namespace accelscope {
 

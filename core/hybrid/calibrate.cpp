@@ -16,8 +16,8 @@ namespace {
 
 // Solves the m x m normal equations (X^T X) beta = X^T y by Gauss-Jordan with partial pivoting;
 // false when a pivot is tiny relative to the matrix (singular / collinear regressors).
-bool least_squares(const std::vector<std::array<double, 3>>& x, const std::vector<double>& y,
-                   int m, double beta[3]) {
+bool least_squares(const std::vector<std::array<double, 3>>& x, const std::vector<double>& y, int m,
+                   double beta[3]) {
     double a[3][4] = {};
     double scale = 0.0;
     for (size_t i = 0; i < x.size(); ++i)
@@ -57,13 +57,15 @@ CalibrationSample measure_scene(const Scene& scene, const std::string& name,
     s.triangles = scene.size();
     if (scene.size() == 0 || job.stopped()) return s;
     Grid grid;
-    s.grid_build_s = time_build_best([&] { grid = build_grid(scene, params.grid); }, params.repeats);
+    s.grid_build_s =
+        time_build_best([&] { grid = build_grid(scene, params.grid); }, params.repeats);
     s.grid_res = grid.res;
     s.grid_refs = grid.refs.size();
     job.report(0.2);
     if (job.stopped()) return s;
     Bvh bvh;
-    s.hier_build_s = time_build_best([&] { bvh = build_bvh(scene, params.hierarchy); }, params.repeats);
+    s.hier_build_s =
+        time_build_best([&] { bvh = build_bvh(scene, params.hierarchy); }, params.repeats);
     job.report(0.6);
     if (job.stopped()) return s;
     const std::vector<Ray> rays =
@@ -71,8 +73,8 @@ CalibrationSample measure_scene(const Scene& scene, const std::string& name,
     s.rays = uint32_t(rays.size());
     std::vector<Hit> grid_hits, bvh_hits;
     GridBatchTracer tracer(grid, scene);
-    s.grid_ray_s = time_best([&] { tracer.trace(rays, grid_hits); }, params.repeats) /
-                   double(rays.size());
+    s.grid_ray_s =
+        time_best([&] { tracer.trace(rays, grid_hits); }, params.repeats) / double(rays.size());
     job.report(0.8);
     s.hier_ray_s = time_best([&] { trace_bvh_batch(bvh, scene, rays, bvh_hits); }, params.repeats) /
                    double(rays.size());
@@ -88,7 +90,8 @@ RayCostModel fit_ray_model(std::span<const CalibrationSample> samples, double* r
     std::vector<std::array<double, 3>> x(n);
     std::vector<double> y(n);
     for (size_t i = 0; i < n; ++i) {
-        x[i] = {1.0, std::log(samples[i].grid_ray_s), std::log(double(std::max<uint64_t>(1, samples[i].triangles)))};
+        x[i] = {1.0, std::log(samples[i].grid_ray_s),
+                std::log(double(std::max<uint64_t>(1, samples[i].triangles)))};
         y[i] = std::log(samples[i].hier_ray_s);
     }
     int terms = n >= 4 ? 3 : (n >= 2 ? 2 : 1);
@@ -121,8 +124,8 @@ RayCostModel fit_ray_model(std::span<const CalibrationSample> samples, double* r
     return m;
 }
 
-HybridConstants fit_constants(std::span<const CalibrationSample> samples, const HybridParams& params,
-                              uint32_t threads, std::string source) {
+HybridConstants fit_constants(std::span<const CalibrationSample> samples,
+                              const HybridParams& params, uint32_t threads, std::string source) {
     HybridConstants k;
     std::vector<double> grid_rate, hier_rate;
     for (const CalibrationSample& s : samples) {

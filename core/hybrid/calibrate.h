@@ -29,12 +29,12 @@ struct CalibrationSample {
     uint64_t triangles = 0;
     glm::uvec3 grid_res{0u};
     uint64_t grid_refs = 0;
-    uint32_t rays = 0;           // rays in the sample
+    uint32_t rays = 0;  // rays in the sample
     double grid_build_s = 0.0;
     double hier_build_s = 0.0;
-    double grid_ray_s = 0.0;     // seconds per ray
+    double grid_ray_s = 0.0;  // seconds per ray
     double hier_ray_s = 0.0;
-    uint64_t mismatches = 0;     // sample rays whose grid and BVH hits differ (must be 0)
+    uint64_t mismatches = 0;  // sample rays whose grid and BVH hits differ (must be 0)
 };
 
 // Measures one scene (must have triangles). Stopped job: the sample is incomplete (zeros).
@@ -49,7 +49,7 @@ RayCostModel fit_ray_model(std::span<const CalibrationSample> samples, double* r
 
 // Fits every constant. samples must be non-empty with positive times. threads and source are
 // copied into the result as given.
-HybridConstants fit_constants(std::span<const CalibrationSample> samples, const HybridParams& params,
-                              uint32_t threads, std::string source);
+HybridConstants fit_constants(std::span<const CalibrationSample> samples,
+                              const HybridParams& params, uint32_t threads, std::string source);
 
 }  // namespace accelscope

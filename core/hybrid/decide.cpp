@@ -70,10 +70,10 @@ HybridRun decide(const Scene& scene, const HybridConstants& k, double rays,
         hybrid_sample_rays(scene.bounds, params.ray_kind, params.sample_rays, params.seed);
     GridBatchTracer tracer(run.grid, scene);
     std::vector<Hit> hits;
-    const double ray_s =
-        sample.empty() ? 0.0
-                       : time_best([&] { tracer.trace(sample, hits); }, params.repeats) /
-                             double(sample.size());
+    const double ray_s = sample.empty()
+                             ? 0.0
+                             : time_best([&] { tracer.trace(sample, hits); }, params.repeats) /
+                                   double(sample.size());
     run.decision = predict(k, scene.size(), build_s, ray_s, rays);
     run.decision.grid_res = run.grid.res;
     run.decision.sample_rays = uint32_t(sample.size());

@@ -18,7 +18,9 @@ namespace accelscope {
 enum class HybridChoice : uint8_t { Grid, Hierarchy };
 const char* choice_name(HybridChoice c);  // "grid", "hierarchy"
 
-inline double total_time(double build_s, double ray_s, double rays) { return build_s + rays * ray_s; }
+inline double total_time(double build_s, double ray_s, double rays) {
+    return build_s + rays * ray_s;
+}
 
 // Where the two lines cross at a positive ray count: r_star is set and `below` wins for
 // R < r_star, `above` for R > r_star. Without a crossing at R > 0 (parallel lines, or lines
@@ -46,7 +48,7 @@ struct HybridDecision {
     double total_grid_s = 0.0, total_hier_s = 0.0;  // at R
     BreakEven break_even;
     HybridChoice choice = HybridChoice::Grid;
-    double decision_s = 0.0;    // wall time of the decision itself (grid build + sample)
+    double decision_s = 0.0;  // wall time of the decision itself (grid build + sample)
 };
 
 // The prediction from measured grid costs (pure: no building or tracing).
@@ -76,8 +78,8 @@ struct HybridVerification {
     double hier_build_s = 0.0;
     double grid_ray_s = 0.0, hier_ray_s = 0.0;      // measured, seconds per ray
     double total_grid_s = 0.0, total_hier_s = 0.0;  // measured at R
-    BreakEven break_even;                            // of the measured lines
-    HybridChoice best = HybridChoice::Grid;          // measured
+    BreakEven break_even;                           // of the measured lines
+    HybridChoice best = HybridChoice::Grid;         // measured
     bool choice_correct = true;
     double regret = 0.0;  // T_measured(choice) / T_measured(best) - 1
     double err_hier_build = 0.0, err_grid_ray = 0.0, err_hier_ray = 0.0;

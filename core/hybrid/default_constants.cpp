@@ -3,7 +3,8 @@
 namespace accelscope {
 
 // Built-in constants, used without --constants. Calibrated on the development machine (2 cores
-// shared with other builds, load average about 6, so the timings are noisy) on 2026-12-12 23:43 UTC:
+// shared with other builds, load average about 6, so the timings are noisy) on 2026-12-12 23:43
+// UTC:
 //   S=../shared/scenes
 //   accelscope calibrate $S/architectural/dabrovic-sponza/sponza.obj $S/scanned/stanford-bunny.obj
 //     $S/scanned/dragon_vrip.ply procedural:teapot-stadium $S/scanned/armadillo.off

@@ -19,7 +19,8 @@ std::string validate(const HybridParams& p) {
     if (std::string e = validate(p.hierarchy); !e.empty()) return e;
     std::ostringstream err;
     err.precision(10);
-    if (p.sample_rays < HybridParams::kMinSampleRays || p.sample_rays > HybridParams::kMaxSampleRays)
+    if (p.sample_rays < HybridParams::kMinSampleRays ||
+        p.sample_rays > HybridParams::kMaxSampleRays)
         err << "sample-rays = " << p.sample_rays << " is outside the valid range ["
             << HybridParams::kMinSampleRays << ", " << HybridParams::kMaxSampleRays << "]";
     else if (p.repeats < 1 || p.repeats > HybridParams::kMaxRepeats)

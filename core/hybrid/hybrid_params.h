@@ -27,12 +27,12 @@ const char* ray_kind_name(HybridRayKind k);
 std::optional<HybridRayKind> parse_ray_kind(std::string_view name);
 
 struct HybridParams {
-    GridBuildParams grid;          // the grid (lambda 4 by default)
-    BvhBuildParams hierarchy;      // the hierarchy: binned SAH by default
+    GridBuildParams grid;      // the grid (lambda 4 by default)
+    BvhBuildParams hierarchy;  // the hierarchy: binned SAH by default
     HybridRayKind ray_kind = HybridRayKind::Random;
-    uint32_t sample_rays = 4096;   // K: rays of the grid sample (and of calibration), [16, 2^24]
-    uint32_t repeats = 3;          // timed passes over a sample after one warm-up; the best counts
-    uint32_t seed = 1;             // random rays: the sample uses seed, --verify uses seed + 1
+    uint32_t sample_rays = 4096;  // K: rays of the grid sample (and of calibration), [16, 2^24]
+    uint32_t repeats = 3;         // timed passes over a sample after one warm-up; the best counts
+    uint32_t seed = 1;            // random rays: the sample uses seed, --verify uses seed + 1
     uint64_t verify_max_rays = uint64_t(1) << 20;  // verify traces min(R, this) rays and scales
 
     static constexpr uint32_t kMinSampleRays = 16;

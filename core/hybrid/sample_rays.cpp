@@ -1,9 +1,8 @@
 #include "core/hybrid/sample_rays.h"
 
-#include <glm/gtc/constants.hpp>
-
 #include <algorithm>
 #include <cmath>
+#include <glm/gtc/constants.hpp>
 #include <random>
 
 #include "core/render/camera.h"

@@ -20,7 +20,8 @@ void for_each_chunk(size_t n, F&& f) {
     tbb::parallel_for(
         tbb::blocked_range<size_t>(0, chunks, 1),
         [&](const tbb::blocked_range<size_t>& r) {
-            for (size_t c = r.begin(); c != r.end(); ++c) f(c * kChunk, std::min(n, (c + 1) * kChunk));
+            for (size_t c = r.begin(); c != r.end(); ++c)
+                f(c * kChunk, std::min(n, (c + 1) * kChunk));
         },
         tbb::simple_partitioner());
 }
@@ -31,7 +32,8 @@ void GridBatchTracer::trace(const std::vector<Ray>& rays, std::vector<Hit>& hits
     const Triangle* tris = scene_.triangles.data();
     for_each_chunk(rays.size(), [&](size_t begin, size_t end) {
         GridMailbox& mb = mailboxes_.local();
-        for (size_t i = begin; i < end; ++i) intersect_closest_grid(grid_, tris, rays[i], hits[i], mb);
+        for (size_t i = begin; i < end; ++i)
+            intersect_closest_grid(grid_, tris, rays[i], hits[i], mb);
     });
 }
 

@@ -178,8 +178,10 @@ struct FastBuilder : BuildCommon {
             auto merge_front = [](KdEvent* dst, size_t n_dst, const std::vector<KdEvent>& add) {
                 size_t i = 0, j = add.size(), o = 0;
                 while (i < add.size()) {
-                    if (j < n_dst && dst[j] < add[i]) dst[o++] = dst[j++];
-                    else dst[o++] = add[i++];
+                    if (j < n_dst && dst[j] < add[i])
+                        dst[o++] = dst[j++];
+                    else
+                        dst[o++] = add[i++];
                 }
             };
             if (n_new_l) merge_front(ol, nl, new_l[a]);
@@ -286,8 +288,8 @@ KdTree build_kdtree(const Scene& scene, const KdBuildParams& params, const JobCo
     if (scene.triangles.empty()) return tree;
     tree.bounds = scene.bounds;
     const uint32_t n = uint32_t(scene.size());
-    FastBuilder b(BuildCommon{scene.triangles.data(), params, job, effective_max_depth(params, n),
-                              tree});
+    FastBuilder b(
+        BuildCommon{scene.triangles.data(), params, job, effective_max_depth(params, n), tree});
     b.side.assign(n, kBoth);
     // The path's lists take a few times the root's; reserving once avoids regrowing the arena.
     b.arena.alloc(24 * size_t(n));
@@ -327,8 +329,8 @@ KdTree build_kdtree_reference(const Scene& scene, const KdBuildParams& params,
     if (scene.triangles.empty()) return tree;
     tree.bounds = scene.bounds;
     const uint32_t n = uint32_t(scene.size());
-    ReferenceBuilder b(BuildCommon{scene.triangles.data(), params, job,
-                                   effective_max_depth(params, n), tree});
+    ReferenceBuilder b(
+        BuildCommon{scene.triangles.data(), params, job, effective_max_depth(params, n), tree});
     b.side.assign(n, kBoth);
     std::vector<PrimBox> prims;
     prims.reserve(n);

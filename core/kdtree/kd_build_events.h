@@ -9,11 +9,11 @@
 //     empty-space bonus, planar primitives put on the cheaper side (section 4.2, Alg. 2-3);
 //   - the left/right/both classification against the chosen plane (section 5.2).
 // Internal to core/kdtree.
-#include "core/kdtree/kd_build_params.h"
-#include "core/geometry/aabb.h"
-
 #include <cstdint>
 #include <vector>
+
+#include "core/geometry/aabb.h"
+#include "core/kdtree/kd_build_params.h"
 
 namespace accelscope::kd_detail {
 

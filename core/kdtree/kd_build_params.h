@@ -1,18 +1,18 @@
 #pragma once
 // Parameters of the kd-tree builders (ALGORITHMS.md sections 1 and 3), with documented defaults.
-#include "core/bvh/build_params.h"  // SahCost
-
 #include <cstdint>
 #include <string>
+
+#include "core/bvh/build_params.h"  // SahCost
 
 namespace accelscope {
 
 struct KdBuildParams {
-    SahCost cost;               // K_T, K_I of the split and termination decisions
-    float empty_bonus = 0.2f;   // split cost * (1 - bonus) when one side is empty (range [0, 1))
-    uint32_t max_depth = 0;     // 0 = auto: 8 + 1.3 * log2(N) (Havran 2000); else 1..kMaxDepth
-    uint32_t min_leaf = 1;      // nodes with <= min_leaf primitives become leaves (1..kMaxMinLeaf)
-    bool ropes = true;          // build the six neighbour links per leaf (kd_ropes.h)
+    SahCost cost;              // K_T, K_I of the split and termination decisions
+    float empty_bonus = 0.2f;  // split cost * (1 - bonus) when one side is empty (range [0, 1))
+    uint32_t max_depth = 0;    // 0 = auto: 8 + 1.3 * log2(N) (Havran 2000); else 1..kMaxDepth
+    uint32_t min_leaf = 1;     // nodes with <= min_leaf primitives become leaves (1..kMaxMinLeaf)
+    bool ropes = true;         // build the six neighbour links per leaf (kd_ropes.h)
 
     static constexpr uint32_t kMaxDepth = 64;
     static constexpr uint32_t kMaxMinLeaf = 1u << 20;

@@ -16,13 +16,13 @@
 // boundary. The rope traversal also needs the voxel of the node a rope points to, so voxels[n]
 // (the voxel box of every node) is stored beside the ropes. Both arrays are empty when the tree
 // was built without ropes.
-#include "core/geometry/aabb.h"
-#include "core/geometry/ray.h"
-
 #include <array>
 #include <bit>
 #include <cstdint>
 #include <vector>
+
+#include "core/geometry/aabb.h"
+#include "core/geometry/ray.h"
 
 namespace accelscope {
 

@@ -48,10 +48,14 @@ std::optional<KdNode> encode_kd_node(const std::vector<KdNodeField>& fields) {
     for (const KdNodeField& f : fields) {
         const uint32_t width = f.hi - f.lo + 1;
         if (f.hi < f.lo || f.hi > 31 || (width < 32 && (f.raw >> width) != 0)) return std::nullopt;
-        if (f.word == 0 && f.hi == 1 && f.lo == 0) flags = f.raw;
-        else if (f.word == 0 && f.hi == 31 && f.lo == 2) upper = f.raw;
-        else if (f.word == 1 && f.hi == 31 && f.lo == 0) word = f.raw;
-        else return std::nullopt;
+        if (f.word == 0 && f.hi == 1 && f.lo == 0)
+            flags = f.raw;
+        else if (f.word == 0 && f.hi == 31 && f.lo == 2)
+            upper = f.raw;
+        else if (f.word == 1 && f.hi == 31 && f.lo == 0)
+            word = f.raw;
+        else
+            return std::nullopt;
     }
     if (!flags || !upper || !word) return std::nullopt;
     return KdNode{*upper << 2 | *flags, *word};

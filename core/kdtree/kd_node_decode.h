@@ -5,22 +5,22 @@
 //   word 0 bits [1:0]   axis/leaf flag: 00 x, 01 y, 10 z, 11 leaf
 //   word 0 bits [31:2]  inner: right child index; leaf: primitive count
 //   word 1 bits [31:0]  inner: split (IEEE-754 float); leaf: offset into prim_index
-#include "core/kdtree/kd_node.h"
-
 #include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "core/kdtree/kd_node.h"
+
 namespace accelscope {
 
 struct KdNodeField {
-    std::string name;     // "axis/leaf", "right child", "primitive count", "split", "prim offset"
-    uint32_t word = 0;    // 0 = flags_and_offset, 1 = split / offset word
+    std::string name;   // "axis/leaf", "right child", "primitive count", "split", "prim offset"
+    uint32_t word = 0;  // 0 = flags_and_offset, 1 = split / offset word
     uint32_t hi = 0, lo = 0;  // bit range [hi:lo] within the word
-    uint32_t raw = 0;     // the bits of the range, shifted down
-    std::string bits;     // the raw bits as a binary string, most significant first
-    std::string meaning;  // e.g. "split y", "1234", "0.25 (0x3e800000)"
+    uint32_t raw = 0;         // the bits of the range, shifted down
+    std::string bits;         // the raw bits as a binary string, most significant first
+    std::string meaning;      // e.g. "split y", "1234", "0.25 (0x3e800000)"
 };
 
 // Fields of the node in display order: the flag bits, the upper 30 bits, the second word.

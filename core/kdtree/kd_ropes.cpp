@@ -18,8 +18,10 @@ uint32_t push_down(const KdTree& t, uint32_t r, int face, const Aabb& box) {
         if (a == fa) {
             // The neighbourhood is a thin slab just outside the face.
             const float x = max_side ? box.max[fa] : box.min[fa];
-            if (max_side) r = s > x ? left : right;
-            else r = s < x ? right : left;
+            if (max_side)
+                r = s > x ? left : right;
+            else
+                r = s < x ? right : left;
         } else if (s <= box.min[a]) {
             r = right;
         } else if (s >= box.max[a]) {

@@ -3,11 +3,11 @@
 //   C(T) = 1/SA(root) * ( K_T * sum_{inner N} SA(V_N) + K_I * sum_{leaf N} SA(V_N) * |N| )
 // where a primitive straddling a plane counts in every leaf that references it. Computed by a
 // recursion over voxels that shares no code with the builders.
-#include "core/bvh/build_params.h"  // SahCost
-#include "core/kdtree/kd_node.h"
-
 #include <cstdint>
 #include <vector>
+
+#include "core/bvh/build_params.h"  // SahCost
+#include "core/kdtree/kd_node.h"
 
 namespace accelscope {
 
@@ -19,8 +19,8 @@ struct KdStats {
     uint32_t depth_max = 0;        // root = depth 0
     double depth_avg = 0.0;        // mean leaf depth
     double sah_cost = 0.0;
-    uint64_t memory_bytes = 0;     // nodes + primitive indices + ropes
-    uint64_t ropes_bytes = 0;      // ropes + the voxels stored with them
+    uint64_t memory_bytes = 0;  // nodes + primitive indices + ropes
+    uint64_t ropes_bytes = 0;   // ropes + the voxels stored with them
 };
 
 double kd_sah_cost(const KdTree& tree, const SahCost& cost);

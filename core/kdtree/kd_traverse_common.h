@@ -32,13 +32,13 @@
 // kd-restart's push-down variant) is entered with VisitState::Root, a rope target with
 // VisitState::FromSibling (the neighbour across a leaf face), a popped node with FromStack and
 // every descent step with FromParent.
+#include <cmath>
+#include <limits>
+
 #include "core/geometry/prim_tests.h"
 #include "core/geometry/triangle.h"
 #include "core/kdtree/kd_node.h"
 #include "core/observer/events.h"
-
-#include <cmath>
-#include <limits>
 
 namespace accelscope::kd_detail {
 
@@ -90,8 +90,8 @@ bool clip_root(const KdTree& tree, const Ray& ray, Hit& hit, float& t0, float& t
     if (tree.empty()) return false;
     if (ray.tmax < hit.t) hit.t = ray.tmax;
     const RayBoxPrecomp rb(ray);
-    const bool h = intersect_box(rb, tree.bounds.min, tree.bounds.max, ray.tmin, widen_up(hit.t),
-                                 t0, t1);
+    const bool h =
+        intersect_box(rb, tree.bounds.min, tree.bounds.max, ray.tmin, widen_up(hit.t), t0, t1);
     obs.box_test(0, t0, t1, h);
     return h;
 }
@@ -104,7 +104,8 @@ inline void test_leaf(const KdTree& tree, const Triangle* tris, const Watertight
     for (uint32_t i = 0, n = leaf.count(); i < n; ++i) {
         const uint32_t prim = ids[i];
         TriangleHit th;
-        const bool h = intersect_triangle(wr, tris[prim], tmin, hit.t, th) && closer(th.t, prim, hit);
+        const bool h =
+            intersect_triangle(wr, tris[prim], tmin, hit.t, th) && closer(th.t, prim, hit);
         obs.prim_test(prim, h, h ? th.t : 0.0f);
         if (h) hit = Hit{th.t, th.u, th.v, prim};
     }
@@ -114,7 +115,8 @@ inline void test_leaf(const KdTree& tree, const Triangle* tris, const Watertight
 template <class Observer>
 inline bool test_leaf_any(const KdTree& tree, const Triangle* tris, const WatertightRay& wr,
                           const KdNode& leaf, float tmin, float tmax, Observer& obs) {
-    return detail::test_prims_any(tree.prim_index.data() + leaf.offset(), leaf.count(), tris, wr, tmin, tmax, obs);
+    return detail::test_prims_any(tree.prim_index.data() + leaf.offset(), leaf.count(), tris, wr,
+                                  tmin, tmax, obs);
 }
 
 // After a leaf with exit distance t_exit: whether no later leaf can hold a closer hit.
@@ -159,8 +161,10 @@ uint32_t locate_leaf(const KdTree& tree, uint32_t node, VisitState state, const 
             }
         }
         if (box) {
-            if (child == left) box->max[a] = s;
-            else box->min[a] = s;
+            if (child == left)
+                box->max[a] = s;
+            else
+                box->min[a] = s;
         }
         node = child;
         if (push_ok) {
@@ -271,12 +275,13 @@ struct KdLeafStep {
 // holding the ray just after t (at t when first), its voxel and where the ray leaves it; t_end is
 // the walk's end distance.
 template <class Observer>
-KdLeafStep locate_from_root(const KdTree& tree, const KdRay& r, float t, bool first, ZPass& z, float t_end,
-                            Observer& obs) {
+KdLeafStep locate_from_root(const KdTree& tree, const KdRay& r, float t, bool first, ZPass& z,
+                            float t_end, Observer& obs) {
     KdLeafStep s;
     s.box = tree.bounds;
     float unused = t_end;
-    s.leaf = locate_leaf(tree, 0, VisitState::Root, r, t, first, z, unused, &s.box, t_end, nullptr, nullptr, obs);
+    s.leaf = locate_leaf(tree, 0, VisitState::Root, r, t, first, z, unused, &s.box, t_end, nullptr,
+                         nullptr, obs);
     s.t_exit = box_exit(r, s.box, s.exit_face);
     return s;
 }
@@ -314,7 +319,8 @@ void walk_leaves(const KdTree& tree, const Triangle* tris, const WatertightRay& 
             corner = exit_plane != entry_plane ||
                      faces_near(r, next.box, tree.bounds, tx, cur.exit_face ^ 1) > 0;
         }
-        if (corner) test_touching_leaves(tree, tris, wr, r, tx, cur.leaf, next.leaf, tmin, hit, obs);
+        if (corner)
+            test_touching_leaves(tree, tris, wr, r, tx, cur.leaf, next.leaf, tmin, hit, obs);
         if (next.leaf == kInvalidId) return;
         cur = next;
     }

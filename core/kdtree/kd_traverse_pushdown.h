@@ -14,8 +14,8 @@ bool intersect_closest_kd_pushdown(const KdTree& tree, const Triangle* tris, con
     return kd_detail::restart_closest<true>(tree, tris, ray, hit, obs);
 }
 
-inline bool intersect_closest_kd_pushdown(const KdTree& tree, const Triangle* tris,
-                                          const Ray& ray, Hit& hit) {
+inline bool intersect_closest_kd_pushdown(const KdTree& tree, const Triangle* tris, const Ray& ray,
+                                          Hit& hit) {
     NullObserver obs;
     return intersect_closest_kd_pushdown(tree, tris, ray, hit, obs);
 }

@@ -71,9 +71,12 @@ void walk_recursive(const KdTree& tree, const KdRay& r, float t0, float t1, Obse
                     c = pos ? KdCase::P2 : KdCase::N2;
                     next = far_c;
                 } else {
-                    if (ts >= tx) c = pos ? KdCase::N3 : KdCase::P3;
-                    else if (ts <= te) c = pos ? KdCase::P4 : KdCase::N4;
-                    else c = pos ? KdCase::N5 : KdCase::P5;
+                    if (ts >= tx)
+                        c = pos ? KdCase::N3 : KdCase::P3;
+                    else if (ts <= te)
+                        c = pos ? KdCase::P4 : KdCase::N4;
+                    else
+                        c = pos ? KdCase::N5 : KdCase::P5;
                     const float far_te = ts > te ? ts : te;
                     stack[sp++] = {far_c, far_te, tx};
                     obs.stack_push(far_c, far_te, uint32_t(sp));
@@ -129,8 +132,8 @@ bool intersect_closest_kd_recursive(const KdTree& tree, const Triangle* tris, co
     return hit.t != in.t || hit.prim != in.prim;
 }
 
-inline bool intersect_closest_kd_recursive(const KdTree& tree, const Triangle* tris,
-                                           const Ray& ray, Hit& hit) {
+inline bool intersect_closest_kd_recursive(const KdTree& tree, const Triangle* tris, const Ray& ray,
+                                           Hit& hit) {
     NullObserver obs;
     return intersect_closest_kd_recursive(tree, tris, ray, hit, obs);
 }

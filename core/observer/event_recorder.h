@@ -1,9 +1,9 @@
 #pragma once
 // Records every event into a flat vector for replay (the stepper, the optimisation replay).
-#include "core/observer/events.h"
-
 #include <bit>
 #include <vector>
+
+#include "core/observer/events.h"
 
 namespace accelscope {
 

@@ -15,20 +15,20 @@ enum class VisitState : uint8_t { FromParent, FromSibling, FromChild, FromStack,
 enum class KdCase : uint8_t { N1, N2, N3, N4, N5, P1, P2, P3, P4, P5, Z };
 
 enum class EventType : uint8_t {
-    NodeEnter,       // node, state
-    BoxTest,         // node, a = t_enter, b = t_exit, flag = hit
-    PrimTest,        // node = primitive id, a = t (when hit), flag = hit
-    StackPush,       // node, a = entry distance, state = stack size after the push
-    StackPop,        // node, a = entry distance, state = stack size after the pop
-    LeafVisit,       // node
-    IntervalChange,  // a = t_min, b = t_max
-    KdCaseTaken,     // node, state = KdCase
-    NodeRemoved,     // node (BHH13 removal)
-    CandidatePopped, // node, a = induced cost (branch and bound)
-    NodeInserted,    // node = new parent, a = bit_cast<float>(sibling it was inserted beside)
-    Refit,           // node
-    TreeCost,        // a = whole-tree SAH cost
-    LeafAdded,       // node = new leaf, a = bit_cast<float>(primitive) (BHH15 insertion begins)
+    NodeEnter,        // node, state
+    BoxTest,          // node, a = t_enter, b = t_exit, flag = hit
+    PrimTest,         // node = primitive id, a = t (when hit), flag = hit
+    StackPush,        // node, a = entry distance, state = stack size after the push
+    StackPop,         // node, a = entry distance, state = stack size after the pop
+    LeafVisit,        // node
+    IntervalChange,   // a = t_min, b = t_max
+    KdCaseTaken,      // node, state = KdCase
+    NodeRemoved,      // node (BHH13 removal)
+    CandidatePopped,  // node, a = induced cost (branch and bound)
+    NodeInserted,     // node = new parent, a = bit_cast<float>(sibling it was inserted beside)
+    Refit,            // node
+    TreeCost,         // a = whole-tree SAH cost
+    LeafAdded,        // node = new leaf, a = bit_cast<float>(primitive) (BHH15 insertion begins)
 };
 
 // One recorded event: 16 bytes, so a recorder can hold millions.

@@ -4,9 +4,9 @@
 //   B = scene bounds, c = centre, eye = c + (B.max - B.min), looking at c, world up +Y (+Z when the
 //   view direction is vertical), 60 degree vertical field of view, pixel (x, y) with y = 0 at the
 //   top, the ray through the pixel centre, t in [0, inf).
-#include "core/geometry/ray.h"
-
 #include <cstdint>
+
+#include "core/geometry/ray.h"
 
 namespace accelscope {
 
@@ -26,11 +26,11 @@ struct Camera {
 // The camera frame and pixel scale precomputed for one image size: what every per-pixel ray
 // generator uses. Gives bit-identical rays to Camera::primary_ray.
 class CameraRays {
-public:
+  public:
     CameraRays(const Camera& camera, uint32_t width, uint32_t height);
     Ray operator()(uint32_t x, uint32_t y) const;
 
-private:
+  private:
     glm::vec3 eye_, forward_, right_, up_;
     float sx_, sy_;  // aspect * tan(fov/2), tan(fov/2)
     float inv_w_, inv_h_;

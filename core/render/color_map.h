@@ -1,8 +1,8 @@
 #pragma once
 // Colours the renderer derives from numbers: the heatmap colour map and id hash colours.
-#include "core/render/image.h"
-
 #include <cstdint>
+
+#include "core/render/image.h"
 
 namespace accelscope {
 

@@ -1,10 +1,10 @@
 #include "core/render/heatmap_legend.h"
 
-#include "core/render/color_map.h"
-#include "core/render/text_overlay.h"
-
 #include <algorithm>
 #include <string>
+
+#include "core/render/color_map.h"
+#include "core/render/text_overlay.h"
 
 namespace accelscope {
 

@@ -1,10 +1,10 @@
 #pragma once
 // The colour bar of a heatmap image with its scale printed beside it, so a PNG can be read
 // without knowing which numbers produced it.
-#include "core/render/image.h"
-
 #include <cstdint>
 #include <string_view>
+
+#include "core/render/image.h"
 
 namespace accelscope {
 

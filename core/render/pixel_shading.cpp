@@ -1,12 +1,12 @@
 #include "core/render/pixel_shading.h"
 
-#include "core/render/color_map.h"
-#include "core/render/heatmap_legend.h"
-
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
 #include <cmath>
+
+#include "core/render/color_map.h"
+#include "core/render/heatmap_legend.h"
 
 namespace accelscope {
 

@@ -3,10 +3,10 @@
 // PixelSample per pixel (in the tile loop of tile_loop.h) and resolve_image() turns the samples
 // into the picture of the selected mode. Modes that need image-wide numbers (the depth range,
 // the heatmap scale) are why shading runs as a second pass over all samples.
+#include <span>
+
 #include "core/render/render_settings.h"
 #include "core/scene/scene.h"
-
-#include <span>
 
 namespace accelscope {
 

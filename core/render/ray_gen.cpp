@@ -1,8 +1,8 @@
 #include "core/render/ray_gen.h"
 
+#include <tbb/parallel_for.h>
 
 #include <glm/gtc/constants.hpp>
-#include <tbb/parallel_for.h>
 
 namespace accelscope {
 
@@ -25,7 +25,8 @@ uint32_t hash_u32(uint32_t v) {
 }
 float to_unit_float(uint32_t v) { return float(v >> 8) * (1.0f / 16777216.0f); }
 
-// Cosine-weighted direction about n (Malley's method: uniform disk sample lifted to the hemisphere).
+// Cosine-weighted direction about n (Malley's method: uniform disk sample lifted to the
+// hemisphere).
 glm::vec3 cosine_direction(const glm::vec3& n, float u1, float u2) {
     const float r = std::sqrt(u1);
     const float phi = 2.0f * glm::pi<float>() * u2;
@@ -57,8 +58,8 @@ Ray bounce_ray(const Scene& scene, const Ray& incoming, const Hit& hit, Bounce k
     return r;
 }
 
-std::vector<Ray> make_diffuse_rays(const Scene& scene, const Accel& accel, const std::vector<Ray>& primary,
-                                   uint32_t seed) {
+std::vector<Ray> make_diffuse_rays(const Scene& scene, const Accel& accel,
+                                   const std::vector<Ray>& primary, uint32_t seed) {
     std::vector<Hit> hits(primary.size());
     const Traversal t = default_traversal(accel.kind);
     tbb::parallel_for(size_t(0), primary.size(), [&](size_t i) {

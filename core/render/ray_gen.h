@@ -1,10 +1,10 @@
 #pragma once
 // Ray batches for `bench` and the renderer: primary rays of the camera and one diffuse bounce.
+#include <vector>
+
 #include "core/accel/accel.h"
 #include "core/render/camera.h"
 #include "core/scene/scene.h"
-
-#include <vector>
 
 namespace accelscope {
 
@@ -25,10 +25,10 @@ Ray bounce_ray(const Scene& scene, const Ray& incoming, const Hit& hit, Bounce k
 // whose primary missed are replaced by further bounces from the hits. The random direction of
 // ray i depends only on (seed, i), never on thread scheduling. Empty when no primary ray hits.
 // Any structure gives the same rays (every traversal finds the same primary hits).
-std::vector<Ray> make_diffuse_rays(const Scene& scene, const Accel& accel, const std::vector<Ray>& primary,
-                                   uint32_t seed = 1234);
-inline std::vector<Ray> make_diffuse_rays(const Scene& scene, const Bvh& bvh, const std::vector<Ray>& primary,
-                                          uint32_t seed = 1234) {
+std::vector<Ray> make_diffuse_rays(const Scene& scene, const Accel& accel,
+                                   const std::vector<Ray>& primary, uint32_t seed = 1234);
+inline std::vector<Ray> make_diffuse_rays(const Scene& scene, const Bvh& bvh,
+                                          const std::vector<Ray>& primary, uint32_t seed = 1234) {
     return make_diffuse_rays(scene, Accel::borrow(bvh), primary, seed);
 }
 

@@ -1,14 +1,14 @@
 #pragma once
 // What a CPU render is asked to do and what it reports. Plain structs: the GUI edits them, the CLI
 // parses them, JSON reports echo them.
+#include <cstdint>
+#include <string>
+#include <vector>
+
 #include "core/accel/traversal.h"
 #include "core/render/camera.h"
 #include "core/render/image.h"
 #include "core/render/render_modes.h"
-
-#include <cstdint>
-#include <string>
-#include <vector>
 
 namespace accelscope {
 

@@ -1,10 +1,10 @@
 #include "core/render/renderer.h"
 
-#include "core/render/pixel_shading.h"
-#include "core/render/tile_loop.h"
-
 #include <chrono>
 #include <vector>
+
+#include "core/render/pixel_shading.h"
+#include "core/render/tile_loop.h"
 
 namespace accelscope {
 

@@ -1,7 +1,7 @@
 #pragma once
-// The CPU renderer over any structure (core/accel/accel.h): primary rays of the settings' camera, traced tile by tile with
-// oneTBB (tile_loop.h), shaded in the selected mode (pixel_shading.h). The GUI's CPU view,
-// `accelscope render` and the tests all call render().
+// The CPU renderer over any structure (core/accel/accel.h): primary rays of the settings' camera,
+// traced tile by tile with oneTBB (tile_loop.h), shaded in the selected mode (pixel_shading.h). The
+// GUI's CPU view, `accelscope render` and the tests all call render().
 #include "core/accel/accel.h"
 #include "core/job.h"
 #include "core/render/render_settings.h"

@@ -2,9 +2,9 @@
 // Text and boxes drawn into an Image on the CPU, for labels that must be part of the image itself
 // (heatmap legends in PNGs written by `accelscope render`, screenshots). The glyphs are
 // stb_easy_font's segment font, scaled by an integer so strokes stay crisp.
-#include "core/render/image.h"
-
 #include <string_view>
+
+#include "core/render/image.h"
 
 namespace accelscope {
 

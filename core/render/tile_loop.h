@@ -6,14 +6,14 @@
 //
 // Threads: the loop runs in the caller's current task arena, so a tbb::task_arena or
 // tbb::global_control around the call sets the thread count.
-#include "core/job.h"
-
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
 #include <atomic>
 #include <cstdint>
+
+#include "core/job.h"
 
 namespace accelscope {
 

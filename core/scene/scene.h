@@ -1,11 +1,12 @@
 #pragma once
 // The flattened scene every structure is built over: a triangle soup with, per triangle, the mesh,
-// the instance and the original face it came from. Loaders (assets/) fill it; core never reads files.
-#include "core/geometry/triangle.h"
-
+// the instance and the original face it came from. Loaders (assets/) fill it; core never reads
+// files.
 #include <cstdint>
 #include <string>
 #include <vector>
+
+#include "core/geometry/triangle.h"
 
 namespace accelscope {
 
@@ -15,16 +16,16 @@ struct MeshInfo {
 };
 
 struct InstanceInfo {
-    std::string name;         // node name (glTF) or file name
-    uint32_t mesh = 0;        // index into Scene::meshes
+    std::string name;   // node name (glTF) or file name
+    uint32_t mesh = 0;  // index into Scene::meshes
     glm::mat4 transform{1.0f};
     uint32_t first_triangle = 0, triangle_count = 0;
 };
 
 // Counts a loader reports about what it dropped, shown by `accelscope info`.
 struct SceneLoadStats {
-    uint64_t dropped_nonfinite = 0;  // triangles with a NaN/inf coordinate
-    uint64_t dropped_degenerate = 0; // triangles of zero area
+    uint64_t dropped_nonfinite = 0;   // triangles with a NaN/inf coordinate
+    uint64_t dropped_degenerate = 0;  // triangles of zero area
     double load_seconds = 0.0;
     std::vector<std::string> warnings;
 };

@@ -1,8 +1,8 @@
 #include "core/stepper/step_explanation.h"
 
-#include "core/observer/event_names.h"
-
 #include <cstdio>
+
+#include "core/observer/event_names.h"
 
 namespace accelscope {
 
@@ -20,14 +20,19 @@ std::string explain_other_enter(std::string_view traversal, VisitState s) {
     if (traversal == "dda")
         return s == VisitState::Root
                    ? "The ray enters the grid's box: locate the cell holding the entry point."
-                   : "3D-DDA step (Amanatides & Woo): into the neighbour cell across the face the ray "
-                     "leaves through first. Test the cell's triangles, skipping any the mailbox says "
-                     "this ray has tested already; a hit inside this cell ends the walk, a hit beyond "
+                   : "3D-DDA step (Amanatides & Woo): into the neighbour cell across the face the "
+                     "ray "
+                     "leaves through first. Test the cell's triangles, skipping any the mailbox "
+                     "says "
+                     "this ray has tested already; a hit inside this cell ends the walk, a hit "
+                     "beyond "
                      "its exit may still be beaten by a later cell.";
     if (s == VisitState::Root) {
         if (traversal == "sequential")
-            return "Point location (Kaplan): descend from the root to the leaf containing the current "
-                   "point of the ray, choosing at each node the side of the split plane it lies on.";
+            return "Point location (Kaplan): descend from the root to the leaf containing the "
+                   "current "
+                   "point of the ray, choosing at each node the side of the split plane it lies "
+                   "on.";
         if (traversal == "restart")
             return "kd-restart (Foley & Sugerman): start again at the root with t_min moved to the "
                    "exit of the last leaf; no stack is kept.";
@@ -37,7 +42,8 @@ std::string explain_other_enter(std::string_view traversal, VisitState s) {
         return "Start at the root: clip the ray to the scene box, giving [t_entry, t_exit].";
     }
     if (s == VisitState::FromSibling && traversal == "ropes")
-        return "Followed the exit face's rope to the neighbour node; descend from it to the leaf that "
+        return "Followed the exit face's rope to the neighbour node; descend from it to the leaf "
+               "that "
                "contains the exit point.";
     if (s == VisitState::FromStack)
         return "Popped the far child with its exit point: the near part of the segment produced no "
@@ -97,18 +103,25 @@ std::string explain_enter(std::string_view traversal, VisitState s) {
 }  // namespace
 
 const char* kd_case_name(KdCase c) {
-    static const char* const names[] = {"N1", "N2", "N3", "N4", "N5", "P1", "P2", "P3", "P4", "P5", "Z"};
+    static const char* const names[] = {"N1", "N2", "N3", "N4", "N5", "P1",
+                                        "P2", "P3", "P4", "P5", "Z"};
     const auto i = static_cast<size_t>(c);
     return i < sizeof(names) / sizeof(names[0]) ? names[i] : "?";
 }
 
 std::string explain_kd_case(KdCase c) {
     switch (c) {
-        case KdCase::N1: case KdCase::N2: case KdCase::N3: case KdCase::N4:
+        case KdCase::N1:
+        case KdCase::N2:
+        case KdCase::N3:
+        case KdCase::N4:
             return std::string(kd_case_name(c)) +
                    ": entry and exit points both lie on the negative (left) side of the split "
                    "plane: only the left child is visited.";
-        case KdCase::P1: case KdCase::P2: case KdCase::P3: case KdCase::P4:
+        case KdCase::P1:
+        case KdCase::P2:
+        case KdCase::P3:
+        case KdCase::P4:
             return std::string(kd_case_name(c)) +
                    ": entry and exit points both lie on the positive (right) side of the split "
                    "plane: only the right child is visited.";
@@ -132,7 +145,8 @@ std::string explain_event(std::string_view traversal, const Event& e) {
             return explain_enter(traversal, static_cast<VisitState>(e.state));
         case EventType::BoxTest:
             if (e.flag)
-                return "Box hit: the ray is inside the box for t in [" + num(e.a) + ", " + num(e.b) +
+                return "Box hit: the ray is inside the box for t in [" + num(e.a) + ", " +
+                       num(e.b) +
                        "], which overlaps the interval still searched, so this subtree may hold "
                        "a closer hit.";
             return "Box missed (or it starts beyond the closest hit): nothing below this node can "
@@ -140,7 +154,8 @@ std::string explain_event(std::string_view traversal, const Event& e) {
         case EventType::PrimTest:
             if (e.flag)
                 return "Primitive " + std::to_string(e.node) + " hit at t = " + num(e.a) +
-                       ", closer than the closest hit so far: it becomes the closest hit, and every "
+                       ", closer than the closest hit so far: it becomes the closest hit, and "
+                       "every "
                        "later box test is culled at this distance.";
             return "Primitive " + std::to_string(e.node) +
                    " tested: no intersection closer than the closest hit so far.";
@@ -150,7 +165,8 @@ std::string explain_event(std::string_view traversal, const Event& e) {
                    std::to_string(e.state) + ".";
         case EventType::StackPop:
             return "Pop node " + std::to_string(e.node) + " (entry distance " + num(e.a) +
-                   "): the most recently deferred node is next; stack size " + std::to_string(e.state) + ".";
+                   "): the most recently deferred node is next; stack size " +
+                   std::to_string(e.state) + ".";
         case EventType::LeafVisit:
             return "Leaf " + std::to_string(e.node) + " reached: test its primitives in order.";
         case EventType::IntervalChange:

@@ -2,10 +2,10 @@
 // The stepper's explanation of a step: what the traversal does at this event and why, in words
 // taken from the algorithm's definition (ALGORITHMS.md sections 2, 3 and 7; HDW11 section 3 for
 // the stack-less states), so a teacher can put the stepper on a projector and read along.
-#include "core/observer/events.h"
-
 #include <string>
 #include <string_view>
+
+#include "core/observer/events.h"
 
 namespace accelscope {
 

@@ -5,7 +5,9 @@
 namespace accelscope {
 
 namespace {
-bool is_test(const Event& e) { return e.type == EventType::BoxTest || e.type == EventType::PrimTest; }
+bool is_test(const Event& e) {
+    return e.type == EventType::BoxTest || e.type == EventType::PrimTest;
+}
 
 uint64_t count_steps(std::span<const Event> events) {
     return uint64_t(std::count_if(events.begin(), events.end(),
@@ -19,7 +21,8 @@ std::vector<TestRecord> test_sequence(std::span<const Event> events) {
     for (size_t i = 0; i < events.size(); ++i) {
         const Event& e = events[i];
         steps += e.type == EventType::NodeEnter;
-        if (is_test(e)) out.push_back({e.type == EventType::BoxTest, e.node, e.flag != 0, i, steps});
+        if (is_test(e))
+            out.push_back({e.type == EventType::BoxTest, e.node, e.flag != 0, i, steps});
     }
     return out;
 }

@@ -4,21 +4,21 @@
 // stack-less traversal performs exactly the tests of the axis-ordered stack traversal, and differs
 // only in the extra steps it spends climbing back through inner nodes. The side-by-side stepper
 // advances two traversals in lockstep on these tests and shows where the extra steps fall.
-#include "core/observer/events.h"
-
 #include <cstddef>
 #include <cstdint>
 #include <span>
 #include <vector>
 
+#include "core/observer/events.h"
+
 namespace accelscope {
 
 struct TestRecord {
-    bool box = true;       // box test (else primitive test)
-    uint32_t id = 0;       // node or primitive
+    bool box = true;  // box test (else primitive test)
+    uint32_t id = 0;  // node or primitive
     bool hit = false;
-    size_t event = 0;      // index of the test event in its stream
-    uint64_t steps = 0;    // NodeEnter events up to and including this test
+    size_t event = 0;    // index of the test event in its stream
+    uint64_t steps = 0;  // NodeEnter events up to and including this test
     friend bool operator==(const TestRecord& a, const TestRecord& b) {
         return a.box == b.box && a.id == b.id && a.hit == b.hit;  // the test, not where it sits
     }
@@ -28,7 +28,7 @@ std::vector<TestRecord> test_sequence(std::span<const Event> events);
 
 struct SequenceComparison {
     bool identical = false;
-    size_t common = 0;           // tests equal from the start (== both sizes when identical)
+    size_t common = 0;  // tests equal from the start (== both sizes when identical)
     size_t tests_a = 0, tests_b = 0;
     uint64_t steps_a = 0, steps_b = 0;  // NodeEnter events of the whole streams
 };

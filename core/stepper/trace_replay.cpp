@@ -73,7 +73,8 @@ TraceState replay_trace(std::span<const Event> events, size_t count, const Ray& 
 }
 
 size_t next_leaf_position(std::span<const Event> events, size_t from) {
-    return next_position(events, from, [](const Event& e) { return e.type == EventType::LeafVisit; });
+    return next_position(events, from,
+                         [](const Event& e) { return e.type == EventType::LeafVisit; });
 }
 
 size_t next_hit_position(std::span<const Event> events, size_t from) {
@@ -82,7 +83,8 @@ size_t next_hit_position(std::span<const Event> events, size_t from) {
 }
 
 size_t next_step_position(std::span<const Event> events, size_t from) {
-    return next_position(events, from, [](const Event& e) { return e.type == EventType::NodeEnter; });
+    return next_position(events, from,
+                         [](const Event& e) { return e.type == EventType::NodeEnter; });
 }
 
 }  // namespace accelscope

@@ -5,13 +5,13 @@
 // prefix (it is recomputed by replaying from the start, never patched), so stepping back and
 // forward returns to identical states by construction. Works for every traversal that reports
 // through the shared observer: BVH stack / stack-axis / stack-less, kd-tree and grid traversals.
-#include "core/geometry/ray.h"
-#include "core/observer/events.h"
-
 #include <cstddef>
 #include <cstdint>
 #include <span>
 #include <vector>
+
+#include "core/geometry/ray.h"
+#include "core/observer/events.h"
 
 namespace accelscope {
 
@@ -23,14 +23,14 @@ struct StackEntry {
 
 // Where the traversal stands after `applied` events.
 struct TraceState {
-    size_t applied = 0;               // events replayed (0 = before the first)
-    uint32_t current = kInvalidId;    // the node (or kd node, grid cell) last entered
+    size_t applied = 0;             // events replayed (0 = before the first)
+    uint32_t current = kInvalidId;  // the node (or kd node, grid cell) last entered
     VisitState state = VisitState::Root;
-    bool has_case = false;            // kd TA_B^rec: the entry/exit case of the last inner node
+    bool has_case = false;  // kd TA_B^rec: the entry/exit case of the last inner node
     KdCase kd_case = KdCase::Z;
-    std::vector<StackEntry> stack;    // stack traversals: contents, bottom first
-    float t_min = 0.0f, t_max = 0.0f; // the ray interval still searched
-    uint32_t hit_prim = kInvalidId;   // closest hit so far (kInvalidId: none)
+    std::vector<StackEntry> stack;     // stack traversals: contents, bottom first
+    float t_min = 0.0f, t_max = 0.0f;  // the ray interval still searched
+    uint32_t hit_prim = kInvalidId;    // closest hit so far (kInvalidId: none)
     float hit_t = 0.0f;
     uint64_t box_tests = 0, prim_tests = 0, steps = 0, leaves = 0;
     // Nodes whose box test hit (visited) and missed (culled), in first-seen order, without repeats.

@@ -54,8 +54,9 @@ inline RunResult run_accelscope(const std::string& args, const std::filesystem::
     std::filesystem::path fresh;
     std::filesystem::path home = config_home;
     if (home.empty()) {
-        fresh = std::filesystem::temp_directory_path() /
-                ("accelscope_test_config_" + std::to_string(getpid()) + "_" + std::to_string(++runs));
+        fresh =
+            std::filesystem::temp_directory_path() /
+            ("accelscope_test_config_" + std::to_string(getpid()) + "_" + std::to_string(++runs));
         home = fresh;
     }
     std::string cmd;

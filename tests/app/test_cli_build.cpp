@@ -145,8 +145,8 @@ TEST(CliBuild, InsertionOptReportsPassesAndEchoesParameters) {
     EXPECT_EQ(ins["reject_worse"].get<bool>(), true);
     EXPECT_LE(j["insertion_log"]["passes"].size(), 4u);
     // The optimised tree is cheaper than the median tree it started from.
-    const auto r2 = run_accelscope(args("build", kScene, "--builder median-spatial --json",
-                                        quoted(dir / "m.json")));
+    const auto r2 = run_accelscope(
+        args("build", kScene, "--builder median-spatial --json", quoted(dir / "m.json")));
     ASSERT_EQ(r2.exit_code, 0) << r2.output;
     EXPECT_LT(j["sah_cost"].get<double>(), read_json(dir / "m.json")["sah_cost"].get<double>());
 }
@@ -171,8 +171,7 @@ TEST(CliBuild, IncrementalReportsPassesAndEchoesParameters) {
         EXPECT_EQ(inc["parallel"].get<bool>(), e.find("--parallel ") != std::string::npos);
         EXPECT_EQ(j["params"]["insertion"]["reject_worse"].get<bool>(),
                   e.find("plain") == std::string::npos);
-        EXPECT_EQ(j["insertion_log"]["insertions"].get<uint64_t>(),
-                  j["triangles"].get<uint64_t>());
+        EXPECT_EQ(j["insertion_log"]["insertions"].get<uint64_t>(), j["triangles"].get<uint64_t>());
         EXPECT_GE(j["insertion_log"]["updates"].get<int>(), 2);
     }
 }

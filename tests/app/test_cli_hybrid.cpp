@@ -35,9 +35,9 @@ TEST(CliHybrid, CalibrateWritesConstantsWithTheExpectedKeys) {
     TempDir dir;
     std::filesystem::path out;
     const auto j = calibrate(dir, out);
-    for (const char* key : {"format", "hierarchy", "grid_build_seconds_per_triangle", "hier_build_cb",
-                            "ray_model", "rms_log_residual", "ray_kind", "sample_rays", "lambda",
-                            "threads", "source", "scenes"})
+    for (const char* key :
+         {"format", "hierarchy", "grid_build_seconds_per_triangle", "hier_build_cb", "ray_model",
+          "rms_log_residual", "ray_kind", "sample_rays", "lambda", "threads", "source", "scenes"})
         EXPECT_TRUE(j.contains(key)) << key;
     EXPECT_EQ(j["format"], "accelscope-hybrid-constants-1");
     EXPECT_EQ(j["ray_kind"], "random");
@@ -45,7 +45,8 @@ TEST(CliHybrid, CalibrateWritesConstantsWithTheExpectedKeys) {
     EXPECT_EQ(j["threads"].get<int>(), 1);
     EXPECT_GT(j["grid_build_seconds_per_triangle"].get<double>(), 0.0);
     EXPECT_GT(j["hier_build_cb"].get<double>(), 0.0);
-    for (const char* key : {"a", "b", "c", "terms"}) EXPECT_TRUE(j["ray_model"].contains(key)) << key;
+    for (const char* key : {"a", "b", "c", "terms"})
+        EXPECT_TRUE(j["ray_model"].contains(key)) << key;
     // Two scenes: a and b, unless their grid times are nearly equal and b is not identifiable.
     const int terms = j["ray_model"]["terms"].get<int>();
     EXPECT_GE(terms, 1);
@@ -63,13 +64,15 @@ TEST(CliHybrid, CalibrateWritesConstantsWithTheExpectedKeys) {
         EXPECT_EQ(s["rays"].get<int>(), 256);
         // Fitted with two scenes and two terms: the in-sample fit is exact.
         if (terms != 2) continue;
-        const double pred = std::exp(j["ray_model"]["a"].get<double>() +
-                                     j["ray_model"]["b"].get<double>() * std::log(s["grid_ray_s"].get<double>()));
+        const double pred =
+            std::exp(j["ray_model"]["a"].get<double>() +
+                     j["ray_model"]["b"].get<double>() * std::log(s["grid_ray_s"].get<double>()));
         EXPECT_NEAR(pred / s["hier_ray_s"].get<double>(), 1.0, 1e-6);
     }
     const double n0 = j["scenes"][0]["triangles"], n1 = j["scenes"][1]["triangles"];
-    const double cb = std::sqrt(j["scenes"][0]["hier_build_s"].get<double>() / (n0 * std::log2(n0)) *
-                                j["scenes"][1]["hier_build_s"].get<double>() / (n1 * std::log2(n1)));
+    const double cb =
+        std::sqrt(j["scenes"][0]["hier_build_s"].get<double>() / (n0 * std::log2(n0)) *
+                  j["scenes"][1]["hier_build_s"].get<double>() / (n1 * std::log2(n1)));
     EXPECT_NEAR(j["hier_build_cb"].get<double>() / cb, 1.0, 1e-9);
 }
 
@@ -89,11 +92,12 @@ TEST(CliHybrid, ChooseFollowsTheConstantsAndVerifies) {
     const double n = j["triangles"].get<double>();
     EXPECT_EQ(j["rays"].get<double>(), 1e5);
     const auto& p = j["predicted"];
-    EXPECT_NEAR(p["hier_build_s"].get<double>(), k["hier_build_cb"].get<double>() * n * std::log2(n),
-                1e-12);
-    const double model = std::exp(k["ray_model"]["a"].get<double>() +
-                                  k["ray_model"]["b"].get<double>() * std::log(p["grid_ray_s"].get<double>()) +
-                                  k["ray_model"]["c"].get<double>() * std::log(n));
+    EXPECT_NEAR(p["hier_build_s"].get<double>(),
+                k["hier_build_cb"].get<double>() * n * std::log2(n), 1e-12);
+    const double model =
+        std::exp(k["ray_model"]["a"].get<double>() +
+                 k["ray_model"]["b"].get<double>() * std::log(p["grid_ray_s"].get<double>()) +
+                 k["ray_model"]["c"].get<double>() * std::log(n));
     EXPECT_NEAR(p["hier_ray_s"].get<double>() / model, 1.0, 1e-9);
     const double tg = p["grid_build_s"].get<double>() + 1e5 * p["grid_ray_s"].get<double>();
     const double th = p["hier_build_s"].get<double>() + 1e5 * p["hier_ray_s"].get<double>();
@@ -126,10 +130,12 @@ TEST(CliHybrid, ChooseErrorsNameTheProblem) {
     // R out of range: usage error naming --rays and the range.
     auto r = run_accelscope("choose procedural:sphere:500 --rays 0");
     EXPECT_EQ(r.exit_code, 2);
-    EXPECT_NE(r.output.find("--rays = 0 is outside the valid range [1, 1e+12]"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("--rays = 0 is outside the valid range [1, 1e+12]"), std::string::npos)
+        << r.output;
     r = run_accelscope("choose procedural:sphere:500 --rays 1e13");
     EXPECT_EQ(r.exit_code, 2);
-    EXPECT_NE(r.output.find("--rays = 1e+13 is outside the valid range"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("--rays = 1e+13 is outside the valid range"), std::string::npos)
+        << r.output;
     r = run_accelscope("choose procedural:sphere:500");
     EXPECT_EQ(r.exit_code, 2) << r.output;  // --rays is required
     EXPECT_NE(r.output.find("--rays"), std::string::npos) << r.output;
@@ -137,7 +143,9 @@ TEST(CliHybrid, ChooseErrorsNameTheProblem) {
     const auto missing = dir / "missing.json";
     r = run_accelscope(args("choose procedural:sphere:500 --rays 10 --constants", quoted(missing)));
     EXPECT_EQ(r.exit_code, 1);
-    EXPECT_NE(r.output.find(missing.string() + ": cannot open the constants file"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find(missing.string() + ": cannot open the constants file"),
+              std::string::npos)
+        << r.output;
     // Not JSON.
     const auto bad = dir / "bad.json";
     write_file(bad, "{ not json");
@@ -146,7 +154,8 @@ TEST(CliHybrid, ChooseErrorsNameTheProblem) {
     EXPECT_NE(r.output.find(bad.string() + ": not valid JSON"), std::string::npos) << r.output;
     // Missing and ill-typed fields are named.
     const auto no_cb = dir / "no_cb.json";
-    write_file(no_cb, R"({"grid_build_seconds_per_triangle": 1e-7, "ray_model": {"a": 0, "b": 1, "c": 0},
+    write_file(no_cb,
+               R"({"grid_build_seconds_per_triangle": 1e-7, "ray_model": {"a": 0, "b": 1, "c": 0},
                          "ray_kind": "random", "sample_rays": 256, "lambda": 4})");
     r = run_accelscope(args("choose procedural:sphere:500 --rays 10 --constants", quoted(no_cb)));
     EXPECT_EQ(r.exit_code, 1);
@@ -162,7 +171,8 @@ TEST(CliHybrid, ChooseErrorsNameTheProblem) {
     write_file(bad_kind, R"({"grid_build_seconds_per_triangle": 1e-7, "hier_build_cb": 2e-8,
                             "ray_model": {"a": 0, "b": 1, "c": 0},
                             "ray_kind": "diffuse", "sample_rays": 256, "lambda": 4})");
-    r = run_accelscope(args("choose procedural:sphere:500 --rays 10 --constants", quoted(bad_kind)));
+    r = run_accelscope(
+        args("choose procedural:sphere:500 --rays 10 --constants", quoted(bad_kind)));
     EXPECT_EQ(r.exit_code, 1);
     EXPECT_NE(r.output.find("field 'ray_kind'"), std::string::npos) << r.output;
     // A hand-written valid file works.
@@ -180,19 +190,23 @@ TEST(CliHybrid, CalibrateErrorsNameTheProblem) {
     const auto out = dir / "c.json";
     auto r = run_accelscope(args("calibrate --json", quoted(out)));
     EXPECT_EQ(r.exit_code, 2) << r.output;  // no scenes
-    r = run_accelscope(args("calibrate procedural:soup:100 --json", quoted(out), "--sample-rays 3"));
+    r = run_accelscope(
+        args("calibrate procedural:soup:100 --json", quoted(out), "--sample-rays 3"));
     EXPECT_EQ(r.exit_code, 2);
     EXPECT_NE(r.output.find("--sample-rays"), std::string::npos) << r.output;
     r = run_accelscope(args("calibrate procedural:soup:100 --json", quoted(out), "--lambda 0"));
     EXPECT_EQ(r.exit_code, 2);
-    EXPECT_NE(r.output.find("lambda = 0 is outside the valid range (0, 1024]"), std::string::npos) << r.output;
-    r = run_accelscope(args("calibrate procedural:soup:100 --json", quoted(out), "--ray-kind diffuse"));
+    EXPECT_NE(r.output.find("lambda = 0 is outside the valid range (0, 1024]"), std::string::npos)
+        << r.output;
+    r = run_accelscope(
+        args("calibrate procedural:soup:100 --json", quoted(out), "--ray-kind diffuse"));
     EXPECT_EQ(r.exit_code, 2) << r.output;
     const auto nofile = dir / "nope.obj";
     r = run_accelscope(args("calibrate", quoted(nofile), "--json", quoted(out)));
     EXPECT_EQ(r.exit_code, 1);
     EXPECT_NE(r.output.find("nope.obj"), std::string::npos) << r.output;
-    r = run_accelscope(args("calibrate procedural:soup:100", kFast, "--json", quoted(dir / "no/such/dir/c.json")));
+    r = run_accelscope(
+        args("calibrate procedural:soup:100", kFast, "--json", quoted(dir / "no/such/dir/c.json")));
     EXPECT_EQ(r.exit_code, 1) << r.output;
     EXPECT_FALSE(std::filesystem::exists(out));
 }

@@ -1,11 +1,10 @@
 // `accelscope render --out` and plain `accelscope`: a real PNG of the requested size is written.
 #include <gtest/gtest.h>
 
-#include <cstdlib>
-#include <string>
-
 #include <array>
+#include <cstdlib>
 #include <fstream>
+#include <string>
 
 #include "cli_runner.h"
 

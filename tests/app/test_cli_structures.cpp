@@ -11,8 +11,9 @@ namespace {
 
 nlohmann::json bench_json(const TempDir& dir, const std::string& args) {
     const auto out = dir / "bench.json";
-    const RunResult r = run_accelscope("bench procedural:soup:3000 --width 64 --height 40 --repeat 1 --threads 1 " +
-                                       args + " --json " + quoted(out));
+    const RunResult r =
+        run_accelscope("bench procedural:soup:3000 --width 64 --height 40 --repeat 1 --threads 1 " +
+                       args + " --json " + quoted(out));
     EXPECT_EQ(r.exit_code, 0) << r.output;
     return r.exit_code == 0 ? read_json(out) : nlohmann::json();
 }
@@ -25,10 +26,11 @@ TEST(CliStructures, BenchGivesTheSameHitsWithEveryStructureAndTraversal) {
     ASSERT_FALSE(bvh.is_null());
     EXPECT_EQ(bvh["structure"], "bvh");
     ASSERT_GT(bvh["hits"].get<uint64_t>(), 0u);
-    for (const char* args : {"--structure kdtree", "--structure kdtree --traversal sequential",
-                             "--structure kdtree --traversal restart", "--structure kdtree --traversal push-down",
-                             "--structure kdtree --traversal ropes", "--structure grid", "--traversal stackless",
-                             "--structure grid --rays diffuse", "--rays diffuse"}) {
+    for (const char* args :
+         {"--structure kdtree", "--structure kdtree --traversal sequential",
+          "--structure kdtree --traversal restart", "--structure kdtree --traversal push-down",
+          "--structure kdtree --traversal ropes", "--structure grid", "--traversal stackless",
+          "--structure grid --rays diffuse", "--rays diffuse"}) {
         SCOPED_TRACE(args);
         const nlohmann::json j = bench_json(dir, args);
         ASSERT_FALSE(j.is_null());
@@ -58,18 +60,23 @@ TEST(CliStructures, BenchGivesTheSameHitsWithEveryStructureAndTraversal) {
 
 TEST(CliStructures, RenderAndTraceWithKdTreeAndGrid) {
     TempDir dir;
-    const RunResult kd = run_accelscope("render procedural:sphere --structure kdtree --traversal ropes --width 64 "
-                                        "--height 40 --out " + quoted(dir / "kd.png"));
+    const RunResult kd = run_accelscope(
+        "render procedural:sphere --structure kdtree --traversal ropes --width 64 "
+        "--height 40 --out " +
+        quoted(dir / "kd.png"));
     ASSERT_EQ(kd.exit_code, 0) << kd.output;
     EXPECT_NE(kd.output.find("structure  kdtree"), std::string::npos) << kd.output;
     EXPECT_NE(kd.output.find("ropes traversal"), std::string::npos) << kd.output;
     const RunResult bvh = run_accelscope("trace --pixel 640,400 --json " + quoted(dir / "b.json"));
-    const RunResult grid = run_accelscope("trace --pixel 640,400 --structure grid --json " + quoted(dir / "g.json"));
-    const RunResult rec = run_accelscope("trace --pixel 640,400 --structure kdtree --json " + quoted(dir / "k.json"));
+    const RunResult grid =
+        run_accelscope("trace --pixel 640,400 --structure grid --json " + quoted(dir / "g.json"));
+    const RunResult rec =
+        run_accelscope("trace --pixel 640,400 --structure kdtree --json " + quoted(dir / "k.json"));
     ASSERT_EQ(bvh.exit_code, 0) << bvh.output;
     ASSERT_EQ(grid.exit_code, 0) << grid.output;
     ASSERT_EQ(rec.exit_code, 0) << rec.output;
-    const nlohmann::json b = read_json(dir / "b.json"), g = read_json(dir / "g.json"), k = read_json(dir / "k.json");
+    const nlohmann::json b = read_json(dir / "b.json"), g = read_json(dir / "g.json"),
+                         k = read_json(dir / "k.json");
     EXPECT_EQ(g["summary"]["prim"], b["summary"]["prim"]);
     EXPECT_EQ(k["summary"]["prim"], b["summary"]["prim"]);
     EXPECT_EQ(g["structure"], "grid");
@@ -80,15 +87,19 @@ TEST(CliStructures, RenderAndTraceWithKdTreeAndGrid) {
 }
 
 TEST(CliStructures, TraversalOfAnotherStructureIsAUsageError) {
-    const RunResult r = run_accelscope("bench procedural:soup:100 --structure grid --traversal stackless");
+    const RunResult r =
+        run_accelscope("bench procedural:soup:100 --structure grid --traversal stackless");
     EXPECT_EQ(r.exit_code, 2) << r.output;
-    EXPECT_NE(r.output.find("stackless is a bvh traversal; the grid has dda"), std::string::npos) << r.output;
-    const RunResult k = run_accelscope("render procedural:soup:100 --structure kdtree --traversal dda --out x.png");
+    EXPECT_NE(r.output.find("stackless is a bvh traversal; the grid has dda"), std::string::npos)
+        << r.output;
+    const RunResult k =
+        run_accelscope("render procedural:soup:100 --structure kdtree --traversal dda --out x.png");
     EXPECT_EQ(k.exit_code, 2) << k.output;
     const RunResult ropes =
         run_accelscope("trace --pixel 1,1 --structure kdtree --no-ropes --traversal ropes");
     EXPECT_EQ(ropes.exit_code, 2) << ropes.output;
-    const RunResult lambda = run_accelscope("bench procedural:soup:100 --structure grid --lambda 0");
+    const RunResult lambda =
+        run_accelscope("bench procedural:soup:100 --structure grid --lambda 0");
     EXPECT_EQ(lambda.exit_code, 2) << lambda.output;
     EXPECT_NE(lambda.output.find("lambda"), std::string::npos) << lambda.output;
     const RunResult unknown = run_accelscope("bench --structure octree");
@@ -100,11 +111,13 @@ TEST(CliStructures, BuildReportsEveryKindWithTheSameKeys) {
     for (const char* kind : {"bvh", "kdtree", "grid"}) {
         SCOPED_TRACE(kind);
         const auto out = dir / (std::string(kind) + ".json");
-        const RunResult r = run_accelscope(std::string("build procedural:sphere:2000 --structure ") + kind +
-                                           " --json " + quoted(out));
+        const RunResult r =
+            run_accelscope(std::string("build procedural:sphere:2000 --structure ") + kind +
+                           " --json " + quoted(out));
         ASSERT_EQ(r.exit_code, 0) << r.output;
         const nlohmann::json j = read_json(out);
-        for (const char* key : {"nodes", "leaves", "depth_max", "sah_cost", "memory_bytes", "build_seconds"})
+        for (const char* key :
+             {"nodes", "leaves", "depth_max", "sah_cost", "memory_bytes", "build_seconds"})
             EXPECT_TRUE(j.contains(key)) << key;
         EXPECT_GT(j["sah_cost"].get<double>(), 0.0);
         if (std::string(kind) != "bvh") {
@@ -117,7 +130,8 @@ TEST(CliStructures, BuildReportsEveryKindWithTheSameKeys) {
     EXPECT_EQ(kd["duplicated_refs"].get<uint64_t>() + tris, kd["references"].get<uint64_t>());
     const nlohmann::json grid = read_json(dir / "grid.json");
     EXPECT_EQ(grid["cells"].get<uint64_t>(), grid["nodes"].get<uint64_t>());
-    const RunResult bad = run_accelscope("build procedural:sphere:200 --structure kdtree --empty-bonus 1");
+    const RunResult bad =
+        run_accelscope("build procedural:sphere:200 --structure kdtree --empty-bonus 1");
     EXPECT_EQ(bad.exit_code, 2) << bad.output;
     EXPECT_NE(bad.output.find("empty"), std::string::npos) << bad.output;
 }

@@ -1,5 +1,6 @@
 // `accelscope view`: the explorer's frames saved as PNG, headless through EGL and in a real window
-// under Xvfb when xvfb-run is installed. These tests hold the x_display ctest lock (tests/CMakeLists).
+// under Xvfb when xvfb-run is installed. These tests hold the x_display ctest lock
+// (tests/CMakeLists).
 #include <gtest/gtest.h>
 
 #include <regex>
@@ -68,10 +69,13 @@ TEST(CliView, HeadlessScreenshot) {
 TEST(CliView, DepthRangeChangesTheScreenshot) {
     TempDir dir;
     const auto a = dir / "a.png", b = dir / "b.png";
-    const RunResult ra = run_accelscope(args("view --headless --width 320 --height 200 --depth-max 0 --screenshot", quoted(a)));
+    const RunResult ra = run_accelscope(
+        args("view --headless --width 320 --height 200 --depth-max 0 --screenshot", quoted(a)));
     if (ra.exit_code == 1 && ra.output.find("EGL") != std::string::npos)
         GTEST_SKIP() << "no EGL surfaceless context here: " << ra.output;
-    const RunResult rb = run_accelscope(args("view --headless --width 320 --height 200 --depth-max 8 --leaves-only --screenshot", quoted(b)));
+    const RunResult rb = run_accelscope(
+        args("view --headless --width 320 --height 200 --depth-max 8 --leaves-only --screenshot",
+             quoted(b)));
     ASSERT_EQ(ra.exit_code, 0) << ra.output;
     ASSERT_EQ(rb.exit_code, 0) << rb.output;
     EXPECT_NE(ra.output.find("boxes      1 drawn"), std::string::npos) << ra.output;
@@ -82,9 +86,9 @@ TEST(CliView, WindowScreenshotUnderXvfb) {
     if (!have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed: the windowed path is not tested";
     TempDir dir;
     const auto out = dir / "out.png";
-    const RunResult r = run_shell(args("xvfb-run -a -s '-screen 0 1280x800x24'", exe(),
-                                       "view --no-settings --frames 3 --width 640 --height 400 --screenshot",
-                                       quoted(out)));
+    const RunResult r = run_shell(
+        args("xvfb-run -a -s '-screen 0 1280x800x24'", exe(),
+             "view --no-settings --frames 3 --width 640 --height 400 --screenshot", quoted(out)));
     expect_explorer_frame(r, out);
     EXPECT_NE(r.output.find("GLFW window"), std::string::npos) << r.output;
 }
@@ -100,16 +104,20 @@ TEST(CliView, BuildSeveralStructuresFirstActive) {
     TempDir dir;
     const auto a = dir / "a.png", b = dir / "b.png";
     const RunResult ra = run_accelscope(args(
-        "view --headless --width 640 --height 400 --build binned-sah,median-spatial --screenshot", quoted(a)));
+        "view --headless --width 640 --height 400 --build binned-sah,median-spatial --screenshot",
+        quoted(a)));
     if (ra.exit_code == 1 && ra.output.find("EGL") != std::string::npos)
         GTEST_SKIP() << "no EGL surfaceless context here: " << ra.output;
     expect_explorer_frame(ra, a);
-    EXPECT_NE(ra.output.find("structures 2, active BVH binned-sah #1"), std::string::npos) << ra.output;
+    EXPECT_NE(ra.output.find("structures 2, active BVH binned-sah #1"), std::string::npos)
+        << ra.output;
     // The other one active: other boxes, other statistics.
     const RunResult rb = run_accelscope(args(
-        "view --headless --width 640 --height 400 --build median-spatial,binned-sah --screenshot", quoted(b)));
+        "view --headless --width 640 --height 400 --build median-spatial,binned-sah --screenshot",
+        quoted(b)));
     ASSERT_EQ(rb.exit_code, 0) << rb.output;
-    EXPECT_NE(rb.output.find("structures 2, active BVH median-spatial #1"), std::string::npos) << rb.output;
+    EXPECT_NE(rb.output.find("structures 2, active BVH median-spatial #1"), std::string::npos)
+        << rb.output;
     EXPECT_NE(read_png(a).colours, read_png(b).colours);
 }
 
@@ -126,17 +134,19 @@ TEST(CliView, InvertedDepthRangeIsAUsageError) {
 }
 
 TEST(CliView, MeasureRebuildSeesTheAutoRebuiltStructureOnScreen) {
-    const RunResult r =
-        run_accelscope("view procedural:sphere:3000 --headless --no-settings --width 320 --height 200 "
-                       "--measure-rebuild");  // no --frames: headless runs until the rebuild is seen
+    const RunResult r = run_accelscope(
+        "view procedural:sphere:3000 --headless --no-settings --width 320 --height 200 "
+        "--measure-rebuild");  // no --frames: headless runs until the rebuild is seen
     if (r.exit_code == 1 && r.output.find("EGL") != std::string::npos) GTEST_SKIP() << r.output;
     ASSERT_EQ(r.exit_code, 0) << r.output;
-    const std::regex line(R"(rebuild    K_T change to the rebuilt structure on screen: ([0-9.]+) s)");
+    const std::regex line(
+        R"(rebuild    K_T change to the rebuilt structure on screen: ([0-9.]+) s)");
     std::smatch m;
     ASSERT_TRUE(std::regex_search(r.output, m, line)) << r.output;
     // Not before the auto-rebuild delay has passed.
     EXPECT_GE(std::stod(m[1].str()), 0.25) << r.output;
-    EXPECT_NE(r.output.find("structures 1"), std::string::npos) << "the rebuild replaces the active structure";
+    EXPECT_NE(r.output.find("structures 1"), std::string::npos)
+        << "the rebuild replaces the active structure";
 }
 
 }  // namespace

@@ -10,17 +10,23 @@
 using namespace accelscope::test;
 
 namespace {
-bool no_egl(const RunResult& r) { return r.exit_code == 1 && r.output.find("EGL") != std::string::npos; }
+bool no_egl(const RunResult& r) {
+    return r.exit_code == 1 && r.output.find("EGL") != std::string::npos;
+}
 }  // namespace
 
 TEST(CliViewHybrid, DecisionIsReportedAndVerified) {
     TempDir dir;
-    const std::string common = "view procedural:teapot-stadium:20000 --headless --no-settings --frames 3 ";
-    const RunResult r = run_accelscope(common + "--hybrid 1e4 --hybrid-verify --screenshot " + quoted(dir / "h.png"));
+    const std::string common =
+        "view procedural:teapot-stadium:20000 --headless --no-settings --frames 3 ";
+    const RunResult r = run_accelscope(common + "--hybrid 1e4 --hybrid-verify --screenshot " +
+                                       quoted(dir / "h.png"));
     if (no_egl(r)) GTEST_SKIP() << "no EGL surfaceless context here: " << r.output;
     ASSERT_EQ(r.exit_code, 0) << r.output;
     const std::regex line(
-        R"(hybrid     R 1e\+04: predicted grid ([0-9.e+-]+) s, hierarchy ([0-9.e+-]+) s, R\* ([^,]+), choice (grid|hierarchy); measured grid ([0-9.e+-]+) s, hierarchy ([0-9.e+-]+) s, best (grid|hierarchy))");
+        R"(hybrid     R 1e\+04: predicted grid ([0-9.e+-]+) s, hierarchy ([0-9.e+-]+) s, )"
+        R"(R\* ([^,]+), choice (grid|hierarchy); )"
+        R"(measured grid ([0-9.e+-]+) s, hierarchy ([0-9.e+-]+) s, best (grid|hierarchy))");
     std::smatch m;
     ASSERT_TRUE(std::regex_search(r.output, m, line)) << r.output;
     for (int i : {1, 2, 5, 6}) EXPECT_GT(std::stod(m[i].str()), 0.0) << m[i].str();

@@ -15,19 +15,24 @@ namespace {
 
 const std::string kCommon = "view --headless --no-settings --width 1280 --height 800 ";
 
-const std::regex kBuildLine(R"(replay     BHH15 build: (\d+) of (\d+) triangles inserted, global update (\S+) of (\d+))");
-const std::regex kStreamLine(R"(stream     (\d+) of (\d+) triangles inserted, (\d+) of (\d+) chunks, ([a-z]+))");
+const std::regex kBuildLine(
+    R"(replay     BHH15 build: (\d+) of (\d+) triangles inserted, global update (\S+) of (\d+))");
+const std::regex kStreamLine(
+    R"(stream     (\d+) of (\d+) triangles inserted, (\d+) of (\d+) chunks, ([a-z]+))");
 
 }  // namespace
 
 TEST(CliViewIncremental, TheReplayedBuildGrowsTheTree) {
     TempDir dir;
     const auto early = dir / "early.png", end = dir / "end.png";
-    const RunResult re = run_accelscope(kCommon + "--replay --replay-source incremental --replay-position 3000 "
-                                                  "--screenshot " + quoted(early));
+    const RunResult re =
+        run_accelscope(kCommon +
+                       "--replay --replay-source incremental --replay-position 3000 "
+                       "--screenshot " +
+                       quoted(early));
     if (no_egl(re)) GTEST_SKIP() << "no EGL surfaceless context here: " << re.output;
-    const RunResult rend =
-        run_accelscope(kCommon + "--replay --replay-source incremental --screenshot " + quoted(end));
+    const RunResult rend = run_accelscope(
+        kCommon + "--replay --replay-source incremental --screenshot " + quoted(end));
     for (const RunResult* r : {&re, &rend}) {
         ASSERT_EQ(r->exit_code, 0) << r->output;
         EXPECT_NE(r->output.find("gl errors  0"), std::string::npos) << r->output;
@@ -50,7 +55,8 @@ TEST(CliViewIncremental, TheStreamingPreviewRendersThePartialTree) {
     TempDir dir;
     const auto part = dir / "part.png", whole = dir / "whole.png";
     const std::string stream = "--stream-preview --stream-chunks 16 --stream-delay 0 ";
-    const RunResult rp = run_accelscope(kCommon + stream + "--stream-stop-after 3 --screenshot " + quoted(part));
+    const RunResult rp =
+        run_accelscope(kCommon + stream + "--stream-stop-after 3 --screenshot " + quoted(part));
     if (no_egl(rp)) GTEST_SKIP() << "no EGL surfaceless context here: " << rp.output;
     const RunResult rw = run_accelscope(kCommon + stream + "--screenshot " + quoted(whole));
     for (const RunResult* r : {&rp, &rw}) {
@@ -72,9 +78,9 @@ TEST(CliViewIncremental, TheStreamingPreviewRendersThePartialTree) {
 }
 
 TEST(CliViewIncremental, BadOptionsAreUsageErrors) {
-    for (const char* bad : {"--replay --replay-source sometimes", "--stream-preview --stream-chunks 0",
-                            "--stream-chunks 8", "--stream-preview --stream-delay -5",
-                            "--replay-source incremental"}) {
+    for (const char* bad : {"--replay --replay-source sometimes",
+                            "--stream-preview --stream-chunks 0", "--stream-chunks 8",
+                            "--stream-preview --stream-delay -5", "--replay-source incremental"}) {
         const RunResult r = run_accelscope(kCommon + bad);
         EXPECT_EQ(r.exit_code, 2) << bad << "\n" << r.output;
     }

@@ -28,12 +28,15 @@ std::vector<uint32_t> pixels(const std::filesystem::path& p) {
     return out;
 }
 
-bool no_egl(const RunResult& r) { return r.exit_code == 1 && r.output.find("EGL") != std::string::npos; }
+bool no_egl(const RunResult& r) {
+    return r.exit_code == 1 && r.output.find("EGL") != std::string::npos;
+}
 
 TEST(CliViewInspection, SelectedNodeChangesTheScreenshotAndIsReported) {
     TempDir dir;
     const auto a = dir / "a.png", b = dir / "b.png";
-    const std::string common = "view --headless --width 640 --height 400 --depth-max 5 --screenshot ";
+    const std::string common =
+        "view --headless --width 640 --height 400 --depth-max 5 --screenshot ";
     const RunResult ra = run_accelscope(common + quoted(a));
     if (no_egl(ra)) GTEST_SKIP() << "no EGL surfaceless context here: " << ra.output;
     const RunResult rb = run_accelscope(common + quoted(b) + " --select-node 1");
@@ -71,10 +74,12 @@ TEST(CliViewInspection, UnknownRaytraceModeIsAUsageError) {
 namespace {
 
 TEST(CliViewInspection, OutOfRangeNodeSelectsNothingAndSaysSo) {
-    const RunResult r = run_accelscope("view --headless --width 64 --height 64 --select-node 99999999");
+    const RunResult r =
+        run_accelscope("view --headless --width 64 --height 64 --select-node 99999999");
     if (no_egl(r)) GTEST_SKIP() << "no EGL surfaceless context here: " << r.output;
     EXPECT_EQ(r.exit_code, 0) << r.output;
-    EXPECT_NE(r.output.find("--select-node 99999999: BVH binned-sah #1 has"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("--select-node 99999999: BVH binned-sah #1 has"), std::string::npos)
+        << r.output;
     EXPECT_EQ(r.output.find("selected   node"), std::string::npos) << r.output;
 }
 

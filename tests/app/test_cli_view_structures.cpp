@@ -1,19 +1,22 @@
-// `accelscope view --structure kdtree|grid`: the kd-tree (split planes and leaf voxels) and the grid
-// (non-empty cells) are built at start-up and drawn where the mesh is, differently from the BVH's
-// boxes; the selection and the summary name the kind; the BHH13 replay refuses a kd-tree; the
+// `accelscope view --structure kdtree|grid`: the kd-tree (split planes and leaf voxels) and the
+// grid (non-empty cells) are built at start-up and drawn where the mesh is, differently from the
+// BVH's boxes; the selection and the summary name the kind; the BHH13 replay refuses a kd-tree; the
 // stepper steps through the active kd-tree. Skips without EGL surfaceless. Holds the x_display
 // ctest lock with the other app tests.
-#include "view_screenshot.h"
-
 #include <algorithm>
 #include <string>
+
+#include "view_screenshot.h"
 
 using namespace accelscope::test;
 
 namespace {
 
-// A window around the middle of the 3D view (where the default camera puts the scene), at 1280 x 800.
-size_t centre_difference(const Png& a, const Png& b) { return region_difference(a, b, 540, 300, 740, 500); }
+// A window around the middle of the 3D view (where the default camera puts the scene), at 1280 x
+// 800.
+size_t centre_difference(const Png& a, const Png& b) {
+    return region_difference(a, b, 540, 300, 740, 500);
+}
 
 // Pixels of that window far from grey: the overlay's viridis colours (the mesh is shaded grey).
 size_t coloured_pixels(const Png& a) {
@@ -29,7 +32,8 @@ size_t coloured_pixels(const Png& a) {
 TEST(CliViewStructures, KdTreeAndGridAreDrawnWhereTheMeshIs) {
     TempDir dir;
     const auto bvh = dir / "bvh.png", kd = dir / "kd.png", grid = dir / "grid.png";
-    const std::string common = "view procedural:sphere:5000 --headless --no-settings --depth-max 8 --screenshot ";
+    const std::string common =
+        "view procedural:sphere:5000 --headless --no-settings --depth-max 8 --screenshot ";
     const RunResult rb = run_accelscope(common + quoted(bvh));
     if (no_egl(rb)) GTEST_SKIP() << "no EGL surfaceless context here: " << rb.output;
     const RunResult rk = run_accelscope(common + quoted(kd) + " --structure kdtree");
@@ -41,7 +45,8 @@ TEST(CliViewStructures, KdTreeAndGridAreDrawnWhereTheMeshIs) {
     EXPECT_NE(rk.output.find("active kd-tree SAH #1"), std::string::npos) << rk.output;
     EXPECT_NE(rg.output.find("grid of "), std::string::npos) << rg.output;
     EXPECT_NE(rg.output.find("active grid #1"), std::string::npos) << rg.output;
-    for (const RunResult* r : {&rb, &rk, &rg}) EXPECT_NE(r->output.find("gl errors  0"), std::string::npos) << r->output;
+    for (const RunResult* r : {&rb, &rk, &rg})
+        EXPECT_NE(r->output.find("gl errors  0"), std::string::npos) << r->output;
 
     const Png b = load_png(bvh), k = load_png(kd), g = load_png(grid);
     ASSERT_EQ(b.w, 1280);
@@ -58,15 +63,18 @@ TEST(CliViewStructures, KdTreeAndGridAreDrawnWhereTheMeshIs) {
 
 TEST(CliViewStructures, SelectionAndReplayFollowTheKind) {
     const RunResult rk = run_accelscope(
-        "view procedural:sphere:3000 --headless --no-settings --width 320 --height 200 --structure kdtree "
+        "view procedural:sphere:3000 --headless --no-settings --width 320 --height 200 --structure "
+        "kdtree "
         "--select-node 1 --replay");
     if (no_egl(rk)) GTEST_SKIP() << "no EGL surfaceless context here: " << rk.output;
     ASSERT_EQ(rk.exit_code, 0) << rk.output;
     EXPECT_NE(rk.output.find("selected   kd node 1: "), std::string::npos) << rk.output;
-    EXPECT_NE(rk.output.find("replay: the active structure is a kd-tree; BHH13 optimises BVHs"), std::string::npos)
+    EXPECT_NE(rk.output.find("replay: the active structure is a kd-tree; BHH13 optimises BVHs"),
+              std::string::npos)
         << rk.output;
     const RunResult rg = run_accelscope(
-        "view procedural:sphere:3000 --headless --no-settings --width 320 --height 200 --structure grid --select-node 0");
+        "view procedural:sphere:3000 --headless --no-settings --width 320 --height 200 --structure "
+        "grid --select-node 0");
     ASSERT_EQ(rg.exit_code, 0) << rg.output;
     EXPECT_NE(rg.output.find("selected   grid cell 0 (0, 0, 0)"), std::string::npos) << rg.output;
     EXPECT_NE(rg.output.find("gl errors  0"), std::string::npos) << rg.output;
@@ -74,8 +82,10 @@ TEST(CliViewStructures, SelectionAndReplayFollowTheKind) {
 
 TEST(CliViewStructures, StepperStepsThroughTheActiveKdTree) {
     const std::string common =
-        "view procedural:sphere:3000 --headless --no-settings --width 320 --height 200 --stepper-pixel 160,100 ";
-    const RunResult rk = run_accelscope(common + "--structure kdtree --stepper-traversal recursive");
+        "view procedural:sphere:3000 --headless --no-settings --width 320 --height 200 "
+        "--stepper-pixel 160,100 ";
+    const RunResult rk =
+        run_accelscope(common + "--structure kdtree --stepper-traversal recursive");
     if (no_egl(rk)) GTEST_SKIP() << "no EGL surfaceless context here: " << rk.output;
     ASSERT_EQ(rk.exit_code, 0) << rk.output;
     EXPECT_NE(rk.output.find("stepper    recursive, event "), std::string::npos) << rk.output;
@@ -89,16 +99,20 @@ TEST(CliViewStructures, StepperStepsThroughTheActiveKdTree) {
 
 TEST(CliViewStructures, RaytracedViewRendersTheActiveKind) {
     for (const char* kind : {"kdtree", "grid"}) {
-        const RunResult r = run_accelscope(std::string("view procedural:sphere:3000 --headless --no-settings --width 320 "
-                                                       "--height 200 --raytrace prim-tests --structure ") + kind);
+        const RunResult r = run_accelscope(
+            std::string("view procedural:sphere:3000 --headless --no-settings --width 320 "
+                        "--height 200 --raytrace prim-tests --structure ") +
+            kind);
         if (no_egl(r)) GTEST_SKIP() << "no EGL surfaceless context here: " << r.output;
         ASSERT_EQ(r.exit_code, 0) << r.output;
-        EXPECT_NE(r.output.find("raytraced  prim-tests, image shown"), std::string::npos) << kind << r.output;
+        EXPECT_NE(r.output.find("raytraced  prim-tests, image shown"), std::string::npos)
+            << kind << r.output;
     }
 }
 
 TEST(CliViewStructures, BadKindParameterIsAUsageError) {
-    const RunResult r = run_accelscope("view --headless --no-settings --structure kdtree --empty-bonus 3");
+    const RunResult r =
+        run_accelscope("view --headless --no-settings --structure kdtree --empty-bonus 3");
     EXPECT_EQ(r.exit_code, 2) << r.output;
 }
 

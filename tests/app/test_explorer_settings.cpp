@@ -1,9 +1,6 @@
 // Settings between explorer runs (app/explorer_settings.h) in a temp XDG_CONFIG_HOME, opening
 // scenes in the running explorer (app/scene_loader.h: a failed load keeps the previous scene, a
 // good one replaces it and clears its structures), and `view` writing and restoring settings.
-#include "app/explorer_settings.h"
-#include "app/scene_loader.h"
-
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -11,6 +8,8 @@
 #include <fstream>
 #include <thread>
 
+#include "app/explorer_settings.h"
+#include "app/scene_loader.h"
 #include "cli_runner.h"
 
 using namespace accelscope;
@@ -88,7 +87,8 @@ TEST(ExplorerSettings, RoundTripRecentCappedAndDeduplicated) {
 TEST(ExplorerSettings, ColoursOutOfRangeOrMalformedAreIgnored) {
     TempDir dir;
     fs::create_directories(dir.path());
-    std::ofstream(dir / "settings.json") << R"({"colors": {"boxes": [0.1, 2.0, 0.3], "background": [0.5, 0.5]}})";
+    std::ofstream(dir / "settings.json")
+        << R"({"colors": {"boxes": [0.1, 2.0, 0.3], "background": [0.5, 0.5]}})";
     std::string error;
     const ExplorerSettings s = read_settings(dir.path(), error);
     EXPECT_EQ(error, "");
@@ -102,7 +102,8 @@ TEST(CliViewSettings, ColoursPersistThroughARun) {
     fs::create_directories(home / "accelscope");
     std::ofstream(home / "accelscope" / "settings.json")
         << R"({"colors": {"boxes": [0.25, 0.5, 1.0], "background": [0.75, 0.0, 0.25]}})";
-    const RunResult r = run_accelscope("view --headless --frames 2 --width 320 --height 200 procedural:sphere:300", {}, home);
+    const RunResult r = run_accelscope(
+        "view --headless --frames 2 --width 320 --height 200 procedural:sphere:300", {}, home);
     ASSERT_EQ(r.exit_code, 0) << r.output;
     const nlohmann::json j = read_json(home / "accelscope" / "settings.json");
     EXPECT_EQ(j["colors"]["boxes"], nlohmann::json::array({0.25, 0.5, 1.0}));
@@ -114,7 +115,8 @@ TEST(ExplorerSettings, HandEditedFileIsCappedAndDeduplicated) {
     fs::create_directories(dir.path());
     {
         std::ofstream out(dir / "settings.json");
-        out << R"({"recent": ["a.obj", "b.obj", "a.obj", 3, "c.obj", "d", "e", "f", "g", "h", "i", "j", "k"]})";
+        out << R"({"recent": ["a.obj", "b.obj", "a.obj", 3, "c.obj", )"
+            << R"("d", "e", "f", "g", "h", "i", "j", "k"]})";
     }
     std::string error;
     const ExplorerSettings s = read_settings(dir.path(), error);
@@ -205,21 +207,24 @@ TEST(CliViewSettings, WritesSettingsAndRestoresRecentAndLastScene) {
     const RunResult b = run_accelscope(args(common, "procedural:sphere:400"), {}, home);
     ASSERT_EQ(b.exit_code, 0) << b.output;
     j = read_json(file);
-    EXPECT_EQ(j["recent"], nlohmann::json::array({"procedural:sphere:400", "procedural:sphere:300"}));
+    EXPECT_EQ(j["recent"],
+              nlohmann::json::array({"procedural:sphere:400", "procedural:sphere:300"}));
 
     // No SCENE: the last scene comes back, and the recent list is kept.
     const RunResult c = run_accelscope(common, {}, home);
     ASSERT_EQ(c.exit_code, 0) << c.output;
     EXPECT_NE(c.output.find("view       procedural:sphere:400"), std::string::npos) << c.output;
     j = read_json(file);
-    EXPECT_EQ(j["recent"], nlohmann::json::array({"procedural:sphere:400", "procedural:sphere:300"}));
+    EXPECT_EQ(j["recent"],
+              nlohmann::json::array({"procedural:sphere:400", "procedural:sphere:300"}));
 }
 
 TEST(CliViewSettings, NoSettingsWritesNothing) {
     TempDir dir;
     const fs::path home = dir.path() / "config";
-    const RunResult r =
-        run_accelscope("view --headless --frames 1 --width 160 --height 100 --no-settings procedural:sphere:200", {}, home);
+    const RunResult r = run_accelscope(
+        "view --headless --frames 1 --width 160 --height 100 --no-settings procedural:sphere:200",
+        {}, home);
     ASSERT_EQ(r.exit_code, 0) << r.output;
     EXPECT_FALSE(fs::exists(home / "accelscope")) << r.output;
 }
@@ -230,7 +235,8 @@ TEST(CliViewSettings, UnloadableLastSceneFallsBackToDefault) {
     ExplorerSettings s;
     s.last_scene = (dir / "gone.obj").string();
     ASSERT_EQ(write_settings(home / "accelscope", s), "");
-    const RunResult r = run_accelscope("view --headless --frames 1 --width 160 --height 100", {}, home);
+    const RunResult r =
+        run_accelscope("view --headless --frames 1 --width 160 --height 100", {}, home);
     ASSERT_EQ(r.exit_code, 0) << r.output;
     EXPECT_NE(r.output.find("view       default"), std::string::npos) << r.output;
 }

@@ -39,13 +39,18 @@ inline size_t region_difference(const Png& a, const Png& b, int x0, int y0, int 
     for (int y = y0; y < y1; ++y)
         for (int x = x0; x < x1; ++x) {
             const size_t i = (size_t(y) * size_t(a.w) + size_t(x)) * 4;
-            n += a.rgba[i] != b.rgba[i] || a.rgba[i + 1] != b.rgba[i + 1] || a.rgba[i + 2] != b.rgba[i + 2];
+            n += a.rgba[i] != b.rgba[i] || a.rgba[i + 1] != b.rgba[i + 1] ||
+                 a.rgba[i + 2] != b.rgba[i + 2];
         }
     return n;
 }
 
-inline size_t view_difference(const Png& a, const Png& b) { return region_difference(a, b, 350, 40, 780, 590); }
+inline size_t view_difference(const Png& a, const Png& b) {
+    return region_difference(a, b, 350, 40, 780, 590);
+}
 
-inline bool no_egl(const RunResult& r) { return r.exit_code == 1 && r.output.find("EGL") != std::string::npos; }
+inline bool no_egl(const RunResult& r) {
+    return r.exit_code == 1 && r.output.find("EGL") != std::string::npos;
+}
 
 }  // namespace accelscope::test

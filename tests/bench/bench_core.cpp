@@ -1,13 +1,13 @@
 // Google Benchmark micro-benchmarks of the core algorithms on procedural scenes (so they run on
 // a fresh clone). Whole-program figures on real scenes come from `accelscope bench`.
+#include <benchmark/benchmark.h>
+
 #include "assets/procedural.h"
 #include "core/bvh/build.h"
 #include "core/bvh/build_incremental.h"
 #include "core/bvh/insertion_search.h"
 #include "core/bvh/traverse_stack.h"
 #include "core/render/ray_gen.h"
-
-#include <benchmark/benchmark.h>
 
 using namespace accelscope;
 
@@ -74,9 +74,11 @@ void BM_InsertionSearch(benchmark::State& state) {
     InsertionSearchScratch scratch;
     for (const Aabb& q : queries) find_best_sibling(b.tree(), q, scratch, count);
     for (auto _ : state)
-        for (const Aabb& q : queries) benchmark::DoNotOptimize(find_best_sibling(b.tree(), q, scratch).sibling);
+        for (const Aabb& q : queries)
+            benchmark::DoNotOptimize(find_best_sibling(b.tree(), q, scratch).sibling);
     state.counters["nodes/query"] = double(count.nodes) / double(n);
-    state.counters["queries/s"] = benchmark::Counter(double(n), benchmark::Counter::kIsIterationInvariantRate);
+    state.counters["queries/s"] =
+        benchmark::Counter(double(n), benchmark::Counter::kIsIterationInvariantRate);
 }
 BENCHMARK(BM_InsertionSearch)->Arg(3000)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
 

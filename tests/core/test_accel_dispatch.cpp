@@ -29,7 +29,9 @@ TEST(AccelDispatch, NamesRoundTripAndBelongToTheirStructure) {
     EXPECT_FALSE(parse_structure("octree"));
     for (BvhTraversal t : bvh_traversals()) EXPECT_EQ(bvh_traversal(to_traversal(t)), t);
     for (KdTraversal t : kd_traversals()) EXPECT_EQ(kd_traversal(to_traversal(t)), t);
-    EXPECT_EQ(all_traversal_names(), "stack, stack-axis, stackless, sequential, recursive, restart, push-down, ropes, dda");
+    EXPECT_EQ(
+        all_traversal_names(),
+        "stack, stack-axis, stackless, sequential, recursive, restart, push-down, ropes, dda");
 }
 
 TEST(AccelDispatch, EveryStructureAndTraversalGivesTheBruteForceHitsAndTheSameImage) {
@@ -65,7 +67,8 @@ TEST(AccelDispatch, EveryStructureAndTraversalGivesTheBruteForceHitsAndTheSameIm
                     ASSERT_EQ(h.t, reference[i].t);
                 }
                 CountingObserver obs;
-                ASSERT_EQ(intersect_any(a, t, scene.triangles.data(), rays[i], obs), reference[i].valid());
+                ASSERT_EQ(intersect_any(a, t, scene.triangles.data(), rays[i], obs),
+                          reference[i].valid());
             }
             s.traversal = t;
             EXPECT_EQ(render(scene, a, s).image.pixels, picture.pixels);

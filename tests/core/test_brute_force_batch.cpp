@@ -3,16 +3,16 @@
 // could drift from the scalar one: exact-zero edge functions (rays through vertices and edges,
 // axis-parallel rays), rays in a triangle's plane, coplanar ties, and tmin / tmax clipping.
 // Every case runs through each SIMD kernel (SSE2, and AVX2 where the CPU has it).
-#include "assets/procedural.h"
-#include "core/brute_force.h"
-#include "ray_sampling.h"
-
 #include <gtest/gtest.h>
 
 #include <bit>
 #include <cstdint>
 #include <limits>
 #include <random>
+
+#include "assets/procedural.h"
+#include "core/brute_force.h"
+#include "ray_sampling.h"
 
 using namespace accelscope;
 using detail::BruteForceIsa;
@@ -43,7 +43,9 @@ Tally expect_batch_equals_per_ray(const Scene& scene, const std::vector<Ray>& ra
     std::vector<BruteForceIsa> isas = {BruteForceIsa::Auto, BruteForceIsa::Sse2};
     if (detail::brute_force_has_avx2()) isas.push_back(BruteForceIsa::Avx2);
     for (const BruteForceIsa isa : isas) {
-        SCOPED_TRACE(isa == BruteForceIsa::Sse2 ? "sse2" : isa == BruteForceIsa::Avx2 ? "avx2" : "auto");
+        SCOPED_TRACE(isa == BruteForceIsa::Sse2   ? "sse2"
+                     : isa == BruteForceIsa::Avx2 ? "avx2"
+                                                  : "auto");
         std::vector<Hit> batch;
         detail::brute_force_closest_batch(scene, rays, batch, isa);
         EXPECT_EQ(batch.size(), rays.size());
@@ -54,9 +56,9 @@ Tally expect_batch_equals_per_ray(const Scene& scene, const std::vector<Ray>& ra
             if (e.prim != b.prim || bits(e.t) != bits(b.t) || bits(e.u) != bits(b.u) ||
                 bits(e.v) != bits(b.v)) {
                 ++wrong;
-                ADD_FAILURE() << "ray " << i << ": expected prim " << e.prim << " t " << e.t << " u "
-                              << e.u << " v " << e.v << ", batch prim " << b.prim << " t " << b.t
-                              << " u " << b.u << " v " << b.v;
+                ADD_FAILURE() << "ray " << i << ": expected prim " << e.prim << " t " << e.t
+                              << " u " << e.u << " v " << e.v << ", batch prim " << b.prim << " t "
+                              << b.t << " u " << b.u << " v " << b.v;
             }
         }
     }
@@ -87,12 +89,13 @@ Ray make_ray(glm::vec3 origin, glm::vec3 dir, float tmin = 0.0f,
 std::vector<Ray> sphere_rays(const Scene& sphere, glm::vec3 center) {
     std::vector<Ray> rays = test::random_rays(sphere.bounds, 2000, 3);
     const glm::vec3 origins[] = {center, center + glm::vec3(0.1f, -0.2f, 0.05f),
-                                 center + glm::vec3(3.0f, 0.0f, 0.0f), center + glm::vec3(0.0f, -2.5f, 1.0f)};
+                                 center + glm::vec3(3.0f, 0.0f, 0.0f),
+                                 center + glm::vec3(0.0f, -2.5f, 1.0f)};
     for (const Triangle& t : sphere.triangles) {
         for (const glm::vec3& target :
              {t.v0, t.v1, t.v2, 0.5f * (t.v0 + t.v1), 0.5f * (t.v1 + t.v2), 0.5f * (t.v2 + t.v0)})
             for (const glm::vec3& o : origins) rays.push_back(make_ray(o, target - o));
-        rays.push_back(make_ray(t.v0, center - t.v0));                // starts on a vertex, t = 0 hit
+        rays.push_back(make_ray(t.v0, center - t.v0));  // starts on a vertex, t = 0 hit
         rays.push_back(make_ray(t.v1, t.v1 - center, -1.0f, 1.0f));  // also backwards (tmin < 0)
     }
     return rays;
@@ -148,9 +151,9 @@ TEST(BruteForceBatch, ClosedSphereVerticesAndEdges) {
 TEST(BruteForceBatch, AxisParallelRaysAndZeroDirectionComponents) {
     const Scene grid = grid_scene();
     std::vector<Ray> rays;
-    const glm::vec3 dirs[] = {{0, 0, 1},  {0, 0, -1}, {1, 0, 0},  {-1, 0, 0}, {0, 1, 0},
-                              {0, -1, 0}, {1, 1, 0},  {1, 0, 1},  {0, -1, 1}, {1, 1, 1},
-                              {-1, 2, 1}, {0.5f, 0, -2}};
+    const glm::vec3 dirs[] = {{0, 0, 1},  {0, 0, -1}, {1, 0, 0},  {-1, 0, 0},
+                              {0, 1, 0},  {0, -1, 0}, {1, 1, 0},  {1, 0, 1},
+                              {0, -1, 1}, {1, 1, 1},  {-1, 2, 1}, {0.5f, 0, -2}};
     for (int iy = -8; iy <= 8; ++iy)
         for (int ix = -8; ix <= 8; ++ix)
             for (int iz = -2; iz <= 6; ++iz) {
@@ -165,7 +168,8 @@ TEST(BruteForceBatch, AxisParallelRaysAndZeroDirectionComponents) {
 
 TEST(BruteForceBatch, CoplanarOverlapsTieOnPrimitiveId) {
     // Copies and overlapping triangles in the same planes, with the copies far apart in the
-    // triangle order (different SIMD blocks and chunks) and the higher id sometimes first in a block.
+    // triangle order (different SIMD blocks and chunks) and the higher id sometimes first in a
+    // block.
     Scene s;
     std::mt19937 rng(5);
     std::uniform_real_distribution<float> u(-1.0f, 1.0f);
@@ -201,7 +205,8 @@ TEST(BruteForceBatch, RaysInATrianglePlane) {
     std::vector<Ray> rays;
     for (int iz = 0; iz <= 2; ++iz)
         for (int iy = -6; iy <= 6; ++iy)
-            for (const glm::vec3 d : {glm::vec3(1, 0, 0), glm::vec3(1, 1, 0), glm::vec3(-1, 0.25f, 0)})
+            for (const glm::vec3 d :
+                 {glm::vec3(1, 0, 0), glm::vec3(1, 1, 0), glm::vec3(-1, 0.25f, 0)})
                 rays.push_back(make_ray(glm::vec3(-5.0f, 0.5f * float(iy), float(iz)), d));
     expect_batch_equals_per_ray(grid, rays);
 }
@@ -216,14 +221,30 @@ TEST(BruteForceBatch, TminAndFiniteTmax) {
     for (size_t i = 0; i < rays.size(); ++i) {
         Ray& r = rays[i];
         switch (i % 8) {
-            case 0: r.tmin = u01(rng); break;
-            case 1: r.tmax = 0.2f + 2.0f * u01(rng); break;
-            case 2: r.tmin = u01(rng); r.tmax = r.tmin + u01(rng); break;
-            case 3: r.tmin = r.tmax = u01(rng); break;  // an empty-but-closed interval
-            case 4: r.tmin = -inf; break;
-            case 5: r.tmax = 0.0f; break;
-            case 6: r.tmax = nan; break;  // brute_force_closest then keeps t = inf
-            default: break;
+            case 0:
+                r.tmin = u01(rng);
+                break;
+            case 1:
+                r.tmax = 0.2f + 2.0f * u01(rng);
+                break;
+            case 2:
+                r.tmin = u01(rng);
+                r.tmax = r.tmin + u01(rng);
+                break;
+            case 3:
+                r.tmin = r.tmax = u01(rng);
+                break;  // an empty-but-closed interval
+            case 4:
+                r.tmin = -inf;
+                break;
+            case 5:
+                r.tmax = 0.0f;
+                break;
+            case 6:
+                r.tmax = nan;
+                break;  // brute_force_closest then keeps t = inf
+            default:
+                break;
         }
     }
     // Rays from the vertices with tmin just around 0 and tmax just around the other side.

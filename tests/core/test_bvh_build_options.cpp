@@ -1,5 +1,9 @@
 // Build parameters: leaf sizes, determinism of the parallel build, cancellation, validation,
 // and the SAH quality relation between the binned and the full-sweep builder.
+#include <gtest/gtest.h>
+
+#include <cstring>
+
 #include "assets/procedural.h"
 #include "bvh_invariants.h"
 #include "core/brute_force.h"
@@ -7,10 +11,6 @@
 #include "core/bvh/bvh_stats.h"
 #include "core/bvh/traverse_stack.h"
 #include "ray_sampling.h"
-
-#include <gtest/gtest.h>
-
-#include <cstring>
 
 using namespace accelscope;
 
@@ -24,8 +24,8 @@ TEST(BvhBuild, ParallelBuildEqualsSequentialBuild) {
         p.parallel = false;
         const Bvh seq = build_bvh(scene, p);
         ASSERT_EQ(par.nodes.size(), seq.nodes.size());
-        EXPECT_EQ(0, std::memcmp(par.nodes.data(), seq.nodes.data(),
-                                 par.nodes.size() * sizeof(BvhNode)));
+        EXPECT_EQ(
+            0, std::memcmp(par.nodes.data(), seq.nodes.data(), par.nodes.size() * sizeof(BvhNode)));
         EXPECT_EQ(par.prim_index, seq.prim_index);
     }
 }
@@ -105,8 +105,8 @@ TEST(BvhBuild, DegenerateInputsBuildValidTrees) {
     const uint32_t inst = scene.begin_instance(mesh, "same", glm::mat4(1.0f));
     for (uint32_t i = 0; i < 100; ++i)
         scene.add_triangle({0, 0, 0}, {1, 0, 0}, {0, 1, 0}, mesh, inst, i);
-    for (BvhBuilder b : {BvhBuilder::MedianSpatial, BvhBuilder::MedianObject,
-                         BvhBuilder::SweepSah, BvhBuilder::BinnedSah}) {
+    for (BvhBuilder b : {BvhBuilder::MedianSpatial, BvhBuilder::MedianObject, BvhBuilder::SweepSah,
+                         BvhBuilder::BinnedSah}) {
         BvhBuildParams p;
         p.builder = b;
         const Bvh bvh = build_bvh(scene, p);

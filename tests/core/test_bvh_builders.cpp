@@ -1,5 +1,11 @@
 // Every builder, on procedural and real scenes: nearest hits identical to brute force on 100k
 // random rays and on the primary rays of a small image; tree invariants; SAH recomputed here.
+#include <gtest/gtest.h>
+#include <tbb/parallel_for.h>
+
+#include <map>
+#include <memory>
+
 #include "assets/load_scene.h"
 #include "assets/procedural.h"
 #include "bvh_invariants.h"
@@ -10,12 +16,6 @@
 #include "ray_sampling.h"
 #include "shared_scenes.h"
 
-#include <gtest/gtest.h>
-#include <tbb/parallel_for.h>
-
-#include <map>
-#include <memory>
-
 using namespace accelscope;
 
 namespace {
@@ -23,7 +23,7 @@ namespace {
 constexpr size_t kRandomRays = 100000;
 
 struct SceneCase {
-    std::string spec;      // procedural:... or a path relative to ../shared/scenes
+    std::string spec;  // procedural:... or a path relative to ../shared/scenes
     bool shared = false;
 };
 

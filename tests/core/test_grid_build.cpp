@@ -25,7 +25,9 @@ bool clip_overlap(const Triangle& t, const Aabb& b) {
     for (int a = 0; a < 3 && !poly.empty(); ++a) {
         for (int side = 0; side < 2 && !poly.empty(); ++side) {
             const double plane = side == 0 ? double(b.min[a]) : double(b.max[a]);
-            auto inside = [&](const glm::dvec3& p) { return side == 0 ? p[a] >= plane : p[a] <= plane; };
+            auto inside = [&](const glm::dvec3& p) {
+                return side == 0 ? p[a] >= plane : p[a] <= plane;
+            };
             std::vector<glm::dvec3> out;
             for (size_t i = 0; i < poly.size(); ++i) {
                 const glm::dvec3& p = poly[i];
@@ -134,15 +136,18 @@ TEST(GridBuild, SatOverlapAgreesWithClipping) {
     const Aabb box{{0, 0, 0}, {1, 1, 1}};
     int agree = 0, total = 0;
     for (int i = 0; i < 20000; ++i) {
-        const Triangle t{{u(rng), u(rng), u(rng)}, {u(rng), u(rng), u(rng)}, {u(rng), u(rng), u(rng)}};
+        const Triangle t{
+            {u(rng), u(rng), u(rng)}, {u(rng), u(rng), u(rng)}, {u(rng), u(rng), u(rng)}};
         const bool sat = triangle_box_overlap(t, box), clip = clip_overlap(t, box);
         agree += sat == clip;
         ++total;
         // Disagreement only allowed within rounding of touching: check with a shrunk/grown box.
         if (sat != clip) {
             Aabb grown = box, shrunk = box;
-            grown.min -= 1e-4f; grown.max += 1e-4f;
-            shrunk.min += 1e-4f; shrunk.max -= 1e-4f;
+            grown.min -= 1e-4f;
+            grown.max += 1e-4f;
+            shrunk.min += 1e-4f;
+            shrunk.max -= 1e-4f;
             EXPECT_TRUE(clip_overlap(t, grown));
             EXPECT_FALSE(clip_overlap(t, shrunk));
         }
@@ -175,8 +180,9 @@ TEST(GridBuild, ReferencesEqualBruteForceOverlap) {
                 }
                 if (in) {
                     if (exact) {  // none that doesn't overlap the (margin-enlarged) cell
-                        ASSERT_TRUE(clip_overlap(s.triangles[t], rb)) << "cell " << c << " tri " << t;
-                    } else {      // its box overlaps the enlarged cell
+                        ASSERT_TRUE(clip_overlap(s.triangles[t], rb))
+                            << "cell " << c << " tri " << t;
+                    } else {  // its box overlaps the enlarged cell
                         const Aabb tb = s.triangles[t].bounds();
                         ASSERT_TRUE(glm::all(glm::lessThanEqual(tb.min, rb.max + 1e-6f)) &&
                                     glm::all(glm::lessThanEqual(rb.min - 1e-6f, tb.max)));
@@ -193,7 +199,8 @@ TEST(GridBuild, ReferencesEqualBruteForceOverlap) {
     const Grid g = build_grid(s, p);
     size_t clip_refs = 0;
     for (uint32_t c = 0; c < g.cell_count(); ++c)
-        for (uint32_t t = 0; t < s.size(); ++t) clip_refs += clip_overlap(s.triangles[t], g.cell_box(c));
+        for (uint32_t t = 0; t < s.size(); ++t)
+            clip_refs += clip_overlap(s.triangles[t], g.cell_box(c));
     EXPECT_LE(double(g.refs.size()), 1.05 * double(clip_refs));
     GridBuildParams loose = p;
     loose.exact_overlap = false;

@@ -58,9 +58,9 @@ void expect_same_as_brute_force(const Scene& scene, const Grid& g, const std::ve
         GridMailbox mb;
         Hit h;
         intersect_closest_grid(g, scene.triangles.data(), rays[i], h, mb);
-        ADD_FAILURE() << what << ": " << bad << " of " << rays.size()
-                      << " rays differ; first ray " << i << " grid prim " << h.prim << " t " << h.t
-                      << ", brute force prim " << ref[i].prim << " t " << ref[i].t;
+        ADD_FAILURE() << what << ": " << bad << " of " << rays.size() << " rays differ; first ray "
+                      << i << " grid prim " << h.prim << " t " << h.t << ", brute force prim "
+                      << ref[i].prim << " t " << ref[i].t;
     }
     EXPECT_EQ(bad_any.load(), 0u) << what << ": any-hit mismatches";
     if (rays.size() > 100) {
@@ -81,8 +81,9 @@ TEST(GridTraversal, RandomAndPrimaryRaysOnProceduralScenes) {
         const char* spec;
         size_t rays;  // at lambda 4; a quarter at the other densities
     };
-    for (const Case& c : {Case{"procedural:soup:3000", 20000}, Case{"procedural:teapot-stadium:20000", 12000},
-                          Case{"procedural:sphere:5000", 20000}, Case{"procedural:default", 3000}}) {
+    for (const Case& c :
+         {Case{"procedural:soup:3000", 20000}, Case{"procedural:teapot-stadium:20000", 12000},
+          Case{"procedural:sphere:5000", 20000}, Case{"procedural:default", 3000}}) {
         const char* spec = c.spec;
         const Scene s = load(spec);
         for (float lambda : {0.5f, 4.0f, 20.0f}) {
@@ -90,8 +91,10 @@ TEST(GridTraversal, RandomAndPrimaryRaysOnProceduralScenes) {
             p.lambda = lambda;
             const Grid g = build_grid(s, p);
             const size_t n = lambda == 4.0f ? c.rays : c.rays / 4;
-            expect_same_as_brute_force(s, g, test::random_rays(s.bounds, n, 11), std::string(spec) + " random");
-            expect_same_as_brute_force(s, g, test::camera_rays(s.bounds, 64, 40), std::string(spec) + " primary");
+            expect_same_as_brute_force(s, g, test::random_rays(s.bounds, n, 11),
+                                       std::string(spec) + " random");
+            expect_same_as_brute_force(s, g, test::camera_rays(s.bounds, 64, 40),
+                                       std::string(spec) + " primary");
         }
     }
 }
@@ -115,13 +118,15 @@ TEST_P(GridSharedScenes, SameAsBruteForce) {
     ACCELSCOPE_REQUIRE_SHARED_SCENE(path);
     const Scene s = load(path.string());
     const Grid g = build_grid(s, {});
-    expect_same_as_brute_force(s, g, test::random_rays(s.bounds, GetParam().rays, 7), "random", false);
+    expect_same_as_brute_force(s, g, test::random_rays(s.bounds, GetParam().rays, 7), "random",
+                               false);
     expect_same_as_brute_force(s, g, test::camera_rays(s.bounds, 48, 30), "primary", false);
 }
 
 INSTANTIATE_TEST_SUITE_P(Shared, GridSharedScenes,
                          ::testing::Values(SharedCase{"scanned/stanford-bunny.obj", 8000},
-                                           SharedCase{"architectural/dabrovic-sponza/sponza.obj", 8000},
+                                           SharedCase{"architectural/dabrovic-sponza/sponza.obj",
+                                                      8000},
                                            SharedCase{"small/primitives.gltf", 20000},
                                            SharedCase{"small/teapot.obj", 10000}),
                          [](const auto& info) {
@@ -164,7 +169,8 @@ TEST(GridTraversal, AxisParallelRaysAndZeroDirectionComponents) {
 }
 
 TEST(GridTraversal, OriginsOnCellPlanesAndRaysAlongThem) {
-    // A triangle soup whose vertices snap to the grid planes, so triangles lie in and end on planes.
+    // A triangle soup whose vertices snap to the grid planes, so triangles lie in and end on
+    // planes.
     Scene s;
     std::mt19937 rng(9);
     std::uniform_int_distribution<int> k(0, 16);
@@ -186,7 +192,7 @@ TEST(GridTraversal, OriginsOnCellPlanesAndRaysAlongThem) {
         // Origin exactly on planes of the grid (corners, edges, faces of cells).
         r.origin = {g.plane(0, cx(rng)), g.plane(1, cy(rng)), g.plane(2, cz(rng))};
         glm::vec3 d(sdir(rng), sdir(rng), sdir(rng));
-        if (i % 3 == 0) d[i % 2] = 0.0f;          // runs along a cell plane
+        if (i % 3 == 0) d[i % 2] = 0.0f;                       // runs along a cell plane
         if (i % 5 == 0) d = glm::vec3(0.0f), d[i % 3] = 1.0f;  // along a cell edge line
         if (i % 7 == 0) {  // from outside through a corner point of the grid
             const glm::vec3 target = r.origin;
@@ -211,10 +217,19 @@ TEST(GridTraversal, TminTmaxLimitsAndEarlierHits) {
     for (size_t i = 0; i < rays.size(); ++i) {
         const float t = full[i].valid() ? full[i].t : 3.0f;
         switch (i % 4) {
-            case 0: rays[i].tmax = t * u(rng); break;      // often cuts the hit away
-            case 1: rays[i].tmax = t; break;                // exactly at the hit
-            case 2: rays[i].tmin = t * u(rng); break;       // skips nearer hits
-            case 3: rays[i].tmin = t * 0.5f; rays[i].tmax = t * 1.2f; break;
+            case 0:
+                rays[i].tmax = t * u(rng);
+                break;  // often cuts the hit away
+            case 1:
+                rays[i].tmax = t;
+                break;  // exactly at the hit
+            case 2:
+                rays[i].tmin = t * u(rng);
+                break;  // skips nearer hits
+            case 3:
+                rays[i].tmin = t * 0.5f;
+                rays[i].tmax = t * 1.2f;
+                break;
         }
     }
     expect_same_as_brute_force(s, g, rays, "limits");
@@ -277,7 +292,8 @@ TEST(GridTraversal, PrimitivesGltfCoplanarCubesRaysAlongFaces) {
         std::uniform_real_distribution<float> u(-1.0f, 1.0f);
         for (int i = 0; i < 5000; ++i) {
             const Triangle& t = s.triangles[pick(rng)];
-            const glm::vec3 target = i % 3 == 0 ? t.v0 : (i % 3 == 1 ? 0.5f * (t.v0 + t.v1) : t.centroid());
+            const glm::vec3 target =
+                i % 3 == 0 ? t.v0 : (i % 3 == 1 ? 0.5f * (t.v0 + t.v1) : t.centroid());
             Ray r;
             glm::vec3 d(u(rng), u(rng), u(rng));
             if (i % 4 == 0) d[i % 3] = 0.0f;
@@ -329,7 +345,8 @@ TEST(GridTraversal, MailboxTestsEachTriangleOnceAndEventsAreConsistent) {
         ASSERT_EQ(distinct.size(), rec.tested.size()) << "a triangle was tested twice";
         std::set<uint32_t> referenced;
         for (uint32_t c : rec.cells) {
-            for (uint32_t k = g.cell_start[c]; k < g.cell_start[c + 1]; ++k) referenced.insert(g.refs[k]);
+            for (uint32_t k = g.cell_start[c]; k < g.cell_start[c + 1]; ++k)
+                referenced.insert(g.refs[k]);
             refs_visited += g.cell_ref_count(c);
         }
         ASSERT_EQ(distinct, referenced) << "every reference of a visited cell is tested";

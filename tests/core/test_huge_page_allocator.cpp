@@ -1,7 +1,5 @@
 // HugePageAllocator: big blocks are 2 MiB aligned and the kernel sees them as eligible for
 // transparent huge pages (/proc/self/smaps, "THPeligible"); small blocks and vectors work as usual.
-#include "core/huge_page_allocator.h"
-
 #include <gtest/gtest.h>
 
 #include <cstdint>
@@ -10,6 +8,8 @@
 #include <sstream>
 #include <string>
 #include <vector>
+
+#include "core/huge_page_allocator.h"
 
 using namespace accelscope;
 

@@ -55,7 +55,8 @@ TEST(HybridBreakEven, CrossingHierarchyFirstAndNoCrossing) {
     EXPECT_FALSE(be.r_star.has_value());
     EXPECT_EQ(be.above, HybridChoice::Hierarchy);
     // The always-better structure wins at every R.
-    for (double r : {0.0, 1.0, 1e3, 1e9}) EXPECT_EQ(choose(1.0, 1e-7, 2.0, 5e-7, r), HybridChoice::Grid);
+    for (double r : {0.0, 1.0, 1e3, 1e9})
+        EXPECT_EQ(choose(1.0, 1e-7, 2.0, 5e-7, r), HybridChoice::Grid);
 }
 
 TEST(HybridPredict, UsesTheConstantsAndFlipsAtRStar) {
@@ -138,7 +139,8 @@ TEST(HybridCalibration, FewScenesUseFewerTerms) {
     m = fit_ray_model(std::span(s.data(), 1));
     EXPECT_EQ(m.terms, 1u);
     EXPECT_DOUBLE_EQ(m.b, 1.0);
-    EXPECT_NEAR(m.predict(s[0].grid_ray_s, s[0].triangles), s[0].hier_ray_s, 1e-9 * s[0].hier_ray_s);
+    EXPECT_NEAR(m.predict(s[0].grid_ray_s, s[0].triangles), s[0].hier_ray_s,
+                1e-9 * s[0].hier_ray_s);
     // Collinear regressors (every scene the same N): log N is dropped.
     auto same_n = synthetic(6, 3e-8, 1.5e-8, -2.0, 0.7, 0.0, 0.0, 4);
     for (auto& x : same_n) x.triangles = 5000;
@@ -154,8 +156,10 @@ TEST(HybridSampleRays, RandomRaysCoverTheBoxAndPrimaryImageSize) {
     Aabb grown = b;
     grown.grow(b.min - 0.05f * b.extent());
     grown.grow(b.max + 0.05f * b.extent());
-    for (size_t i = 0; i < ours.size(); i += 2) EXPECT_TRUE(grown.contains(ours[i].origin)) << i;  // inside
-    for (size_t i = 1; i < ours.size(); i += 2) EXPECT_FALSE(b.contains(ours[i].origin)) << i;    // outside, aimed in
+    for (size_t i = 0; i < ours.size(); i += 2)
+        EXPECT_TRUE(grown.contains(ours[i].origin)) << i;  // inside
+    for (size_t i = 1; i < ours.size(); i += 2)
+        EXPECT_FALSE(b.contains(ours[i].origin)) << i;  // outside, aimed in
     for (const Ray& r : ours) EXPECT_NEAR(glm::length(r.dir), 1.0f, 1e-5f);
     uint32_t w, h;
     primary_image_size(4096, w, h);

@@ -27,7 +27,6 @@ using namespace accelscope::test;
 
 namespace {
 
-
 BvhBuildParams incremental_params(InsertionOrder order, bool parallel = false) {
     BvhBuildParams p;
     p.builder = BvhBuilder::Incremental;

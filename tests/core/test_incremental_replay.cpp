@@ -8,12 +8,12 @@
 #include <bit>
 
 #include "assets/procedural.h"
+#include "bvh_hits.h"
 #include "core/bvh/build_incremental.h"
 #include "core/bvh/bvh_stats.h"
 #include "core/bvh/incremental_recording.h"
 #include "core/bvh/streaming_order.h"
 #include "test_insertion_support.h"
-#include "bvh_hits.h"
 
 using namespace accelscope;
 using namespace accelscope::test;
@@ -74,7 +74,8 @@ TEST(IncrementalReplay, EveryInsertionAddsItsPrimitiveAndLeavesAValidTree) {
             // Exactly the first k + 1 primitives of the order are in the tree.
             std::vector<uint8_t> in(f.prims.size(), 0);
             for (const DynNode& d : replay.tree().nodes)
-                if (d.prim != kInvalidId && (d.parent != kInvalidId || &d == &replay.tree().nodes[replay.tree().root]))
+                if (d.prim != kInvalidId &&
+                    (d.parent != kInvalidId || &d == &replay.tree().nodes[replay.tree().root]))
                     in[d.prim] = 1;
             for (size_t j = 0; j <= k; ++j) EXPECT_TRUE(in[r.order[j]]) << j;
         }
@@ -90,7 +91,8 @@ TEST(IncrementalReplay, GlobalUpdatesFollowTheScheduleAndTheCostCurveEndsAtTheBu
     b.insert(ids);
     b.finish();
     ASSERT_EQ(r.global_updates.size(), b.log().updates);
-    // The first scheduled update runs once kFirstUpdate primitives are in; the last ends the stream.
+    // The first scheduled update runs once kFirstUpdate primitives are in; the last ends the
+    // stream.
     const InsertionStep first = describe_insertion_step(r, r.global_updates[0].begin + 1);
     EXPECT_EQ(first.prims_inserted, IncrementalBuilder::kFirstUpdate);
     EXPECT_EQ(first.global_update, 0u);
@@ -107,7 +109,8 @@ TEST(IncrementalReplay, GlobalUpdatesFollowTheScheduleAndTheCostCurveEndsAtTheBu
     const Bvh replayed = optimised_bvh(r, 4, 64);
     ASSERT_EQ(replayed.nodes.size(), built.nodes.size());
     EXPECT_EQ(replayed.prim_index, built.prim_index);
-    EXPECT_NEAR(sah_cost(replayed, SahCost{}), sah_cost(built, SahCost{}), 1e-9 * sah_cost(built, SahCost{}));
+    EXPECT_NEAR(sah_cost(replayed, SahCost{}), sah_cost(built, SahCost{}),
+                1e-9 * sah_cost(built, SahCost{}));
     expect_hits_match(replayed, f.scene, 2000, 11);
 }
 
@@ -136,8 +139,10 @@ TEST(IncrementalReplay, SteppingBackAndForwardIsExactAndTheStepsAreDescribed) {
     ASSERT_TRUE(replay.seek(q.added + 1));
     EXPECT_EQ(replay.adding(), s.leaf);
     EXPECT_NE(explain_insertion_event(r, q.added).find("search the tree"), std::string::npos);
-    EXPECT_NE(explain_insertion_event(r, q.inserted).find("under the new inner node"), std::string::npos);
-    EXPECT_NE(explain_insertion_event(r, r.insertions[0].added).find("as the root"), std::string::npos);
+    EXPECT_NE(explain_insertion_event(r, q.inserted).find("under the new inner node"),
+              std::string::npos);
+    EXPECT_NE(explain_insertion_event(r, r.insertions[0].added).find("as the root"),
+              std::string::npos);
 }
 
 TEST(IncrementalReplay, WithoutSearchEventsTheSameTreeIsRebuilt) {
@@ -160,7 +165,8 @@ TEST(IncrementalReplay, AStreamThatDoesNotFitIsRejected) {
     Fixture f = make_fixture(300);
     ASSERT_TRUE(index_insertion_recording(f.rec));
     InsertionRecording bad = f.rec;
-    bad.events[bad.insertions[3].added].a = std::bit_cast<float>(uint32_t(9999));  // wrong primitive
+    bad.events[bad.insertions[3].added].a =
+        std::bit_cast<float>(uint32_t(9999));  // wrong primitive
     EXPECT_FALSE(index_insertion_recording(bad));
     EXPECT_TRUE(bad.insertions.empty());
     bad = f.rec;

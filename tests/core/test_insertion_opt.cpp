@@ -483,7 +483,8 @@ TEST(InsertionDynamicBvh, RelayoutKeepsTheTree) {
 // primitive once, never end above the start, end near the sequential optimiser's cost, and trace
 // as brute force does; the CLI's build path takes it through InsertionOptParams::parallel_round.
 TEST(InsertionOptParallel, ValidNeverWorseAndCloseToSequential) {
-    for (const Scene& scene : {make_teapot_in_stadium(3000), make_random_soup(2500, 8), make_sphere(2000)}) {
+    for (const Scene& scene :
+         {make_teapot_in_stadium(3000), make_random_soup(2500, 8), make_sphere(2000)}) {
         SCOPED_TRACE(scene.name);
         const BuildPrims prims = make_build_prims(scene);
         for (bool reject : {true, false}) {
@@ -496,9 +497,10 @@ TEST(InsertionOptParallel, ValidNeverWorseAndCloseToSequential) {
             const InsertionOptLog ls = optimize_insertion(seq, p, SahCost{});
             p.parallel_round = 16;
             const InsertionOptLog lp = optimize_insertion(par, p, SahCost{});
-            SCOPED_TRACE(testing::Message() << "reject_worse " << reject << ": start " << start << ", sequential "
-                                            << ls.final_cost << ", parallel " << lp.final_cost << " in "
-                                            << lp.passes.size() << " passes");
+            SCOPED_TRACE(testing::Message()
+                         << "reject_worse " << reject << ": start " << start << ", sequential "
+                         << ls.final_cost << ", parallel " << lp.final_cost << " in "
+                         << lp.passes.size() << " passes");
             EXPECT_EQ(check_dynamic_bvh(par, prims), prims.size());
             EXPECT_LE(lp.final_cost, start * (1.0 + 1e-6));
             EXPECT_NEAR(lp.final_cost, par.cost(SahCost{}), 1e-6 * lp.final_cost);
@@ -507,7 +509,8 @@ TEST(InsertionOptParallel, ValidNeverWorseAndCloseToSequential) {
             EXPECT_LT(lp.final_cost, 1.05 * ls.final_cost) << "close to the sequential optimiser";
             EXPECT_FALSE(lp.passes.empty());
             for (const InsertionPassLog& pass : lp.passes)
-                EXPECT_LE(pass.cost_after, pass.cost_before * (1.0 + 1e-6)) << "kept rounds lower the cost";
+                EXPECT_LE(pass.cost_after, pass.cost_before * (1.0 + 1e-6))
+                    << "kept rounds lower the cost";
         }
     }
 }

@@ -8,9 +8,9 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
-#include <ctime>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <vector>
 
 #include "assets/load_scene.h"
@@ -86,7 +86,8 @@ void check_invariants(const Scene& scene, const KdTree& t, const KdBuildParams& 
     size_t unreferenced = 0;
     for (uint32_t r : refs) unreferenced += r == 0;
     EXPECT_EQ(unreferenced, 0u);
-    EXPECT_NEAR(leaf_volume / double(t.bounds.volume()), 1.0, 1e-4) << "leaf voxels must tile the root";
+    EXPECT_NEAR(leaf_volume / double(t.bounds.volume()), 1.0, 1e-4)
+        << "leaf voxels must tile the root";
     EXPECT_LE(max_depth, effective_max_depth(p, scene.size()));
 }
 
@@ -205,7 +206,8 @@ TEST(KdBuild, CostConstantsAndEmptyBonusChangeTheTree) {
                  c = build_kdtree(scene, no_bonus);
     EXPECT_LT(a.nodes.size(), base.nodes.size());
     EXPECT_GT(b.nodes.size(), base.nodes.size());
-    EXPECT_LT(compute_kd_stats(c, p.cost).empty_leaves, compute_kd_stats(base, p.cost).empty_leaves);
+    EXPECT_LT(compute_kd_stats(c, p.cost).empty_leaves,
+              compute_kd_stats(base, p.cost).empty_leaves);
     KdBuildParams huge_kt = p;
     huge_kt.cost.kt = 1e5f;
     EXPECT_EQ(build_kdtree(scene, huge_kt).nodes.size(), 1u);
@@ -218,7 +220,8 @@ TEST(KdBuild, ValidateNamesParameterValueAndRange) {
     EXPECT_EQ(validate(p), "empty-bonus = 1 is outside the valid range [0, 1)");
     p = {};
     p.max_depth = 65;
-    EXPECT_EQ(validate(p), "max-depth = 65 is outside the valid range [1, 64] (or 0 for automatic)");
+    EXPECT_EQ(validate(p),
+              "max-depth = 65 is outside the valid range [1, 64] (or 0 for automatic)");
     p = {};
     p.min_leaf = 0;
     EXPECT_EQ(validate(p), "min-leaf = 0 is outside the valid range [1, 1048576]");
@@ -304,13 +307,15 @@ TEST(KdBuild, DISABLED_DragonTiming) {
         auto t2 = std::chrono::steady_clock::now();
         const double c2 = thread_seconds();
         const KdStats s = compute_kd_stats(t, p.cost);
-        std::printf("%s: %zu tris, build %.3f s wall %.3f s cpu (+ropes %.3f s wall %.3f s cpu), nodes %llu, leaves %llu (empty %llu), "
-                    "refs %llu (dup %llu = %.1f%%), depth max %u avg %.1f, SAH %.3f, %.1f MB\n",
-                    rel, lr.scene->size(), std::chrono::duration<double>(t1 - t0).count(), c1 - c0,
-                    std::chrono::duration<double>(t2 - t1).count(), c2 - c1, (unsigned long long)s.nodes,
-                    (unsigned long long)s.leaves, (unsigned long long)s.empty_leaves,
-                    (unsigned long long)s.references, (unsigned long long)s.duplicated_refs,
-                    100.0 * double(s.duplicated_refs) / double(lr.scene->size()), s.depth_max,
-                    s.depth_avg, s.sah_cost, double(s.memory_bytes) / 1e6);
+        std::printf(
+            "%s: %zu tris, build %.3f s wall %.3f s cpu (+ropes %.3f s wall %.3f s cpu), nodes "
+            "%llu, leaves %llu (empty %llu), "
+            "refs %llu (dup %llu = %.1f%%), depth max %u avg %.1f, SAH %.3f, %.1f MB\n",
+            rel, lr.scene->size(), std::chrono::duration<double>(t1 - t0).count(), c1 - c0,
+            std::chrono::duration<double>(t2 - t1).count(), c2 - c1, (unsigned long long)s.nodes,
+            (unsigned long long)s.leaves, (unsigned long long)s.empty_leaves,
+            (unsigned long long)s.references, (unsigned long long)s.duplicated_refs,
+            100.0 * double(s.duplicated_refs) / double(lr.scene->size()), s.depth_max, s.depth_avg,
+            s.sah_cost, double(s.memory_bytes) / 1e6);
     }
 }

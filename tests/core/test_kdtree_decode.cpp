@@ -58,13 +58,14 @@ TEST(KdNodeDecode, RoundTripEveryNodeOfATree) {
     size_t wrong = 0;
     for (const KdNode& n : t.nodes) {
         const auto back = encode_kd_node(decode_kd_node(n));
-        wrong += !back || !(*back == n) || decode_kd_node(*back)[2].meaning != decode_kd_node(n)[2].meaning;
+        wrong += !back || !(*back == n) ||
+                 decode_kd_node(*back)[2].meaning != decode_kd_node(n)[2].meaning;
     }
     EXPECT_EQ(wrong, 0u);
     // Extremes of the 30-bit field and special floats.
-    for (const KdNode& n : {KdNode::make_inner(2, -0.0f, KdNode::kMaxIndex),
-                            KdNode::make_leaf(0xffffffffu, KdNode::kMaxIndex),
-                            KdNode::make_inner(0, 1e-38f, 1)}) {
+    for (const KdNode& n :
+         {KdNode::make_inner(2, -0.0f, KdNode::kMaxIndex),
+          KdNode::make_leaf(0xffffffffu, KdNode::kMaxIndex), KdNode::make_inner(0, 1e-38f, 1)}) {
         const auto back = encode_kd_node(decode_kd_node(n));
         ASSERT_TRUE(back);
         EXPECT_EQ(*back, n);

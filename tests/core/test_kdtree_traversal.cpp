@@ -13,8 +13,8 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
-#include <chrono>
 #include <atomic>
+#include <chrono>
 #include <cstdio>
 #include <random>
 #include <string>
@@ -75,7 +75,10 @@ std::vector<Ray> hard_rays(const Scene& scene, const KdTree& tree, size_t per_ki
         // In the plane (case Z), generic direction within it.
         glm::vec3 d = random_dir(rng);
         d[a] = 0.0f;
-        if (glm::length(d) > 1e-3f) rays.push_back({o - 2.0f * glm::length(scene.bounds.extent()) * glm::normalize(d) * u(rng), 0.0f, glm::normalize(d)});
+        if (glm::length(d) > 1e-3f)
+            rays.push_back(
+                {o - 2.0f * glm::length(scene.bounds.extent()) * glm::normalize(d) * u(rng), 0.0f,
+                 glm::normalize(d)});
         // In the plane and axis-parallel.
         glm::vec3 e(0.0f);
         e[(a + 1 + int(k % 2)) % 3] = (k % 4 < 2) ? 1.0f : -1.0f;
@@ -120,7 +123,8 @@ struct Mismatch {
     void add(size_t i) {
         ++count;
         size_t f = first.load();
-        while (i < f && !first.compare_exchange_weak(f, i)) {}
+        while (i < f && !first.compare_exchange_weak(f, i)) {
+        }
     }
 };
 
@@ -175,7 +179,8 @@ void check_scene(const Scene& scene, size_t n_random, size_t n_brute, size_t n_h
     tbb::parallel_for(size_t(0), rays.size(), [&](size_t i) {
         intersect_closest(bvh, scene.triangles.data(), rays[i], ref[i]);
     });
-    const size_t hits = size_t(std::count_if(ref.begin(), ref.end(), [](const Hit& h) { return h.valid(); }));
+    const size_t hits =
+        size_t(std::count_if(ref.begin(), ref.end(), [](const Hit& h) { return h.valid(); }));
     EXPECT_GT(hits, rays.size() / 50) << "too few hits for a meaningful comparison";
     check_against(scene, tree, rays, ref, "bvh");
     // Brute force: a subset of those and the hard rays.
@@ -193,8 +198,8 @@ void check_scene(const Scene& scene, size_t n_random, size_t n_brute, size_t n_h
             Hit h;
             intersect_closest(t, tree, scene.triangles.data(), rays[i], h, c);
         }
-        std::printf(" %s %.1f (%.1f prim tests)", kd_traversal_name(t),
-                    double(c.steps) / 5000.0, double(c.prim_tests) / 5000.0);
+        std::printf(" %s %.1f (%.1f prim tests)", kd_traversal_name(t), double(c.steps) / 5000.0,
+                    double(c.prim_tests) / 5000.0);
     }
     std::printf("\n");
 }
@@ -370,8 +375,8 @@ TEST(KdTraversal, EventsReplayAndKdCases) {
         }
         EXPECT_EQ(wrong, 0u) << kd_traversal_name(t);
     }
-    for (KdCase c : {KdCase::N1, KdCase::N2, KdCase::N5, KdCase::P1, KdCase::P2, KdCase::P5,
-                     KdCase::Z})
+    for (KdCase c :
+         {KdCase::N1, KdCase::N2, KdCase::N5, KdCase::P1, KdCase::P2, KdCase::P5, KdCase::Z})
         EXPECT_GT(cases[int(c)], 0u) << "case " << int(c) << " never taken";
 }
 
@@ -396,7 +401,8 @@ TEST(KdTraversal, DISABLED_Stress) {
 // Single-thread rays per second of each traversal and of the BVH on the same rays (numbers for
 // the report; not a pass/fail test). Run with --gtest_also_run_disabled_tests.
 TEST(KdTraversal, DISABLED_Speed) {
-    for (const char* rel : {"architectural/dabrovic-sponza/sponza.obj", "scanned/stanford-bunny.obj"}) {
+    for (const char* rel :
+         {"architectural/dabrovic-sponza/sponza.obj", "scanned/stanford-bunny.obj"}) {
         const auto path = test::shared_scene(rel);
         if (!std::filesystem::exists(path)) continue;
         const Scene scene = load(path.string());
@@ -412,14 +418,19 @@ TEST(KdTraversal, DISABLED_Speed) {
                 Hit h;
                 hits += f(r, h);
             }
-            const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+            const double s =
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
             return std::make_pair(double(rays.size()) / s / 1e6, hits);
         };
         std::printf("%s (%zu rays):", rel, rays.size());
-        const auto b = time([&](const Ray& r, Hit& h) { return intersect_closest(bvh, scene.triangles.data(), r, h); });
+        const auto b = time([&](const Ray& r, Hit& h) {
+            return intersect_closest(bvh, scene.triangles.data(), r, h);
+        });
         std::printf(" bvh-stack %.2f Mrays/s;", b.first);
         for (KdTraversal t : kd_traversals()) {
-            const auto k = time([&](const Ray& r, Hit& h) { return intersect_closest(t, tree, scene.triangles.data(), r, h); });
+            const auto k = time([&](const Ray& r, Hit& h) {
+                return intersect_closest(t, tree, scene.triangles.data(), r, h);
+            });
             std::printf(" %s %.2f", kd_traversal_name(t), k.first);
             EXPECT_EQ(k.second, b.second);
         }

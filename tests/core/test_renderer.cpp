@@ -1,5 +1,14 @@
 // The CPU renderer against references computed here independently: brute-force nearest hits for
 // the picture modes, CountingObserver runs for the heatmaps, and the camera's definition.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <set>
+#include <stop_token>
+#include <tuple>
+
 #include "assets/procedural.h"
 #include "core/brute_force.h"
 #include "core/bvh/build.h"
@@ -10,15 +19,6 @@
 #include "core/render/renderer.h"
 #include "core/render/text_overlay.h"
 #include "core/render/tile_loop.h"
-
-#include <gtest/gtest.h>
-
-#include <algorithm>
-#include <atomic>
-#include <chrono>
-#include <set>
-#include <stop_token>
-#include <tuple>
 
 using namespace accelscope;
 

@@ -122,7 +122,8 @@ TEST(StepperReplay, EveryPrefixEqualsOneEventAtATimeAndStepsBackIdentically) {
                 if (e.type == EventType::BoxTest) {
                     ++box;
                     auto& list = e.flag ? visited : culled;
-                    if (std::find(list.begin(), list.end(), e.node) == list.end()) list.push_back(e.node);
+                    if (std::find(list.begin(), list.end(), e.node) == list.end())
+                        list.push_back(e.node);
                 }
                 if (e.type == EventType::PrimTest) ++prim;
                 const TraceState s = replay_trace(ev, i + 1, ray);

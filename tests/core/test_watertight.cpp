@@ -1,14 +1,14 @@
 // Watertightness (Woop, Benthin, Wald 2013): rays from inside a closed tessellated sphere never
 // escape, including rays aimed exactly at its shared vertices and edges.
+#include <gtest/gtest.h>
+
+#include <random>
+
 #include "assets/procedural.h"
 #include "core/brute_force.h"
 #include "core/bvh/build.h"
 #include "core/bvh/traverse_stack.h"
 #include "ray_sampling.h"
-
-#include <gtest/gtest.h>
-
-#include <random>
 
 using namespace accelscope;
 

@@ -1,14 +1,15 @@
 // Selecting a node highlights its subtree in the box overlay: the selected box turns white, the
-// other boxes outside the subtree are dimmed (or hidden), and clearing the selection restores the image.
+// other boxes outside the subtree are dimmed (or hidden), and clearing the selection restores the
+// image.
+#include <algorithm>
+#include <utility>
+#include <vector>
+
 #include "assets/procedural.h"
 #include "core/bvh/build.h"
 #include "gl_test_context.h"
 #include "render/readback.h"
 #include "render/scene_view.h"
-
-#include <algorithm>
-#include <utility>
-#include <vector>
 
 using namespace accelscope;
 
@@ -19,7 +20,9 @@ const Rgba8 kWhite{255, 255, 255, 255};
 const Rgba8 kMagenta{255, 0, 255, 255};
 const Rgba8 kDimMagenta{76, 0, 76, 255};  // 255 * 0.3
 
-size_t count(const Image& img, Rgba8 c) { return size_t(std::count(img.pixels.begin(), img.pixels.end(), c)); }
+size_t count(const Image& img, Rgba8 c) {
+    return size_t(std::count(img.pixels.begin(), img.pixels.end(), c));
+}
 
 class BoxHighlightTest : public test::GlTest {};
 

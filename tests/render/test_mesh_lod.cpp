@@ -3,16 +3,15 @@
 // original surface (checked against a sphere's analytic radius), coarser grids give fewer
 // triangles; and the scene view draws it exactly while the camera moves, the full mesh as soon as
 // it stops (so the cached still image is the exact one).
+#include <algorithm>
+#include <glm/gtx/norm.hpp>
+#include <set>
+#include <tuple>
+
 #include "assets/procedural.h"
 #include "core/bvh/build.h"
 #include "gl_test_context.h"
 #include "render/mesh_lod.h"
-
-#include <glm/gtx/norm.hpp>
-
-#include <algorithm>
-#include <set>
-#include <tuple>
 
 using namespace accelscope;
 
@@ -37,7 +36,9 @@ TEST(MeshLod, ClusteredSphereStaysOnTheSurfaceWithinACell) {
                 EXPECT_NEAR(glm::length(v), kRadius, std::sqrt(3.0f) * cell) << cells;
                 EXPECT_TRUE(sphere.bounds.contains(v));
             }
-            EXPECT_TRUE(seen.insert({t.v0.x, t.v0.y, t.v0.z, t.v1.x, t.v1.y, t.v1.z, t.v2.x, t.v2.y, t.v2.z}).second)
+            EXPECT_TRUE(seen.insert({t.v0.x, t.v0.y, t.v0.z, t.v1.x, t.v1.y, t.v1.z, t.v2.x, t.v2.y,
+                                     t.v2.z})
+                            .second)
                 << "no triangle twice";
         }
     }
@@ -83,7 +84,8 @@ TEST_F(MeshLodViewTest, MovingFramesDrawTheStandInStillFramesTheFullMesh) {
     view_->draw(200, 150, s);
     view_->draw(200, 150, s);
     EXPECT_EQ(view_->lod_passes(), 2u);
-    EXPECT_EQ(read_framebuffer(200, 150).pixels, still.pixels) << "stopped: exactly the full mesh again";
+    EXPECT_EQ(read_framebuffer(200, 150).pixels, still.pixels)
+        << "stopped: exactly the full mesh again";
     // Off: every pass draws the full mesh.
     s.lod_while_moving = false;
     view_->camera().orbit(10.0f, 0.0f);

@@ -1,5 +1,10 @@
 // Per-node lookups and picking: the prim -> leaf map, the SAH contributions (they sum to the
 // whole-tree cost), subtrees, and the leaf a click on the centre pixel selects.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
 #include "assets/procedural.h"
 #include "core/brute_force.h"
 #include "core/bvh/build.h"
@@ -7,11 +12,6 @@
 #include "render/box_overlay.h"
 #include "render/node_queries.h"
 #include "render/picking.h"
-
-#include <gtest/gtest.h>
-
-#include <algorithm>
-#include <cmath>
 
 using namespace accelscope;
 

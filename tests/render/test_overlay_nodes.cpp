@@ -3,6 +3,10 @@
 // box (their volumes sum to the root's), the child links and depths are the tree's; a grid's table
 // has one entry per non-empty cell with its reference count. Picking locates a kd leaf / grid cell
 // containing the hit point.
+#include <gtest/gtest.h>
+
+#include <memory>
+
 #include "assets/procedural.h"
 #include "core/grid/grid_build.h"
 #include "core/grid/grid_stats.h"
@@ -12,10 +16,6 @@
 #include "render/kd_queries.h"
 #include "render/overlay_nodes.h"
 #include "render/picking.h"
-
-#include <gtest/gtest.h>
-
-#include <memory>
 
 using namespace accelscope;
 
@@ -65,7 +65,8 @@ TEST(OverlayNodes, KdSplitPlanesLieOnTheirPlaneInsideTheirVoxel) {
     EXPECT_GT(inner, 10u);
     EXPECT_NEAR(leaf_volume, double(tree.bounds.volume()), 1e-4 * double(tree.bounds.volume()));
     EXPECT_EQ(deepest, stats.depth_max);
-    EXPECT_NEAR(sah, stats.sah_cost, 1e-6 * stats.sah_cost) << "the SAH terms sum to the tree's cost";
+    EXPECT_NEAR(sah, stats.sah_cost, 1e-6 * stats.sah_cost)
+        << "the SAH terms sum to the tree's cost";
     EXPECT_EQ(nodes[0].prims, stats.references);
 }
 
@@ -122,17 +123,24 @@ TEST(OverlayNodes, PickingSelectsKdLeafAndGridCellUnderThePixel) {
     camera.eye = glm::vec3(0, 0, 4);
     camera.target = glm::vec3(0);
     constexpr uint32_t kW = 64, kH = 48;
-    Accel kd{StructureKind::Kdtree, {}, std::make_shared<const KdTree>(build_kdtree(scene, KdBuildParams{})), {}};
+    Accel kd{StructureKind::Kdtree,
+             {},
+             std::make_shared<const KdTree>(build_kdtree(scene, KdBuildParams{})),
+             {}};
     const Pick pk = pick_pixel(scene, kd, nullptr, camera, kW / 2, kH / 2, kW, kH);
     ASSERT_TRUE(pk.hit.valid());
     ASSERT_LT(pk.leaf, kd.kd->nodes.size());
     EXPECT_TRUE(kd.kd->nodes[pk.leaf].is_leaf());
-    Accel g{StructureKind::Grid, {}, {}, std::make_shared<const Grid>(build_grid(scene, GridBuildParams{}))};
+    Accel g{StructureKind::Grid,
+            {},
+            {},
+            std::make_shared<const Grid>(build_grid(scene, GridBuildParams{}))};
     const Pick pg = pick_pixel(scene, g, nullptr, camera, kW / 2, kH / 2, kW, kH);
     ASSERT_TRUE(pg.hit.valid());
     ASSERT_LT(pg.leaf, g.grid->cell_count());
     EXPECT_GT(g.grid->cell_ref_count(pg.leaf), 0u) << "the hit triangle's cell references it";
-    EXPECT_EQ(pick_pixel(scene, g, nullptr, camera, 0, 0, kW, kH).leaf, kInvalidId) << "a miss selects nothing";
+    EXPECT_EQ(pick_pixel(scene, g, nullptr, camera, 0, 0, kW, kH).leaf, kInvalidId)
+        << "a miss selects nothing";
 }
 
 }  // namespace

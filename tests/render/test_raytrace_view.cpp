@@ -1,6 +1,8 @@
 // The ray-traced view: the background job's image is core render()'s image for the same camera
 // and mode, a newer request replaces a running one, and the texture drawn over the viewport reads
 // back pixel for pixel as that image.
+#include <memory>
+
 #include "assets/procedural.h"
 #include "core/bvh/build.h"
 #include "core/render/renderer.h"
@@ -10,8 +12,6 @@
 #include "render/raytrace_job.h"
 #include "render/readback.h"
 
-#include <memory>
-
 using namespace accelscope;
 
 namespace {
@@ -20,7 +20,8 @@ constexpr uint32_t kW = 240, kH = 150;
 
 struct Fixture {
     Scene scene = make_sphere(2000);
-    std::shared_ptr<const Bvh> bvh = std::make_shared<const Bvh>(build_bvh(scene, BvhBuildParams{}));
+    std::shared_ptr<const Bvh> bvh =
+        std::make_shared<const Bvh>(build_bvh(scene, BvhBuildParams{}));
     RenderSettings settings(RenderMode mode) const {
         RenderSettings s;
         s.mode = mode;
@@ -85,7 +86,8 @@ TEST(RaytraceJob, ProgressivePassesGrowToTheFullImage) {
         ASSERT_EQ(passes[i].result.image.width, small.width);
         ASSERT_EQ(passes[i].result.image.height, small.height);
         // Each pass is core render() of the same camera at that size.
-        EXPECT_EQ(passes[i].result.image.pixels, render(f.scene, *f.bvh, small).image.pixels) << "pass " << i;
+        EXPECT_EQ(passes[i].result.image.pixels, render(f.scene, *f.bvh, small).image.pixels)
+            << "pass " << i;
     }
     EXPECT_TRUE(passes.back().final());
     // Not progressive: the full image only.

@@ -1,5 +1,8 @@
 // The 3D view on real pixels: the raster camera agrees with the CPU camera, the box overlay draws
 // where the mesh is, depth-tested, and the depth range and leaves-only selection change the image.
+#include <algorithm>
+#include <cmath>
+
 #include "assets/procedural.h"
 #include "core/brute_force.h"
 #include "core/bvh/build.h"
@@ -8,9 +11,6 @@
 #include "render/gl.h"
 #include "render/readback.h"
 #include "render/scene_view.h"
-
-#include <algorithm>
-#include <cmath>
 
 using namespace accelscope;
 
@@ -54,7 +54,9 @@ class SceneViewTest : public test::SceneViewGlTest {
     Bvh bvh_;
 };
 
-size_t count(const Image& img, Rgba8 c) { return size_t(std::count(img.pixels.begin(), img.pixels.end(), c)); }
+size_t count(const Image& img, Rgba8 c) {
+    return size_t(std::count(img.pixels.begin(), img.pixels.end(), c));
+}
 
 TEST_F(SceneViewTest, RasterCoverageMatchesCpuCamera) {
     const Image raster = draw(magenta(0, 0), true, false);
@@ -86,7 +88,8 @@ TEST_F(SceneViewTest, RootBoxDrawnWhereTheMeshIsAndInsideItsProjection) {
                           (c & 2) ? bvh_.nodes[0].bmax.y : bvh_.nodes[0].bmin.y,
                           (c & 4) ? bvh_.nodes[0].bmax.z : bvh_.nodes[0].bmin.z);
         const glm::vec4 clip = vp * glm::vec4(p, 1.0f);
-        const float px = (clip.x / clip.w * 0.5f + 0.5f) * kW, py = (0.5f - clip.y / clip.w * 0.5f) * kH;
+        const float px = (clip.x / clip.w * 0.5f + 0.5f) * kW,
+                    py = (0.5f - clip.y / clip.w * 0.5f) * kH;
         x0 = std::min(x0, px), x1 = std::max(x1, px), y0 = std::min(y0, py), y1 = std::max(y1, py);
     }
     size_t box_pixels = 0, over_mesh = 0, outside = 0;
@@ -95,7 +98,8 @@ TEST_F(SceneViewTest, RootBoxDrawnWhereTheMeshIsAndInsideItsProjection) {
             if (with_box.at(x, y) != kMagenta) continue;
             ++box_pixels;
             over_mesh += mesh_only.at(x, y) != background();
-            outside += float(x) < x0 - 2 || float(x) > x1 + 2 || float(y) < y0 - 2 || float(y) > y1 + 2;
+            outside +=
+                float(x) < x0 - 2 || float(x) > x1 + 2 || float(y) < y0 - 2 || float(y) > y1 + 2;
         }
     EXPECT_GT(box_pixels, 100u);
     // The three edges at the corner nearest the eye lie in front of the sphere.

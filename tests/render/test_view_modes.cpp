@@ -1,4 +1,6 @@
 // Box colour modes, smooth normals, framing and the cached mesh pass.
+#include <cmath>
+
 #include "assets/procedural.h"
 #include "core/bvh/build.h"
 #include "core/bvh/bvh_stats.h"
@@ -7,8 +9,6 @@
 #include "render/node_queries.h"
 #include "render/readback.h"
 #include "render/scene_view.h"
-
-#include <cmath>
 
 using namespace accelscope;
 
@@ -53,7 +53,8 @@ TEST_F(ViewModesTest, ColourModesDifferAndSahTermsSumToTheCost) {
     EXPECT_NE(colours[0], colours[2]);
     EXPECT_NE(colours[1], colours[2]);
     double sum = 0.0;
-    for (uint32_t n = 0; n < bvh_.nodes.size(); ++n) sum += view_->boxes().node_value(n, BoxColorMode::SahCost);
+    for (uint32_t n = 0; n < bvh_.nodes.size(); ++n)
+        sum += view_->boxes().node_value(n, BoxColorMode::SahCost);
     EXPECT_NEAR(sum, sah_cost(bvh_, cost_), 1e-6 * sah_cost(bvh_, cost_));
     const BvhIndex index = index_bvh(bvh_, scene_.size());
     for (uint32_t n = 0; n < bvh_.nodes.size(); ++n)

@@ -1,13 +1,13 @@
 #pragma once
 // Tree invariants every BVH must satisfy after every build or optimisation step, checked with
 // code independent of core/bvh/bvh_stats.cpp.
-#include "core/bvh/build_params.h"
-#include "core/bvh/bvh.h"
-#include "core/scene/scene.h"
-
 #include <gtest/gtest.h>
 
 #include <functional>
+
+#include "core/bvh/build_params.h"
+#include "core/bvh/bvh.h"
+#include "core/scene/scene.h"
 
 namespace accelscope::test {
 

@@ -1,13 +1,12 @@
 #pragma once
 // Ray sets the structure tests compare against brute force.
+#include <glm/gtc/constants.hpp>
+#include <random>
+#include <vector>
+
 #include "core/hybrid/sample_rays.h"
 #include "core/render/camera.h"
 #include "core/scene/scene.h"
-
-#include <glm/gtc/constants.hpp>
-
-#include <random>
-#include <vector>
 
 namespace accelscope::test {
 

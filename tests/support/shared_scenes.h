@@ -14,9 +14,9 @@ inline std::filesystem::path shared_scene(const std::string& relative) {
 }  // namespace accelscope::test
 
 // Skips the current test when the shared scene is not there (a fresh clone has no ../shared).
-#define ACCELSCOPE_REQUIRE_SHARED_SCENE(path)                                                   \
-    do {                                                                                         \
-        if (!std::filesystem::exists(path))                                                      \
-            GTEST_SKIP() << "shared scene not found: " << (path).string()                        \
-                         << " (tests on ../shared/scenes are skipped without it)";               \
+#define ACCELSCOPE_REQUIRE_SHARED_SCENE(path)                                      \
+    do {                                                                           \
+        if (!std::filesystem::exists(path))                                        \
+            GTEST_SKIP() << "shared scene not found: " << (path).string()          \
+                         << " (tests on ../shared/scenes are skipped without it)"; \
     } while (0)

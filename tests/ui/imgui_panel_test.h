@@ -1,10 +1,10 @@
 #pragma once
 // A GL test with an offscreen target of W x H pixels and an ImGui layer without a window (the
 // panels are drawn by the test's own frames). Skips without EGL surfaceless, as GlTest does.
+#include <memory>
+
 #include "../render/gl_test_context.h"
 #include "ui/imgui_layer.h"
-
-#include <memory>
 
 namespace accelscope::test {
 

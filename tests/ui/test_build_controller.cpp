@@ -1,13 +1,13 @@
 // The background build: a build completes into a new structure while the caller keeps polling, a
 // cancelled build of a slow scene stops and leaves the list as it was, and auto-rebuild waits for
 // the parameters to settle and replaces the active structure.
-#include "assets/procedural.h"
-#include "ui/build_controller.h"
-
 #include <gtest/gtest.h>
 
 #include <chrono>
 #include <thread>
+
+#include "assets/procedural.h"
+#include "ui/build_controller.h"
 
 using namespace accelscope;
 using namespace std::chrono_literals;
@@ -152,7 +152,7 @@ TEST(BuildController, AutoRebuildReplacesTheStructureActiveAtItsStart) {
     c.update(state, t0);
     c.update(state, t0 + BuildController::kAutoRebuildDelay);  // starts the rebuild of #1
     ASSERT_TRUE(state.build_running);
-    state.structures.set_active(1);                            // the user switches meanwhile
+    state.structures.set_active(1);  // the user switches meanwhile
     poll_until_idle(c, state);
     ASSERT_EQ(state.structures.size(), 2u);
     EXPECT_EQ(state.structures.items()[0].name, "BVH sweep-sah #3");
@@ -175,7 +175,8 @@ TEST(BuildController, NewBuildReplacesRunningOne) {
     const auto t0 = Clock::now();
     c.update(state);
     // The replaced build is asked to stop, not waited for.
-    EXPECT_LT(std::chrono::duration<double>(Clock::now() - t0).count(), 1.0);  // the old one alone takes ~10 s
+    EXPECT_LT(std::chrono::duration<double>(Clock::now() - t0).count(),
+              1.0);  // the old one alone takes ~10 s
     poll_until_idle(c, state);
     ASSERT_EQ(state.structures.size(), 1u);
     EXPECT_EQ(state.structures.active()->params.builder, BvhBuilder::MedianSpatial);

@@ -1,13 +1,13 @@
 // The explorer's file browser model on a temp folder: folders first then supported files, both
 // sorted, unsupported files left out (extension case-insensitive), navigation down, up, by path,
 // and a bad path keeps the current listing.
-#include "assets/load_scene.h"
-#include "ui/file_browser.h"
-
 #include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <fstream>
+
+#include "assets/load_scene.h"
+#include "ui/file_browser.h"
 
 using namespace accelscope;
 namespace fs = std::filesystem;
@@ -53,7 +53,8 @@ TEST(FileBrowser, ListsFoldersThenSupportedFilesSorted) {
     FileBrowser b(supported_extensions());
     ASSERT_EQ(b.open(t.path()), "");
     EXPECT_EQ(b.dir(), t.path());
-    EXPECT_EQ(names(b), (std::vector<std::string>{"alpha/", "zeta/", "A.PLY", "b.obj", "scene.glb"}));
+    EXPECT_EQ(names(b),
+              (std::vector<std::string>{"alpha/", "zeta/", "A.PLY", "b.obj", "scene.glb"}));
     EXPECT_TRUE(b.accepts("x.GLTF"));
     EXPECT_TRUE(b.accepts("dir/x.stl"));
     EXPECT_FALSE(b.accepts("x.txt"));

@@ -1,12 +1,12 @@
 // The two-handled depth-range slider (ui/range_slider.h) driven through ImGui's input state in
 // an EGL surfaceless context: a press moves the nearer handle, a drag follows the mouse, the
 // handles never cross, and values outside the range are clamped. Skips without EGL surfaceless.
+#include <algorithm>
+
 #include "imgui_panel_test.h"
 #include "render/gl.h"
 #include "ui/imgui_include.h"
 #include "ui/range_slider.h"
-
-#include <algorithm>
 
 using namespace accelscope;
 
@@ -32,7 +32,9 @@ class RangeSliderTest : public test::ImguiPanelTest<400, 120> {
         return changed;
     }
     // Mouse x of value v on the handles' track.
-    float x_of(int v) const { return track_.x_min + (track_.x_max - track_.x_min) * float(v) / 20.0f; }
+    float x_of(int v) const {
+        return track_.x_min + (track_.x_max - track_.x_min) * float(v) / 20.0f;
+    }
 
     int lo_ = 2, hi_ = 10;
     RangeSliderTrack track_;

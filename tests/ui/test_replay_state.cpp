@@ -4,8 +4,8 @@
 
 #include "assets/procedural.h"
 #include "core/bvh/build.h"
-#include "ui/replay_state.h"
 #include "core/bvh/incremental_recording.h"
+#include "ui/replay_state.h"
 
 using namespace accelscope;
 
@@ -66,8 +66,8 @@ TEST(ReplayState, IncrementalMovesFollowTheInsertionsAndGlobalUpdates) {
     const Scene scene = make_random_soup(700, 5);
     const BuildPrims prims = make_build_prims(scene);
     ReplayState s;
-    s.rec = std::make_shared<InsertionRecording>(
-        record_incremental_build(prims, IncrementalParams{}, InsertionOptParams{}, SahCost{}, true));
+    s.rec = std::make_shared<InsertionRecording>(record_incremental_build(
+        prims, IncrementalParams{}, InsertionOptParams{}, SahCost{}, true));
     const InsertionRecording& r = *s.rec;
     ASSERT_TRUE(s.incremental());
     ASSERT_EQ(r.insertions.size(), 700u);
@@ -80,7 +80,8 @@ TEST(ReplayState, IncrementalMovesFollowTheInsertionsAndGlobalUpdates) {
     replay_move(s, ReplayMove::NextGlobalUpdate);
     EXPECT_EQ(s.position, r.global_updates[0].end);
     EXPECT_FALSE(s.playing);
-    EXPECT_EQ(r.events[s.position].type, EventType::LeafAdded) << "the next insertion follows the update";
+    EXPECT_EQ(r.events[s.position].type, EventType::LeafAdded)
+        << "the next insertion follows the update";
     replay_move(s, ReplayMove::NextGlobalUpdate);
     EXPECT_EQ(s.position, r.global_updates[1].end);
     replay_move(s, ReplayMove::End);

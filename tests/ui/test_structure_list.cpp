@@ -1,7 +1,7 @@
 // The structure list: names, the active structure through add, replace, switch and delete.
-#include "ui/structure_list.h"
-
 #include <gtest/gtest.h>
+
+#include "ui/structure_list.h"
 
 using namespace accelscope;
 
@@ -31,7 +31,8 @@ TEST(StructureList, ReplaceActiveKeepsPlaceWithNewName) {
     list.add(structure(BvhBuilder::BinnedSah));
     list.add(structure(BvhBuilder::SweepSah));
     list.set_active(0);
-    EXPECT_EQ(list.replace_active(structure(BvhBuilder::MedianObject)).name, "BVH median-object #3");
+    EXPECT_EQ(list.replace_active(structure(BvhBuilder::MedianObject)).name,
+              "BVH median-object #3");
     ASSERT_EQ(list.size(), 2u);
     EXPECT_EQ(list.active_index(), 0u);
     EXPECT_EQ(list.items()[1].name, "BVH sweep-sah #2");
@@ -49,7 +50,8 @@ TEST(StructureList, RemoveKeepsActiveOrTakesNeighbour) {
     EXPECT_TRUE(list.empty());
     EXPECT_EQ(list.active(), nullptr);
     EXPECT_EQ(list.active_serial(), 0u);
-    EXPECT_EQ(list.add(structure(BvhBuilder::BinnedSah)).name, "BVH binned-sah #4");  // never reused
+    EXPECT_EQ(list.add(structure(BvhBuilder::BinnedSah)).name,
+              "BVH binned-sah #4");  // never reused
 }
 
 }  // namespace
@@ -64,7 +66,8 @@ TEST(StructureList, ReplaceBySerialTargetsThatOneOrAdds) {
     EXPECT_EQ(list.replace(1, structure(BvhBuilder::MedianSpatial)).name, "BVH median-spatial #3");
     EXPECT_EQ(list.active_index(), 0u);
     ASSERT_EQ(list.size(), 2u);
-    EXPECT_EQ(list.replace(1, structure(BvhBuilder::MedianObject)).name, "BVH median-object #4");  // gone: added
+    EXPECT_EQ(list.replace(1, structure(BvhBuilder::MedianObject)).name,
+              "BVH median-object #4");  // gone: added
     EXPECT_EQ(list.size(), 3u);
     EXPECT_EQ(list.active_index(), 2u);
 }

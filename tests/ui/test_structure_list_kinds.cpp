@@ -2,19 +2,19 @@
 // with its statistics, named by kind and serial, replaced and removed like a BVH; the build
 // controller builds the kind the Structure panel chose. The node inspector's kd-tree view decodes
 // the node as core decode_kd_node does, and its grid view shows the cell's references.
-#include "assets/procedural.h"
-#include "core/kdtree/kd_build.h"
-#include "core/grid/grid_build.h"
-#include "ui/build_controller.h"
-#include "ui/build_structure.h"
-#include "ui/grid_cell_view.h"
-#include "ui/kd_node_view.h"
-
 #include <gtest/gtest.h>
 
 #include <chrono>
 #include <cstring>
 #include <thread>
+
+#include "assets/procedural.h"
+#include "core/grid/grid_build.h"
+#include "core/kdtree/kd_build.h"
+#include "ui/build_controller.h"
+#include "ui/build_structure.h"
+#include "ui/grid_cell_view.h"
+#include "ui/kd_node_view.h"
 
 using namespace accelscope;
 
@@ -64,7 +64,8 @@ TEST(StructureListKinds, ReplaceAndRemoveAcrossKinds) {
     const uint32_t kd_serial = list.active_serial();
     list.set_active(0);
     // Auto-rebuild into the kd-tree's place with a grid: the grid takes its index and is active.
-    const BuiltStructure& g = list.replace(kd_serial, build_structure(scene, of_kind(StructureKind::Grid)));
+    const BuiltStructure& g =
+        list.replace(kd_serial, build_structure(scene, of_kind(StructureKind::Grid)));
     EXPECT_EQ(g.name, "grid #3");
     EXPECT_EQ(list.size(), 2u);
     EXPECT_EQ(list.active_index(), 1u);
@@ -81,7 +82,8 @@ TEST(StructureListKinds, StoppedBuildIsEmpty) {
     stop.request_stop();
     JobControl job;
     job.stop = stop.get_token();
-    for (StructureKind k : structure_kinds()) EXPECT_TRUE(build_structure(scene, of_kind(k), job).empty());
+    for (StructureKind k : structure_kinds())
+        EXPECT_TRUE(build_structure(scene, of_kind(k), job).empty());
 }
 
 TEST(StructureListKinds, ControllerBuildsTheChosenKind) {
@@ -94,7 +96,8 @@ TEST(StructureListKinds, ControllerBuildsTheChosenKind) {
     state.build_requested = true;
     c.update(state);
     const auto end = std::chrono::steady_clock::now() + 60s;
-    while ((state.build_running || state.structures.empty()) && std::chrono::steady_clock::now() < end) {
+    while ((state.build_running || state.structures.empty()) &&
+           std::chrono::steady_clock::now() < end) {
         std::this_thread::sleep_for(2ms);
         c.update(state);
     }
@@ -102,7 +105,8 @@ TEST(StructureListKinds, ControllerBuildsTheChosenKind) {
     const BuiltStructure& s = *state.structures.active();
     EXPECT_EQ(s.kind, StructureKind::Kdtree);
     EXPECT_EQ(s.kd_params.empty_bonus, 0.5f);
-    EXPECT_FALSE(state.has_bvh) << "has_bvh and stats mirror the active structure only when it is a BVH";
+    EXPECT_FALSE(state.has_bvh)
+        << "has_bvh and stats mirror the active structure only when it is a BVH";
     EXPECT_EQ(state.stats.nodes, 0u);
     EXPECT_TRUE(state.log.contains("built kd-tree SAH #1"));
 
@@ -114,7 +118,8 @@ TEST(StructureListKinds, ControllerBuildsTheChosenKind) {
 }
 
 // Polls like the frame loop until no build runs, at time `now` (past any auto-rebuild delay).
-void poll_until_idle(BuildController& c, ExplorerState& state, BuildController::Clock::time_point now) {
+void poll_until_idle(BuildController& c, ExplorerState& state,
+                     BuildController::Clock::time_point now) {
     using namespace std::chrono_literals;
     const auto end = std::chrono::steady_clock::now() + 60s;
     do {
@@ -178,7 +183,8 @@ TEST(KdNodeView, DecodesTheNodeAsCoreDoes) {
             saw_leaf = true;
             EXPECT_EQ(v.left, kInvalidId);
             EXPECT_EQ(v.prims.size(), std::min<size_t>(4, tree.nodes[n].count()));
-            for (size_t i = 0; i < v.prims.size(); ++i) EXPECT_EQ(v.prims[i], tree.prim_index[tree.nodes[n].offset() + i]);
+            for (size_t i = 0; i < v.prims.size(); ++i)
+                EXPECT_EQ(v.prims[i], tree.prim_index[tree.nodes[n].offset() + i]);
         } else {
             saw_inner = true;
             EXPECT_EQ(v.left, n + 1);
@@ -188,7 +194,8 @@ TEST(KdNodeView, DecodesTheNodeAsCoreDoes) {
         }
     }
     EXPECT_TRUE(saw_leaf && saw_inner);
-    EXPECT_EQ(kd_node_view(tree, index, uint32_t(tree.nodes.size()), SahCost{}, 4).node, kInvalidId);
+    EXPECT_EQ(kd_node_view(tree, index, uint32_t(tree.nodes.size()), SahCost{}, 4).node,
+              kInvalidId);
 }
 
 TEST(GridCellView, ShowsTheCellsReferences) {
@@ -199,7 +206,8 @@ TEST(GridCellView, ShowsTheCellsReferences) {
         const GridCellView v = grid_cell_view(grid, c, 1000);
         EXPECT_EQ(v.refs, grid.cell_ref_count(c));
         ASSERT_EQ(v.prims.size(), v.refs);
-        for (uint32_t i = 0; i < v.refs; ++i) EXPECT_EQ(v.prims[i], grid.refs[grid.cell_start[c] + i]);
+        for (uint32_t i = 0; i < v.refs; ++i)
+            EXPECT_EQ(v.prims[i], grid.refs[grid.cell_start[c] + i]);
         EXPECT_EQ(grid.cell_index(v.xyz.x, v.xyz.y, v.xyz.z), c);
         break;
     }

@@ -1,15 +1,15 @@
 // The Structure panel drawn by ImGui into an offscreen target (EGL surfaceless): while a build
 // runs it shows the progress bar (ImGui's PlotHistogram colour, filled to the progress) next to the
 // Cancel button, and without a running build it shows neither. Skips without EGL surfaceless.
+#include <algorithm>
+#include <cstdlib>
+#include <memory>
+
 #include "imgui_panel_test.h"
 #include "render/gl.h"
 #include "render/readback.h"
 #include "ui/imgui_include.h"
 #include "ui/panels.h"
-
-#include <algorithm>
-#include <cstdlib>
-#include <memory>
 
 using namespace accelscope;
 
@@ -32,9 +32,11 @@ class StructurePanelTest : public test::ImguiPanelTest<400, 360> {
         }
         img = read_framebuffer(kW, kH);
         const ImVec4 c = ImGui::GetStyle().Colors[ImGuiCol_PlotHistogram];
-        const Rgba8 fill{uint8_t(c.x * 255 + 0.5f), uint8_t(c.y * 255 + 0.5f), uint8_t(c.z * 255 + 0.5f), 255};
+        const Rgba8 fill{uint8_t(c.x * 255 + 0.5f), uint8_t(c.y * 255 + 0.5f),
+                         uint8_t(c.z * 255 + 0.5f), 255};
         return size_t(std::count_if(img.pixels.begin(), img.pixels.end(), [&](Rgba8 p) {
-            return std::abs(p.r - fill.r) <= 2 && std::abs(p.g - fill.g) <= 2 && std::abs(p.b - fill.b) <= 2;
+            return std::abs(p.r - fill.r) <= 2 && std::abs(p.g - fill.g) <= 2 &&
+                   std::abs(p.b - fill.b) <= 2;
         }));
     }
 };

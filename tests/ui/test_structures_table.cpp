@@ -2,15 +2,15 @@
 // panel layout of ui/panels.cpp): with a BVH, a kd-tree and a grid listed, figures as wide as
 // those of an 871k-triangle scene, every column fits the panel (no sideways scrolling), and the
 // kind-specific columns appear only with their kind. Skips without EGL surfaceless.
-#include "imgui_panel_test.h"
-#include "ui/explorer_state.h"
-#include "ui/imgui_include.h"
-#include "ui/panels.h"
-
 #include <imgui_internal.h>
 
 #include <string>
 #include <vector>
+
+#include "imgui_panel_test.h"
+#include "ui/explorer_state.h"
+#include "ui/imgui_include.h"
+#include "ui/panels.h"
 
 using namespace accelscope;
 

@@ -1,13 +1,13 @@
 // Two structures kept side by side: switching the active one changes the rendered box overlay
 // (drawn headless through SceneView into an offscreen target) and the statistics; switching back
 // gives the first image again. Skips where EGL surfaceless is unavailable.
+#include <memory>
+
 #include "../render/gl_test_context.h"
 #include "assets/procedural.h"
 #include "render/readback.h"
 #include "render/scene_view.h"
 #include "ui/build_controller.h"
-
-#include <memory>
 
 using namespace accelscope;
 
@@ -64,7 +64,8 @@ TEST_F(SwitchStructuresTest, SwitchingActiveChangesOverlayAndStatistics) {
 
     size_t differ = 0;
     for (size_t i = 0; i < a.pixels.size(); ++i) differ += !(a.pixels[i] == b.pixels[i]);
-    EXPECT_GT(differ, a.pixels.size() / 100) << "switching the active structure left the overlay unchanged";
+    EXPECT_GT(differ, a.pixels.size() / 100)
+        << "switching the active structure left the overlay unchanged";
 
     state_.structures.set_active(0);
     ASSERT_TRUE(c.update(state_));
