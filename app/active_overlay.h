@@ -1,7 +1,7 @@
 #pragma once
 // The box overlay shows the active structure of any kind: a BVH's node boxes, a kd-tree's split
 // planes and leaf voxels, a grid's non-empty cells coloured by reference count
-// (render/overlay_nodes.h).
+// (core/accel/overlay_nodes.h).
 #include <cstdint>
 
 #include "render/scene_view.h"

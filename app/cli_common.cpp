@@ -10,7 +10,7 @@
 
 #include "assets/load_scene.h"
 #include "assets/procedural.h"
-#include "core/bvh/build.h"
+#include "core/bvh/build/build.h"
 
 namespace accelscope {
 

@@ -27,8 +27,8 @@
 #include <stop_token>
 #include <string>
 
-#include "core/bvh/build.h"
-#include "core/bvh/build_params.h"
+#include "core/bvh/build/build.h"
+#include "core/bvh/build/build_params.h"
 #include "core/bvh/bvh.h"
 #include "core/job.h"
 #include "core/scene/scene.h"

@@ -8,8 +8,8 @@
 #include "app/cli_common.h"
 #include "app/cli_structure.h"
 #include "app/commands.h"
-#include "core/bvh/build.h"
-#include "core/bvh/bvh_stats.h"
+#include "core/bvh/build/build.h"
+#include "core/bvh/stats/bvh_stats.h"
 
 namespace accelscope {
 

@@ -12,7 +12,7 @@
 #include "app/write_png.h"
 #include "assets/load_scene.h"
 #include "assets/procedural.h"
-#include "core/bvh/bvh_stats.h"
+#include "core/bvh/stats/bvh_stats.h"
 #include "render/gl.h"
 #include "render/gl_context.h"
 #include "render/gl_debug.h"

@@ -8,8 +8,8 @@
 
 #include "core/accel/accel_build.h"
 #include "core/accel/traversal.h"
-#include "core/bvh/build_params.h"
-#include "core/bvh/insertion_replay.h"
+#include "core/bvh/build/build_params.h"
+#include "core/bvh/replay/insertion_replay.h"
 #include "core/render/render_modes.h"
 #include "render/box_overlay.h"
 #include "render/scene_view.h"

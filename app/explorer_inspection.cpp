@@ -4,8 +4,8 @@
 #include <memory>
 
 #include "app/view_click.h"
-#include "render/grid_queries.h"
-#include "render/picking.h"
+#include "core/accel/picking.h"
+#include "core/grid/grid_queries.h"
 #include "ui/active_structure.h"
 
 namespace accelscope {

@@ -8,9 +8,9 @@
 #include <cstdint>
 #include <string>
 
+#include "core/render/raytrace_job.h"
 #include "core/scene/scene.h"
 #include "render/image_quad.h"
-#include "render/raytrace_job.h"
 #include "render/scene_view.h"
 #include "ui/explorer_state.h"
 

@@ -5,8 +5,8 @@
 #include <cstdio>
 #include <vector>
 
-#include "core/bvh/bvh_stats.h"
-#include "core/bvh/incremental_recording.h"
+#include "core/bvh/replay/incremental_recording.h"
+#include "core/bvh/stats/bvh_stats.h"
 #include "core/observer/event_names.h"
 #include "core/render/color_map.h"
 #include "render/gl.h"

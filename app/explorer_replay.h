@@ -2,8 +2,8 @@
 // The explorer's replay, between the Replay panel (ui/replay_state.h) and the 3D view: records
 // either the BHH13 optimisation of a copy of the active structure's tree (synchronous) or a BHH15
 // incremental build of the scene (on a worker thread, with progress and cancel), replays the
-// events up to the panel's position (core/bvh/insertion_replay.h), advances auto-play, adds the
-// optimised / built tree as a structure on request, and draws over the frame: the removed node,
+// events up to the panel's position (core/bvh/replay/insertion_replay.h), advances auto-play, adds
+// the optimised / built tree as a structure on request, and draws over the frame: the removed node,
 // the candidates of the current search (by induced cost), the subtree or leaf being inserted, the
 // chosen sibling and the new parent; for an incremental build also the tree built so far, the
 // triangles inserted so far and the rest ghosted.
@@ -16,9 +16,9 @@
 #include <thread>
 
 #include "app/explorer_streaming.h"
-#include "core/bvh/build_params.h"
-#include "core/bvh/build_prims.h"
-#include "core/bvh/insertion_replay.h"
+#include "core/bvh/build/build_params.h"
+#include "core/bvh/build/build_prims.h"
+#include "core/bvh/replay/insertion_replay.h"
 #include "core/scene/scene.h"
 #include "render/box_batch.h"
 #include "render/mesh_renderer.h"

@@ -5,9 +5,9 @@
 #include <cstdio>
 #include <span>
 
-#include "core/bvh/build_incremental.h"
-#include "core/bvh/bvh_stats.h"
-#include "core/bvh/streaming_order.h"
+#include "core/bvh/insertion/build_incremental.h"
+#include "core/bvh/insertion/streaming_order.h"
+#include "core/bvh/stats/bvh_stats.h"
 
 namespace accelscope {
 

@@ -1,10 +1,11 @@
 #pragma once
 // The explorer's streaming preview (Replay panel, `view --stream-preview`): a BHH15 incremental
 // build (ALGORITHMS.md section 6) of the scene on a worker thread, fed in chunks nearest the
-// camera first with a pause after each (geometry arriving over time; core/bvh/streaming_order.h),
-// a snapshot of the tree after each chunk (IncrementalBuilder::snapshot: valid and traversable),
-// and the ray-traced view rendered from the newest snapshot on its own RaytraceJob while the
-// insertion goes on. The viewport shows the preview image in place of the 3D view until closed.
+// camera first with a pause after each (geometry arriving over time;
+// core/bvh/insertion/streaming_order.h), a snapshot of the tree after each chunk
+// (IncrementalBuilder::snapshot: valid and traversable), and the ray-traced view rendered from the
+// newest snapshot on its own RaytraceJob while the insertion goes on. The viewport shows the
+// preview image in place of the 3D view until closed.
 #include <atomic>
 #include <cstdint>
 #include <memory>
@@ -12,12 +13,12 @@
 #include <string>
 #include <thread>
 
-#include "core/bvh/build_params.h"
-#include "core/bvh/build_prims.h"
+#include "core/bvh/build/build_params.h"
+#include "core/bvh/build/build_prims.h"
 #include "core/bvh/bvh.h"
+#include "core/render/raytrace_job.h"
 #include "core/scene/scene.h"
 #include "render/image_quad.h"
-#include "render/raytrace_job.h"
 #include "render/scene_view.h"
 #include "ui/explorer_state.h"
 

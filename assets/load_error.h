@@ -3,7 +3,7 @@
 #include <filesystem>
 #include <string>
 
-#include "assets/load_scene.h"
+#include "assets/load_result.h"
 
 namespace accelscope {
 

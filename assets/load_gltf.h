@@ -8,7 +8,8 @@
 // (strips and fans count their n-2 triangles), so the same face has the same id in every instance.
 #include <filesystem>
 
-#include "assets/load_scene.h"
+#include "assets/load_result.h"
+#include "core/job.h"
 
 namespace accelscope {
 

@@ -6,7 +6,8 @@
 #include <filesystem>
 #include <string>
 
-#include "assets/load_scene.h"
+#include "assets/load_result.h"
+#include "core/job.h"
 
 namespace accelscope {
 

@@ -1,19 +1,14 @@
 #pragma once
 // Scene loading at the boundary: errors are values naming the file and the problem; nothing a
 // user can put in a file makes a loader crash.
-#include <optional>
 #include <string>
+#include <vector>
 
+#include "assets/load_result.h"
 #include "core/job.h"
 #include "core/scene/scene.h"
 
 namespace accelscope {
-
-struct LoadResult {
-    std::optional<Scene> scene;  // set on success
-    std::string error;           // set on failure: "<file>: <problem>"
-    explicit operator bool() const { return scene.has_value(); }
-};
 
 // SCENE spec as the CLI and GUI accept it: a file path (.gltf .glb .obj .ply .off .stl, by
 // extension, case-insensitive), "procedural:NAME[:N]", or empty for the bundled default scene.

@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/bvh/stats/node_queries.h"
 #include "core/render/color_map.h"
 #include "render/gl.h"
-#include "render/node_queries.h"
 
 namespace accelscope {
 
@@ -15,25 +15,6 @@ constexpr Rgba8 kHighlightColor{255, 255, 255, 255};  // the selected node's own
 constexpr float kDim = 0.3f;  // colour scale outside the highlighted subtree
 
 }  // namespace
-
-std::vector<uint32_t> node_depths(const Bvh& bvh) {
-    std::vector<uint32_t> depth(bvh.nodes.size(), 0);
-    // Children are stored after their parent (first > parent index) by every builder, but do not
-    // rely on it: walk from the root with an explicit stack.
-    std::vector<uint32_t> stack;
-    if (!bvh.nodes.empty()) stack.push_back(0);
-    while (!stack.empty()) {
-        const uint32_t n = stack.back();
-        stack.pop_back();
-        const BvhNode& node = bvh.nodes[n];
-        if (node.is_leaf()) continue;
-        for (uint32_t c : {node.left(), node.right()}) {
-            depth[c] = depth[n] + 1;
-            stack.push_back(c);
-        }
-    }
-    return depth;
-}
 
 Rgba8 box_color(const BoxSelection& s, uint32_t depth) {
     if (!s.color_by_depth) {

@@ -1,5 +1,5 @@
 #pragma once
-// The boxes of a structure's node table (render/overlay_nodes.h: BVH node boxes, kd-tree split
+// The boxes of a structure's node table (core/accel/overlay_nodes.h: BVH node boxes, kd-tree split
 // planes and leaf voxels, grid cells) as wire cubes: one instance per box, all drawn with ONE
 // instanced draw call (24 line vertices generated in the vertex shader), depth-tested against the
 // mesh. Which boxes are drawn is a BoxSelection: a depth range, or only the leaves within it,
@@ -10,11 +10,11 @@
 #include <string>
 #include <vector>
 
-#include "core/bvh/build_params.h"
+#include "core/accel/overlay_nodes.h"
 #include "core/bvh/bvh.h"
+#include "core/cost/sah_cost.h"
 #include "core/render/image.h"
 #include "render/box_batch.h"
-#include "render/overlay_nodes.h"
 
 namespace accelscope {
 
@@ -37,9 +37,6 @@ struct BoxSelection {
         false;  // with a highlighted node: boxes outside its subtree hidden, not dimmed
     friend bool operator==(const BoxSelection&, const BoxSelection&) = default;
 };
-
-// Depth of every node (root = 0), from the child links.
-std::vector<uint32_t> node_depths(const Bvh& bvh);
 
 // The colour of a box at `depth` under the selection (what the legend shows).
 Rgba8 box_color(const BoxSelection& selection, uint32_t depth);

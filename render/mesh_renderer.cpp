@@ -5,8 +5,8 @@
 #include <bit>
 #include <glm/gtc/type_ptr.hpp>
 
+#include "core/scene/mesh_lod.h"
 #include "render/gl.h"
-#include "render/mesh_lod.h"
 #include "render/shaders/mesh_frag.glsl.h"
 #include "render/shaders/mesh_vert.glsl.h"
 

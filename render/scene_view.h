@@ -9,10 +9,10 @@
 #include <cstdint>
 #include <string>
 
+#include "core/render/orbit_camera.h"
 #include "render/box_overlay.h"
 #include "render/mesh_renderer.h"
 #include "render/offscreen_target.h"
-#include "render/orbit_camera.h"
 
 namespace accelscope {
 

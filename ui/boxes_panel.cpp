@@ -1,6 +1,6 @@
 // Boxes panel: which node boxes the overlay draws and how they are coloured, with a legend. For a
 // kd-tree the boxes are its split planes and leaf voxels; a grid's non-empty cells are always
-// coloured by reference count (render/overlay_nodes.h).
+// coloured by reference count (core/accel/overlay_nodes.h).
 #include <algorithm>
 
 #include "core/render/color_map.h"

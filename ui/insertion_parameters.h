@@ -2,7 +2,7 @@
 // The BHH13 / BHH15 parameters (ALGORITHMS.md sections 5 and 6), drawn where they are edited: the
 // Structure panel (for the insertion-opt and incremental builders) and the Replay panel (for what
 // it records).
-#include "core/bvh/build_params.h"
+#include "core/bvh/build/build_params.h"
 
 namespace accelscope {
 

@@ -6,9 +6,9 @@
 #include <cstdint>
 #include <vector>
 
-#include "core/bvh/build_params.h"
+#include "core/cost/sah_cost.h"
 #include "core/kdtree/kd_node_decode.h"
-#include "render/kd_queries.h"
+#include "core/kdtree/kd_queries.h"
 
 namespace accelscope {
 

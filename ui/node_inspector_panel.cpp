@@ -7,7 +7,7 @@
 #include <cstring>
 #include <vector>
 
-#include "core/bvh/insertion_replay.h"
+#include "core/bvh/replay/insertion_replay.h"
 #include "ui/active_structure.h"
 #include "ui/grid_cell_view.h"
 #include "ui/imgui_include.h"

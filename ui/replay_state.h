@@ -9,8 +9,8 @@
 #include <memory>
 #include <string>
 
-#include "core/bvh/incremental_recording.h"
-#include "core/bvh/insertion_replay.h"
+#include "core/bvh/replay/incremental_recording.h"
+#include "core/bvh/replay/insertion_replay.h"
 
 namespace accelscope {
 

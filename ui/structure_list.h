@@ -9,9 +9,9 @@
 #include <vector>
 
 #include "core/accel/accel_build.h"
-#include "core/bvh/build_params.h"
+#include "core/bvh/build/build_params.h"
 #include "core/bvh/bvh.h"
-#include "core/bvh/bvh_stats.h"
+#include "core/bvh/stats/bvh_stats.h"
 
 namespace accelscope {
 

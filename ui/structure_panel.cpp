@@ -6,7 +6,7 @@
 // progress bar and Cancel button, and the auto-rebuild option.
 #include <algorithm>
 
-#include "core/bvh/build_params.h"
+#include "core/bvh/build/build_params.h"
 #include "ui/imgui_include.h"
 #include "ui/insertion_parameters.h"
 #include "ui/panels.h"

@@ -1,6 +1,6 @@
 #include "core/accel/accel_build.h"
 
-#include "core/bvh/build.h"
+#include "core/bvh/build/build.h"
 #include "core/grid/grid_build.h"
 #include "core/kdtree/kd_build.h"
 

@@ -6,8 +6,8 @@
 #include <string>
 
 #include "core/accel/accel.h"
-#include "core/bvh/build_params.h"
-#include "core/bvh/bvh_stats.h"
+#include "core/bvh/build/build_params.h"
+#include "core/bvh/stats/bvh_stats.h"
 #include "core/grid/grid_build_params.h"
 #include "core/grid/grid_stats.h"
 #include "core/job.h"

@@ -3,7 +3,7 @@
 // 3 and 7), so `build`, `render`, `bench`, `trace`, the renderer and the tests name them alike:
 //
 //   structure  traversals
-//   bvh        stack, stack-axis, stackless                    (core/bvh/traversal_kind.h)
+//   bvh        stack, stack-axis, stackless                    (core/bvh/traverse/traversal_kind.h)
 //   kdtree     sequential, recursive, restart, push-down, ropes (core/kdtree/kd_traversal_kind.h)
 //   grid       dda                                              (core/grid/grid_traverse.h)
 #include <cstdint>
@@ -12,7 +12,7 @@
 #include <string>
 #include <string_view>
 
-#include "core/bvh/traversal_kind.h"
+#include "core/bvh/traverse/traversal_kind.h"
 #include "core/kdtree/kd_traversal_kind.h"
 
 namespace accelscope {

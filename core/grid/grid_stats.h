@@ -15,7 +15,7 @@
 // flat boxes' areas, so expected_cells = 1 for one layer of cells.
 #include <cstdint>
 
-#include "core/bvh/build_params.h"  // SahCost: K_T, K_I
+#include "core/cost/sah_cost.h"
 #include "core/grid/grid.h"
 
 namespace accelscope {

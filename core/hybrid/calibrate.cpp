@@ -5,7 +5,7 @@
 #include <cmath>
 #include <limits>
 
-#include "core/bvh/build.h"
+#include "core/bvh/build/build.h"
 #include "core/grid/grid_build.h"
 #include "core/hybrid/sample_rays.h"
 #include "core/hybrid/trace_batch.h"

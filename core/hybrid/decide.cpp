@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <chrono>
 
-#include "core/bvh/build.h"
+#include "core/bvh/build/build.h"
 #include "core/grid/grid_build.h"
 #include "core/hybrid/sample_rays.h"
 #include "core/hybrid/trace_batch.h"

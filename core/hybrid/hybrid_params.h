@@ -3,14 +3,14 @@
 // Havran 2011, "When It Makes Sense to Use Uniform Grids for Ray Tracing").
 //
 // The hierarchy is the project's BVH: the default builder (binned SAH, BvhBuildParams{}) traced
-// with the distance-ordered stack traversal (core/bvh/traverse_stack.h). The paper used a
+// with the distance-ordered stack traversal (core/bvh/traverse/traverse_stack.h). The paper used a
 // kd-tree; one can be added as a second hierarchy once core/kdtree exists.
 #include <cstdint>
 #include <optional>
 #include <string>
 #include <string_view>
 
-#include "core/bvh/build_params.h"
+#include "core/bvh/build/build_params.h"
 #include "core/grid/grid_build_params.h"
 
 namespace accelscope {

@@ -7,7 +7,7 @@
 #include <chrono>
 #include <limits>
 
-#include "core/bvh/traverse_stack.h"
+#include "core/bvh/traverse/traverse_stack.h"
 
 namespace accelscope {
 

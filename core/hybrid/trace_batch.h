@@ -26,7 +26,7 @@ class GridBatchTracer {
     tbb::enumerable_thread_specific<GridMailbox> mailboxes_;
 };
 
-// The hierarchy: BVH, distance-ordered stack traversal (core/bvh/traverse_stack.h).
+// The hierarchy: BVH, distance-ordered stack traversal (core/bvh/traverse/traverse_stack.h).
 void trace_bvh_batch(const Bvh& bvh, const Scene& scene, const std::vector<Ray>& rays,
                      std::vector<Hit>& hits);
 

@@ -3,7 +3,7 @@
 #include <cstdint>
 #include <string>
 
-#include "core/bvh/build_params.h"  // SahCost
+#include "core/cost/sah_cost.h"
 
 namespace accelscope {
 

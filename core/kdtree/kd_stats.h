@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "core/bvh/build_params.h"  // SahCost
+#include "core/cost/sah_cost.h"
 #include "core/kdtree/kd_node.h"
 
 namespace accelscope {

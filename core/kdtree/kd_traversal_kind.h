@@ -1,6 +1,6 @@
 #pragma once
 // The kd-tree traversal algorithms by name, and one dispatch for the renderer, the CLI and the
-// tests (ALGORITHMS.md section 3), like core/bvh/traversal_kind.h for the BVH:
+// tests (ALGORITHMS.md section 3), like core/bvh/traverse/traversal_kind.h for the BVH:
 //
 //   sequential  Kaplan 1985: point location from the root for every leaf (kd_traverse_sequential.h)
 //   recursive   Havran's TA_B^rec with a stack of far children (kd_traverse_recursive.h)

@@ -7,7 +7,7 @@
 #include "assets/load_scene.h"
 #include "cli_runner.h"
 #include "core/brute_force.h"
-#include "core/bvh/build.h"
+#include "core/bvh/build/build.h"
 #include "core/render/camera.h"
 #include "core/render/ray_gen.h"
 

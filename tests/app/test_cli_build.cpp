@@ -4,8 +4,8 @@
 
 #include "assets/load_scene.h"
 #include "cli_runner.h"
-#include "core/bvh/build.h"
-#include "core/bvh/bvh_stats.h"
+#include "core/bvh/build/build.h"
+#include "core/bvh/stats/bvh_stats.h"
 
 using namespace accelscope;
 using namespace accelscope::test;

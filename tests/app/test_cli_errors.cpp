@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "cli_runner.h"
-#include "core/bvh/build_params.h"
+#include "core/bvh/build/build_params.h"
 
 using namespace accelscope;
 using namespace accelscope::test;

@@ -3,10 +3,10 @@
 #include <benchmark/benchmark.h>
 
 #include "assets/procedural.h"
-#include "core/bvh/build.h"
-#include "core/bvh/build_incremental.h"
-#include "core/bvh/insertion_search.h"
-#include "core/bvh/traverse_stack.h"
+#include "core/bvh/build/build.h"
+#include "core/bvh/insertion/build_incremental.h"
+#include "core/bvh/insertion/insertion_search.h"
+#include "core/bvh/traverse/traverse_stack.h"
 #include "core/render/ray_gen.h"
 
 using namespace accelscope;

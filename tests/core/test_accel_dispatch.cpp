@@ -7,7 +7,7 @@
 #include "assets/procedural.h"
 #include "core/accel/accel_build.h"
 #include "core/brute_force.h"
-#include "core/bvh/build.h"
+#include "core/bvh/build/build.h"
 #include "core/render/renderer.h"
 #include "ray_sampling.h"
 

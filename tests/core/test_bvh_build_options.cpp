@@ -7,9 +7,9 @@
 #include "assets/procedural.h"
 #include "bvh_invariants.h"
 #include "core/brute_force.h"
-#include "core/bvh/build.h"
-#include "core/bvh/bvh_stats.h"
-#include "core/bvh/traverse_stack.h"
+#include "core/bvh/build/build.h"
+#include "core/bvh/stats/bvh_stats.h"
+#include "core/bvh/traverse/traverse_stack.h"
 #include "ray_sampling.h"
 
 using namespace accelscope;

@@ -1,18 +1,18 @@
-// Step-by-step replay of a recorded BHH15 incremental build (core/bvh/incremental_recording.h,
-// insertion_replay.h; the explorer's incremental build view): every insertion adds the right
-// primitive and leaves a valid tree, global updates sit where the schedule puts them, the whole
-// stream rebuilds the tree build_incremental builds, stepping back is exact, and the step
-// description and texts follow the stream.
+// Step-by-step replay of a recorded BHH15 incremental build
+// (core/bvh/replay/incremental_recording.h, insertion_replay.h; the explorer's incremental build
+// view): every insertion adds the right primitive and leaves a valid tree, global updates sit where
+// the schedule puts them, the whole stream rebuilds the tree build_incremental builds, stepping
+// back is exact, and the step description and texts follow the stream.
 #include <gtest/gtest.h>
 
 #include <bit>
 
 #include "assets/procedural.h"
 #include "bvh_hits.h"
-#include "core/bvh/build_incremental.h"
-#include "core/bvh/bvh_stats.h"
-#include "core/bvh/incremental_recording.h"
-#include "core/bvh/streaming_order.h"
+#include "core/bvh/insertion/build_incremental.h"
+#include "core/bvh/insertion/streaming_order.h"
+#include "core/bvh/replay/incremental_recording.h"
+#include "core/bvh/stats/bvh_stats.h"
 #include "test_insertion_support.h"
 
 using namespace accelscope;

@@ -1,16 +1,16 @@
-// Step-by-step replay of a recorded BHH13 optimisation (core/bvh/insertion_replay.h, the explorer's
-// optimisation replay panel): any position equals replaying the prefix, the end equals the
-// optimised tree, stepping back and forward is exact, the cost curve agrees with the recorded pass
-// costs, and the step description names the right nodes.
+// Step-by-step replay of a recorded BHH13 optimisation (core/bvh/replay/insertion_replay.h, the
+// explorer's optimisation replay panel): any position equals replaying the prefix, the end equals
+// the optimised tree, stepping back and forward is exact, the cost curve agrees with the recorded
+// pass costs, and the step description names the right nodes.
 #include <gtest/gtest.h>
 
 #include <bit>
 #include <cstring>
 
 #include "assets/procedural.h"
-#include "core/bvh/build.h"
-#include "core/bvh/inefficiency.h"
-#include "core/bvh/insertion_replay.h"
+#include "core/bvh/build/build.h"
+#include "core/bvh/insertion/inefficiency.h"
+#include "core/bvh/replay/insertion_replay.h"
 #include "test_insertion_support.h"
 
 using namespace accelscope;

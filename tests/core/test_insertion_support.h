@@ -5,8 +5,8 @@
 
 #include <vector>
 
-#include "core/bvh/build_prims.h"
-#include "core/bvh/dynamic_bvh.h"
+#include "core/bvh/build/build_prims.h"
+#include "core/bvh/insertion/dynamic_bvh.h"
 #include "core/observer/events.h"
 
 namespace accelscope::test {

@@ -11,8 +11,8 @@
 
 #include "assets/procedural.h"
 #include "core/brute_force.h"
-#include "core/bvh/build.h"
-#include "core/bvh/traverse_stack.h"
+#include "core/bvh/build/build.h"
+#include "core/bvh/traverse/traverse_stack.h"
 #include "core/render/color_map.h"
 #include "core/render/heatmap_legend.h"
 #include "core/render/pixel_shading.h"

@@ -15,8 +15,8 @@
 #include <vector>
 
 #include "assets/procedural.h"
-#include "core/bvh/build.h"
-#include "core/bvh/traversal_kind.h"
+#include "core/bvh/build/build.h"
+#include "core/bvh/traverse/traversal_kind.h"
 #include "core/observer/event_recorder.h"
 #include "core/stepper/step_explanation.h"
 #include "core/stepper/test_sequence.h"

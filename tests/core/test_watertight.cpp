@@ -6,8 +6,8 @@
 
 #include "assets/procedural.h"
 #include "core/brute_force.h"
-#include "core/bvh/build.h"
-#include "core/bvh/traverse_stack.h"
+#include "core/bvh/build/build.h"
+#include "core/bvh/traverse/traverse_stack.h"
 #include "ray_sampling.h"
 
 using namespace accelscope;

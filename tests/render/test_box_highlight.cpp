@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "assets/procedural.h"
-#include "core/bvh/build.h"
+#include "core/bvh/build/build.h"
 #include "gl_test_context.h"
 #include "render/readback.h"
 #include "render/scene_view.h"

@@ -1,4 +1,4 @@
-// The raster view's level of detail (render/mesh_lod.h, vertex clustering): the stand-in has at
+// The raster view's level of detail (core/scene/mesh_lod.h, vertex clustering): the stand-in has at
 // most the target's triangles, none degenerate or repeated, every vertex within one cell of the
 // original surface (checked against a sphere's analytic radius), coarser grids give fewer
 // triangles; and the scene view draws it exactly while the camera moves, the full mesh as soon as
@@ -9,9 +9,9 @@
 #include <tuple>
 
 #include "assets/procedural.h"
-#include "core/bvh/build.h"
+#include "core/bvh/build/build.h"
+#include "core/scene/mesh_lod.h"
 #include "gl_test_context.h"
-#include "render/mesh_lod.h"
 
 using namespace accelscope;
 

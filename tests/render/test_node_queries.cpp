@@ -6,12 +6,12 @@
 #include <cmath>
 
 #include "assets/procedural.h"
+#include "core/accel/picking.h"
 #include "core/brute_force.h"
-#include "core/bvh/build.h"
-#include "core/bvh/bvh_stats.h"
+#include "core/bvh/build/build.h"
+#include "core/bvh/stats/bvh_stats.h"
+#include "core/bvh/stats/node_queries.h"
 #include "render/box_overlay.h"
-#include "render/node_queries.h"
-#include "render/picking.h"
 
 using namespace accelscope;
 

@@ -4,12 +4,12 @@
 #include <memory>
 
 #include "assets/procedural.h"
-#include "core/bvh/build.h"
+#include "core/bvh/build/build.h"
+#include "core/render/orbit_camera.h"
+#include "core/render/raytrace_job.h"
 #include "core/render/renderer.h"
 #include "gl_test_context.h"
 #include "render/image_quad.h"
-#include "render/orbit_camera.h"
-#include "render/raytrace_job.h"
 #include "render/readback.h"
 
 using namespace accelscope;

@@ -2,11 +2,11 @@
 #include <cmath>
 
 #include "assets/procedural.h"
-#include "core/bvh/build.h"
-#include "core/bvh/bvh_stats.h"
+#include "core/bvh/build/build.h"
+#include "core/bvh/stats/bvh_stats.h"
+#include "core/bvh/stats/node_queries.h"
 #include "gl_test_context.h"
 #include "render/gl.h"
-#include "render/node_queries.h"
 #include "render/readback.h"
 #include "render/scene_view.h"
 

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "core/brute_force.h"
-#include "core/bvh/traverse_stack.h"
+#include "core/bvh/traverse/traverse_stack.h"
 #include "ray_sampling.h"
 
 namespace accelscope::test {

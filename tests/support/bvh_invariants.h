@@ -1,12 +1,12 @@
 #pragma once
 // Tree invariants every BVH must satisfy after every build or optimisation step, checked with
-// code independent of core/bvh/bvh_stats.cpp.
+// code independent of core/bvh/stats/bvh_stats.cpp.
 #include <gtest/gtest.h>
 
 #include <functional>
 
-#include "core/bvh/build_params.h"
 #include "core/bvh/bvh.h"
+#include "core/cost/sah_cost.h"
 #include "core/scene/scene.h"
 
 namespace accelscope::test {

@@ -3,8 +3,8 @@
 #include <gtest/gtest.h>
 
 #include "assets/procedural.h"
-#include "core/bvh/build.h"
-#include "core/bvh/incremental_recording.h"
+#include "core/bvh/build/build.h"
+#include "core/bvh/replay/incremental_recording.h"
 #include "ui/replay_state.h"
 
 using namespace accelscope;

@@ -1,0 +1,67 @@
+#include "core/bvh/insertion/build_incremental.h"
+
+#include <algorithm>
+#include <numeric>
+#include <random>
+
+namespace accelscope {
+
+namespace {
+// Spreads the low 21 bits of v to every third bit.
+uint64_t spread_bits(uint64_t v) {
+    v &= 0x1fffff;
+    v = (v | v << 32) & 0x1f00000000ffffull;
+    v = (v | v << 16) & 0x1f0000ff0000ffull;
+    v = (v | v << 8) & 0x100f00f00f00f00full;
+    v = (v | v << 4) & 0x10c30c30c30c30c3ull;
+    v = (v | v << 2) & 0x1249249249249249ull;
+    return v;
+}
+}  // namespace
+
+std::vector<uint32_t> insertion_order(const BuildPrims& prims, InsertionOrder order,
+                                      uint64_t seed) {
+    std::vector<uint32_t> ids(prims.size());
+    std::iota(ids.begin(), ids.end(), 0u);
+    if (order == InsertionOrder::Random) {
+        std::mt19937_64 rng(seed);
+        std::shuffle(ids.begin(), ids.end(), rng);
+    } else if (order == InsertionOrder::Morton) {
+        Aabb cb;
+        for (size_t i = 0; i < prims.size(); ++i) cb.grow(prims.centroid(i));
+        const glm::vec3 ext = glm::max(cb.extent(), glm::vec3(1e-30f));
+        std::vector<std::pair<uint64_t, uint32_t>> keys(prims.size());
+        tbb::parallel_for(size_t(0), prims.size(), [&](size_t i) {
+            const glm::vec3 u = glm::clamp((prims.centroid(i) - cb.min) / ext, 0.0f, 1.0f);
+            const glm::uvec3 q = glm::uvec3(u * 2097151.0f);
+            keys[i] = {spread_bits(q.x) << 2 | spread_bits(q.y) << 1 | spread_bits(q.z),
+                       uint32_t(i)};
+        });
+        std::sort(keys.begin(), keys.end());
+        for (size_t i = 0; i < keys.size(); ++i) ids[i] = keys[i].second;
+    }
+    return ids;
+}
+
+Bvh build_incremental(const BuildPrims& prims, const IncrementalParams& params,
+                      const InsertionOptParams& update_params, const SahCost& cost,
+                      uint32_t max_leaf, uint32_t max_depth, const JobControl& job,
+                      IncrementalLog* log) {
+    if (prims.size() == 0) return {};
+    IncrementalBuilder b(prims, params, update_params, cost);
+    b.tree().nodes.reserve(2 * prims.size());
+    b.set_relayout(true);
+    const std::vector<uint32_t> ids = insertion_order(prims, params.order, params.seed);
+    // Progress: insertions take the first half of the bar, the final update the second.
+    JobControl insert_job{[&](double f) { job.report(0.5 * f); }, job.stop};
+    b.insert(ids, insert_job);
+    JobControl final_job{[&](double f) { job.report(0.5 + 0.5 * f); }, job.stop};
+    b.finish(final_job);
+    if (job.stopped()) return {};
+    if (log) *log = b.log();
+    Bvh bvh = b.snapshot(max_leaf, max_depth);
+    job.report(1.0);
+    return bvh;
+}
+
+}  // namespace accelscope

@@ -1,0 +1,44 @@
+#pragma once
+// Inefficiency measures of BHH13 (ALGORITHMS.md section 5 step 1) for an inner node N with
+// children L, R:
+//   M_sum(N)  = SA(N) / ((SA(L) + SA(R)) / 2)
+//   M_min(N)  = SA(N) / min(SA(L), SA(R))
+//   M_area(N) = SA(N)
+//   M_comb(N) = M_sum * M_min * M_area   (the default)
+// A child of zero area (a degenerate primitive) counts as a tiny positive area, so the measures
+// stay finite and such nodes rank first.
+#include <algorithm>
+
+#include "core/bvh/insertion/dynamic_bvh.h"
+#include "core/bvh/insertion/insertion_params.h"
+
+namespace accelscope {
+
+// The measure from the surface areas of the node (a) and its two children (al, ar).
+inline double inefficiency(double a, double al, double ar, InsertionMeasure m) {
+    if (m == InsertionMeasure::Area || m == InsertionMeasure::Random) return a;
+    constexpr double kTiny = 1e-30;
+    const double m_sum = a / std::max(kTiny, 0.5 * (al + ar));
+    const double m_min = a / std::max(kTiny, std::min(al, ar));
+    switch (m) {
+        case InsertionMeasure::Sum:
+            return m_sum;
+        case InsertionMeasure::Min:
+            return m_min;
+        case InsertionMeasure::Comb:
+            return m_sum * m_min * a;
+        case InsertionMeasure::Area:
+        case InsertionMeasure::Random:
+            break;
+    }
+    return a;
+}
+
+inline double inefficiency(const DynamicBvh& t, uint32_t n, InsertionMeasure m) {
+    const DynNode& d = t.nodes[n];
+    if (m == InsertionMeasure::Area || m == InsertionMeasure::Random) return d.box.area();
+    return inefficiency(d.box.area(), t.nodes[d.child[0]].box.area(),
+                        t.nodes[d.child[1]].box.area(), m);
+}
+
+}  // namespace accelscope

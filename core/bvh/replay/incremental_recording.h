@@ -1,0 +1,28 @@
+#pragma once
+// Recording of a BHH15 incremental build (ALGORITHMS.md sections 6 and 9) for the explorer's
+// step-by-step replay (insertion_replay.h): every primitive's leaf_added, the candidates its
+// branch-and-bound search popped, the refits and its node_inserted, and the events of every global
+// update (BHH13 passes), in order. The sequential variant is recorded (its node ids follow the
+// insertions; the parallel variant's batches have no single order to step through).
+#include <cstddef>
+
+#include "core/bvh/build/build_prims.h"
+#include "core/bvh/insertion/insertion_params.h"
+#include "core/bvh/replay/insertion_replay.h"
+#include "core/job.h"
+
+namespace accelscope {
+
+// Scenes up to this many triangles record the search events (candidates and refits) by default;
+// above it only insertions and updates (at about 100 events of 16 bytes per primitive with the
+// searches, Sponza would take some 400 MB).
+inline constexpr size_t kRecordSearchEventsMaxPrims = 150000;
+
+// Builds incrementally with p (p.parallel ignored) and `updates` for the global updates, records
+// and indexes the events, and checks that replaying them reproduces the built tree exactly. The
+// result's events are empty when the job was stopped or the check failed.
+InsertionRecording record_incremental_build(const BuildPrims& prims, const IncrementalParams& p,
+                                            const InsertionOptParams& updates, const SahCost& c,
+                                            bool search_events, const JobControl& job = {});
+
+}  // namespace accelscope

@@ -1,0 +1,108 @@
+#include "core/render/raytrace_job.h"
+
+#include <algorithm>
+#include <vector>
+
+#include "core/render/renderer.h"
+
+namespace accelscope {
+
+namespace {
+
+bool same_camera(const Camera& a, const Camera& b) {
+    return a.eye == b.eye && a.target == b.target && a.up == b.up &&
+           a.vfov_degrees == b.vfov_degrees;
+}
+
+bool same_settings(const RenderSettings& a, const RenderSettings& b) {
+    return a.mode == b.mode && a.width == b.width && a.height == b.height &&
+           same_camera(a.camera, b.camera) && a.tile == b.tile && a.heatmap_max == b.heatmap_max &&
+           a.legend == b.legend && a.traversal == b.traversal;
+}
+
+}  // namespace
+
+namespace {
+
+const void* structure_ptr(const Accel& a) {
+    switch (a.kind) {
+        case StructureKind::Bvh:
+            return a.bvh.get();
+        case StructureKind::Kdtree:
+            return a.kd.get();
+        case StructureKind::Grid:
+            return a.grid.get();
+    }
+    return nullptr;
+}
+
+}  // namespace
+
+bool RaytraceJob::request(const Scene& scene, Accel accel, const RenderSettings& settings) {
+    if (last_ && last_structure_ == structure_ptr(accel) && same_settings(*last_, settings))
+        return false;
+    cancel();
+    last_ = settings;
+    last_structure_ = structure_ptr(accel);
+    progress_ = 0.0;
+    passes_done_ = 0;
+    running_ = true;
+    std::vector<uint32_t> scales;
+    for (uint32_t scale : kPassScales)
+        if (scale == 1 || (progressive_ && settings.width >= scale && settings.height >= scale))
+            scales.push_back(scale);
+    worker_ = std::jthread(
+        [this, &scene, accel = std::move(accel), settings, scales](std::stop_token stop) {
+            // Progress over all passes, weighted by their ray counts.
+            double total = 0.0, before = 0.0;
+            for (uint32_t s : scales) total += 1.0 / double(s * s);
+            for (uint32_t scale : scales) {
+                RenderSettings pass = settings;
+                pass.width = std::max(1u, settings.width / scale);
+                pass.height = std::max(1u, settings.height / scale);
+                const double weight = 1.0 / double(scale * scale);
+                JobControl job;
+                job.stop = stop;
+                job.progress = [this, before, weight, total](double f) {
+                    progress_ = (before + f * weight) / total;
+                };
+                RenderResult result = render(scene, accel, pass, job);
+                if (!result.complete) break;
+                before += weight;
+                RaytracePass finished{std::move(result), scale};
+                if (on_pass_) on_pass_(finished);
+                {
+                    const std::lock_guard lock(mutex_);
+                    done_ = std::move(finished);
+                }
+                ++passes_done_;
+            }
+            running_ = false;
+        });
+    return true;
+}
+
+void RaytraceJob::cancel() {
+    if (worker_.joinable()) {
+        worker_.request_stop();
+        worker_.join();
+    }
+    running_ = false;
+    last_.reset();
+    last_structure_ = nullptr;
+    const std::lock_guard lock(mutex_);
+    done_.reset();
+}
+
+void RaytraceJob::wait() {
+    if (worker_.joinable()) worker_.join();
+}
+
+std::optional<RaytracePass> RaytraceJob::take() {
+    const std::lock_guard lock(mutex_);
+    std::optional<RaytracePass> r = std::move(done_);
+    done_.reset();
+    return r;
+}
+
+}  // namespace accelscope
