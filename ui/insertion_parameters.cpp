@@ -17,10 +17,9 @@ constexpr InsertionOrder kOrders[] = {InsertionOrder::Input, InsertionOrder::Ran
 void draw_insertion_parameters(BvhBuildParams& p, InsertionParamsShown shown) {
     if (shown.from) {
         if (ImGui::BeginCombo("from", builder_name(p.insertion_from))) {
-            for (BvhBuilder b :
-                 {BvhBuilder::MedianSpatial, BvhBuilder::MedianObject, BvhBuilder::SweepSah,
-                  BvhBuilder::BinnedSah, BvhBuilder::Incremental})
-                if (ImGui::Selectable(builder_name(b), b == p.insertion_from)) p.insertion_from = b;
+            for (const BuilderRow& b : bvh_builders())
+                if (b.seeds_bhh13 && ImGui::Selectable(b.name, b.id == p.insertion_from))
+                    p.insertion_from = b.id;
             ImGui::EndCombo();
         }
         if (ImGui::IsItemHovered())

@@ -16,9 +16,6 @@ namespace accelscope {
 
 namespace {
 
-constexpr BvhBuilder kBuilders[] = {BvhBuilder::MedianSpatial, BvhBuilder::MedianObject,
-                                    BvhBuilder::SweepSah,      BvhBuilder::BinnedSah,
-                                    BvhBuilder::InsertionOpt,  BvhBuilder::Incremental};
 // K_T and K_I of the SAH (ALGORITHMS.md section 1).
 void cost_parameters(SahCost& c) {
     ImGui::DragFloat("K_T", &c.kt, 0.01f, 0.0f, 1e6f, "%.3f", ImGuiSliderFlags_AlwaysClamp);
@@ -61,8 +58,8 @@ void grid_parameters(GridBuildParams& p) {
 
 void bvh_parameters(BvhBuildParams& p) {
     if (ImGui::BeginCombo("builder", builder_name(p.builder))) {
-        for (BvhBuilder b : kBuilders)
-            if (ImGui::Selectable(builder_name(b), b == p.builder)) p.builder = b;
+        for (const BuilderRow& b : bvh_builders())
+            if (ImGui::Selectable(b.name, b.id == p.builder)) p.builder = b.id;
         ImGui::EndCombo();
     }
     cost_parameters(p.cost);

@@ -97,7 +97,7 @@ std::string param_range_text(const ParamRow& row, std::span<const ParamRow> sibl
 
 std::string validate_params(std::span<const ParamRow> rows, const void* owner) {
     for (const ParamRow& row : rows) {
-        if (!param_used(row, owner)) continue;
+        if (!row.check_unused && !param_used(row, owner)) continue;
         const double v = param_value(row, owner);
         if (row.type == ParamType::Choice) {
             const size_t n = row.choices ? row.choices().size() : 0;
@@ -127,7 +127,6 @@ std::string validate_params(std::span<const ParamRow> rows, const void* owner) {
 
 std::string validate_params(std::span<const ParamSection> sections, const void* owner) {
     for (const ParamSection& s : sections) {
-        if (!section_used(s, owner)) continue;
         if (std::string e = validate_params(s.rows, section_owner(s, owner)); !e.empty()) return e;
     }
     return {};

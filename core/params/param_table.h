@@ -27,8 +27,9 @@ struct ParamRow {
     bool (*allowed)(uint8_t value) = nullptr;             // Choice: the valid values (null: all)
     bool negated_flag = false;                  // Bool: the CLI flag sets it false (--no-parallel)
     bool (*used)(const void* owner) = nullptr;  // null: always; otherwise greyed out, left out
-    float ui_scale = 1.0f;  // the panel shows value * scale (a fraction as percent)
-    float ui_speed = 0.0f;  // > 0: a drag widget of this speed; 0: a typed field
+    bool check_unused = true;  // validate() checks the value even where it is not used
+    float ui_scale = 1.0f;     // the panel shows value * scale (a fraction as percent)
+    float ui_speed = 0.0f;     // > 0: a drag widget of this speed; 0: a typed field
     const char* ui_format = "%.3f";
     bool ui_log = false;  // a drag widget on a logarithmic scale
 };
@@ -83,7 +84,8 @@ const char* param_name(const ParamRow& row);
 std::string param_range_text(const ParamRow& row, std::span<const ParamRow> siblings);
 
 // The first row out of its range, as "max-leaf = 0 is outside the valid range [1, 1048576]";
-// empty when every used row is valid. Rows not used (param_used) are not checked.
+// empty when every row is valid. A value is checked even where it is not used (a user who typed
+// it deserves the message), except in rows with check_unused = false.
 std::string validate_params(std::span<const ParamRow> rows, const void* owner);
 std::string validate_params(std::span<const ParamSection> sections, const void* owner);
 

@@ -47,8 +47,8 @@ TEST(CliBuild, EveryBuilderMatchesTheLibrary) {
     const auto loaded = load_scene(kScene);
     ASSERT_TRUE(loaded.scene) << loaded.error;
     TempDir dir;
-    for (const char* name : {"median-spatial", "median-object", "sweep-sah", "binned-sah",
-                             "insertion-opt", "incremental"}) {
+    for (const BuilderRow& row : bvh_builders()) {
+        const char* name = row.name;
         SCOPED_TRACE(name);
         const auto out = dir / args(name).append(".json");
         const auto r =

@@ -5,6 +5,7 @@
 #include <cstring>
 
 #include "assets/procedural.h"
+#include "builder_lists.h"
 #include "bvh_invariants.h"
 #include "core/brute_force.h"
 #include "core/bvh/build/build.h"
@@ -33,8 +34,7 @@ TEST(BvhBuild, ParallelBuildEqualsSequentialBuild) {
 TEST(BvhBuild, LeafSizeLimitsAreRespected) {
     const Scene scene = make_random_soup(5000, 4);
     for (uint32_t max_leaf : {1u, 2u, 8u, 32u}) {
-        for (BvhBuilder b : {BvhBuilder::MedianSpatial, BvhBuilder::MedianObject,
-                             BvhBuilder::SweepSah, BvhBuilder::BinnedSah}) {
+        for (BvhBuilder b : test::top_down_builders()) {
             BvhBuildParams p;
             p.builder = b;
             p.max_leaf = max_leaf;
@@ -105,8 +105,7 @@ TEST(BvhBuild, DegenerateInputsBuildValidTrees) {
     const uint32_t inst = scene.begin_instance(mesh, "same", glm::mat4(1.0f));
     for (uint32_t i = 0; i < 100; ++i)
         scene.add_triangle({0, 0, 0}, {1, 0, 0}, {0, 1, 0}, mesh, inst, i);
-    for (BvhBuilder b : {BvhBuilder::MedianSpatial, BvhBuilder::MedianObject, BvhBuilder::SweepSah,
-                         BvhBuilder::BinnedSah}) {
+    for (BvhBuilder b : test::top_down_builders()) {
         BvhBuildParams p;
         p.builder = b;
         const Bvh bvh = build_bvh(scene, p);
@@ -157,8 +156,7 @@ bool same_tree(const Bvh& a, const Bvh& b) {
 TEST(BvhBuild, ParamUseMatchesWhatTheBuildsRead) {
     const Scene scene = make_random_soup(3000, 11);
     std::vector<BvhBuildParams> configs;
-    for (BvhBuilder b : {BvhBuilder::MedianSpatial, BvhBuilder::MedianObject, BvhBuilder::SweepSah,
-                         BvhBuilder::BinnedSah, BvhBuilder::Incremental}) {
+    for (BvhBuilder b : test::bhh13_seed_builders()) {
         BvhBuildParams p;
         p.builder = b;
         configs.push_back(p);

@@ -8,6 +8,7 @@
 
 #include "assets/load_scene.h"
 #include "assets/procedural.h"
+#include "builder_lists.h"
 #include "bvh_invariants.h"
 #include "core/brute_force.h"
 #include "core/bvh/build/build.h"
@@ -94,9 +95,7 @@ TEST_P(BuildersOnScene, InvariantsAndNearestHitsMatchBruteForce) {
     if (c.shared) ACCELSCOPE_REQUIRE_SHARED_SCENE(test::shared_scene(c.spec));
     const Reference& ref = reference_for(c);
     ASSERT_GT(ref.scene.size(), 0u);
-    for (BvhBuilder b : {BvhBuilder::MedianSpatial, BvhBuilder::MedianObject, BvhBuilder::SweepSah,
-                         BvhBuilder::BinnedSah})
-        check_builder(ref, b);
+    for (BvhBuilder b : test::top_down_builders()) check_builder(ref, b);
 }
 
 const std::vector<SceneCase> kScenes = {

@@ -105,7 +105,8 @@ TEST(IncrementalReplay, GlobalUpdatesFollowTheScheduleAndTheCostCurveEndsAtTheBu
     EXPECT_EQ(r.log.passes.size(), b.log().passes.size());
     EXPECT_NEAR(r.cost_curve.back().cost / b.tree().cost(SahCost{}), 1.0, 1e-5);
     // The whole stream rebuilds build_incremental's tree.
-    const Bvh built = build_incremental(f.prims, f.params, f.updates, SahCost{}, 4, 64);
+    const Bvh built =
+        build_incremental(f.prims, IncrementalConfig{f.params, f.updates, SahCost{}, 4, 64});
     const Bvh replayed = optimised_bvh(r, 4, 64);
     ASSERT_EQ(replayed.nodes.size(), built.nodes.size());
     EXPECT_EQ(replayed.prim_index, built.prim_index);

@@ -116,7 +116,7 @@ TEST(InsertionReplay, OptimisedBvhEqualsTheInsertionOptBuild) {
     p.max_leaf = 4;
     p.insertion.batch_fraction = 0.05;
     p.insertion.max_passes = 6;
-    const Bvh direct = optimize_insertion(f.bvh, f.prims, p);
+    const Bvh direct = optimize_insertion(f.bvh, f.prims, p.insertion_opt());
     const Bvh replayed = optimised_bvh(f.rec, p.max_leaf, p.max_depth);
     ASSERT_FALSE(replayed.empty());
     ASSERT_EQ(replayed.nodes.size(), direct.nodes.size());

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "assets/procedural.h"
+#include "builder_lists.h"
 #include "core/accel/picking.h"
 #include "core/brute_force.h"
 #include "core/bvh/build/build.h"
@@ -17,8 +18,7 @@ using namespace accelscope;
 
 namespace {
 
-constexpr BvhBuilder kBuilders[] = {BvhBuilder::MedianSpatial, BvhBuilder::MedianObject,
-                                    BvhBuilder::SweepSah, BvhBuilder::BinnedSah};
+const std::vector<BvhBuilder> kBuilders = test::top_down_builders();
 
 Bvh build(const Scene& scene, BvhBuilder b, uint32_t max_leaf = 4) {
     BvhBuildParams p;

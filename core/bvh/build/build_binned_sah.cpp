@@ -1,9 +1,6 @@
 #include "core/bvh/build/build_binned_sah.h"
 
 #include <immintrin.h>
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
-#include <tbb/parallel_reduce.h>
 
 #include <limits>
 
@@ -87,7 +84,8 @@ struct Bounds4 {
 
 }  // namespace
 
-Bvh build_binned_sah(const BuildPrims& prims, const BvhBuildParams& params, const JobControl& job) {
+Bvh build_binned_sah(const BuildPrims& prims, const BinnedSahConfig& params, const Executor& exec,
+                     const JobControl& job) {
     const uint32_t nbins = params.bins;
     // Boxes are read straight from prims.boxes (no copy: a copy of a big scene costs more in
     // first-touch page faults than the loads it saves).
@@ -124,13 +122,13 @@ Bvh build_binned_sah(const BuildPrims& prims, const BvhBuildParams& params, cons
         thread_local Bins bins;
         thread_local std::vector<float> right_area;
         thread_local std::vector<uint32_t> right_count;
-        if (params.parallel && n >= (1u << 15)) {
+        if (exec.is_parallel() && n >= (1u << 15)) {
             Bins init;
             init.reset(nbins);
-            bins = tbb::parallel_reduce(
-                tbb::blocked_range<size_t>(0, n, 1 << 13), init,
-                [&](const tbb::blocked_range<size_t>& r, Bins acc) {
-                    bin_range(r.begin(), r.end(), acc);
+            bins = exec.reduce(
+                size_t(0), size_t(n), size_t(1) << 13, init,
+                [&](size_t b, size_t e, Bins acc) {
+                    bin_range(b, e, acc);
                     return acc;
                 },
                 [](Bins a, const Bins& b) {
@@ -210,7 +208,7 @@ Bvh build_binned_sah(const BuildPrims& prims, const BvhBuildParams& params, cons
         res.right = right.to_range_bounds();
         return res;
     };
-    return build_top_down(prims, params, choose, job);
+    return build_top_down(prims, params, choose, exec, job);
 }
 
 }  // namespace accelscope

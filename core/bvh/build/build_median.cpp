@@ -4,7 +4,7 @@
 
 namespace accelscope {
 
-Bvh build_median_spatial(const BuildPrims& prims, const BvhBuildParams& params,
+Bvh build_median_spatial(const BuildPrims& prims, const TopDownConfig& params, const Executor& exec,
                          const JobControl& job) {
     auto choose = [&](const SplitRequest& req) -> SplitResult {
         if (req.ids.size() <= params.max_leaf) return {};
@@ -20,16 +20,16 @@ Bvh build_median_spatial(const BuildPrims& prims, const BvhBuildParams& params,
         r.axis = axis;
         return r;
     };
-    return build_top_down(prims, params, choose, job);
+    return build_top_down(prims, params, choose, exec, job);
 }
 
-Bvh build_median_object(const BuildPrims& prims, const BvhBuildParams& params,
+Bvh build_median_object(const BuildPrims& prims, const TopDownConfig& params, const Executor& exec,
                         const JobControl& job) {
     auto choose = [&](const SplitRequest& req) -> SplitResult {
         if (req.ids.size() <= params.max_leaf) return {};
         return detail::median_split(req.ids, req.prims, req.centroid_bounds);
     };
-    return build_top_down(prims, params, choose, job);
+    return build_top_down(prims, params, choose, exec, job);
 }
 
 }  // namespace accelscope

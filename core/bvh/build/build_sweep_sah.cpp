@@ -7,7 +7,8 @@
 
 namespace accelscope {
 
-Bvh build_sweep_sah(const BuildPrims& prims, const BvhBuildParams& params, const JobControl& job) {
+Bvh build_sweep_sah(const BuildPrims& prims, const SahConfig& params, const Executor& exec,
+                    const JobControl& job) {
     auto choose = [&](const SplitRequest& req) -> SplitResult {
         const auto n = static_cast<uint32_t>(req.ids.size());
         const float inv_area = 1.0f / req.bounds.area();
@@ -48,7 +49,7 @@ Bvh build_sweep_sah(const BuildPrims& prims, const BvhBuildParams& params, const
         r.axis = best_axis;
         return r;
     };
-    return build_top_down(prims, params, choose, job);
+    return build_top_down(prims, params, choose, exec, job);
 }
 
 }  // namespace accelscope

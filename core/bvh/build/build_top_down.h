@@ -8,19 +8,16 @@
 // ids[mid, n) right), or mid = 0 to ask for a leaf. The framework overrides a leaf request when
 // the node holds more than max_leaf primitives (and the depth limit allows a split) with an
 // object-median split, and it rejects a split that leaves one side empty the same way.
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_invoke.h>
-#include <tbb/parallel_reduce.h>
-
 #include <algorithm>
 #include <atomic>
 #include <memory>
 #include <numeric>
 #include <span>
 
-#include "core/bvh/build/build_params.h"
 #include "core/bvh/build/build_prims.h"
+#include "core/bvh/build/top_down_config.h"
 #include "core/bvh/bvh.h"
+#include "core/exec/executor.h"
 #include "core/job.h"
 
 namespace accelscope {
@@ -52,24 +49,20 @@ struct SplitResult {
 
 namespace detail {
 
-// Box and centroid box of ids (parallel for big ranges).
+// Box and centroid box of ids (in parallel chunks for big ranges).
 inline RangeBounds range_bounds(std::span<const uint32_t> ids, const BuildPrims& prims,
-                                bool parallel) {
+                                const Executor& exec) {
     auto accumulate = [&](size_t b, size_t e, RangeBounds acc) {
         for (size_t i = b; i < e; ++i) acc.grow(prims.boxes[ids[i]], prims.centroid(ids[i]));
         return acc;
     };
-    if (!parallel || ids.size() < (1u << 15)) return accumulate(0, ids.size(), RangeBounds{});
-    return tbb::parallel_reduce(
-        tbb::blocked_range<size_t>(0, ids.size(), 1 << 13), RangeBounds{},
-        [&](const tbb::blocked_range<size_t>& r, RangeBounds acc) {
-            return accumulate(r.begin(), r.end(), acc);
-        },
-        [](RangeBounds a, const RangeBounds& b) {
-            a.bounds.grow(b.bounds);
-            a.centroids.grow(b.centroids);
-            return a;
-        });
+    if (ids.size() < (1u << 15)) return accumulate(0, ids.size(), RangeBounds{});
+    return exec.reduce(size_t(0), ids.size(), size_t(1) << 13, RangeBounds{}, accumulate,
+                       [](RangeBounds a, const RangeBounds& b) {
+                           a.bounds.grow(b.bounds);
+                           a.centroids.grow(b.centroids);
+                           return a;
+                       });
 }
 
 // Object median on the longest centroid axis: always produces two non-empty halves.
@@ -112,8 +105,8 @@ inline void relayout_depth_first(const BvhNode* in, BigArray<BvhNode>& out) {
 }  // namespace detail
 
 template <class Chooser>
-Bvh build_top_down(const BuildPrims& prims, const BvhBuildParams& params, const Chooser& choose,
-                   const JobControl& job = {}) {
+Bvh build_top_down(const BuildPrims& prims, const TopDownConfig& params, const Chooser& choose,
+                   const Executor& exec, const JobControl& job = {}) {
     Bvh bvh;
     const uint32_t n = static_cast<uint32_t>(prims.size());
     if (n == 0) return bvh;
@@ -183,7 +176,7 @@ Bvh build_top_down(const BuildPrims& prims, const BvhBuildParams& params, const 
             left = next_pair.fetch_add(2);
         }
         nodes[node] = BvhNode::make_inner(rb.bounds, left, s.axis);
-        const bool par = params.parallel && count >= kParallelGrain;
+        const bool par = exec.is_parallel() && count >= kParallelGrain;
         const uint32_t mid = begin + s.mid;
         // Children below the parallel grain become one task's subtree with a private block.
         auto child = [&](uint32_t child_node, uint32_t b, uint32_t e, const RangeBounds& cb) {
@@ -198,25 +191,21 @@ Bvh build_top_down(const BuildPrims& prims, const BvhBuildParams& params, const 
         };
         auto left_task = [&] {
             if (!s.has_child_bounds)
-                s.left = detail::range_bounds({bvh.prim_index.data() + begin, s.mid}, prims, par);
+                s.left = detail::range_bounds({bvh.prim_index.data() + begin, s.mid}, prims,
+                                              par ? exec : Executor::sequential());
             child(left, begin, mid, s.left);
         };
         auto right_task = [&] {
             if (!s.has_child_bounds)
-                s.right =
-                    detail::range_bounds({bvh.prim_index.data() + mid, end - mid}, prims, par);
+                s.right = detail::range_bounds({bvh.prim_index.data() + mid, end - mid}, prims,
+                                               par ? exec : Executor::sequential());
             child(left + 1, mid, end, s.right);
         };
-        if (par) {
-            tbb::parallel_invoke(left_task, right_task);
-        } else {
-            left_task();
-            right_task();
-        }
+        exec.invoke(left_task, right_task, par);
     };
 
-    const RangeBounds root = detail::range_bounds(bvh.prim_index, prims, params.parallel);
-    if (params.parallel) {
+    const RangeBounds root = detail::range_bounds(bvh.prim_index, prims, exec);
+    if (exec.is_parallel()) {
         recurse(recurse, 0, 0, n, root, 0, nullptr);
     } else {
         // One task builds everything: nodes come out in depth-first order already.
@@ -226,7 +215,7 @@ Bvh build_top_down(const BuildPrims& prims, const BvhBuildParams& params, const 
     }
     if (job.stopped()) return Bvh{};
     const uint32_t node_count = 2 * leaves.load() - 1;
-    if (params.parallel) {
+    if (exec.is_parallel()) {
         bvh.nodes.resize(node_count);
         detail::relayout_depth_first(nodes.get(), bvh.nodes);
     } else {

@@ -43,12 +43,11 @@ std::vector<uint32_t> insertion_order(const BuildPrims& prims, InsertionOrder or
     return ids;
 }
 
-Bvh build_incremental(const BuildPrims& prims, const IncrementalParams& params,
-                      const InsertionOptParams& update_params, const SahCost& cost,
-                      uint32_t max_leaf, uint32_t max_depth, const JobControl& job,
-                      IncrementalLog* log) {
+Bvh build_incremental(const BuildPrims& prims, const IncrementalConfig& config,
+                      const JobControl& job, IncrementalLog* log) {
     if (prims.size() == 0) return {};
-    IncrementalBuilder b(prims, params, update_params, cost);
+    const IncrementalParams& params = config.insertion;
+    IncrementalBuilder b(prims, params, config.updates, config.cost);
     b.tree().nodes.reserve(2 * prims.size());
     b.set_relayout(true);
     const std::vector<uint32_t> ids = insertion_order(prims, params.order, params.seed);
@@ -59,7 +58,7 @@ Bvh build_incremental(const BuildPrims& prims, const IncrementalParams& params,
     b.finish(final_job);
     if (job.stopped()) return {};
     if (log) *log = b.log();
-    Bvh bvh = b.snapshot(max_leaf, max_depth);
+    Bvh bvh = b.snapshot(config.max_leaf, config.max_depth);
     job.report(1.0);
     return bvh;
 }

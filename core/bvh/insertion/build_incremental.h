@@ -29,6 +29,7 @@
 
 #include "core/bvh/insertion/commit_marking.h"
 #include "core/bvh/insertion/dynamic_bvh.h"
+#include "core/bvh/insertion/insertion_config.h"
 #include "core/bvh/insertion/insertion_params.h"
 #include "core/bvh/insertion/insertion_search.h"
 #include "core/bvh/insertion/optimize_insertion.h"
@@ -152,10 +153,8 @@ class IncrementalBuilder {
 };
 
 // Builds the whole BVH incrementally (order, insertions, updates, final update, compaction).
-Bvh build_incremental(const BuildPrims& prims, const IncrementalParams& params,
-                      const InsertionOptParams& update_params, const SahCost& cost,
-                      uint32_t max_leaf, uint32_t max_depth, const JobControl& job = {},
-                      IncrementalLog* log = nullptr);
+Bvh build_incremental(const BuildPrims& prims, const IncrementalConfig& config,
+                      const JobControl& job = {}, IncrementalLog* log = nullptr);
 
 // ---------------------------------------------------------------------------------------------
 

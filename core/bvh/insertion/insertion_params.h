@@ -4,6 +4,7 @@
 // edits them, the CLI parses them, JSON reports echo them.
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 
@@ -75,14 +76,14 @@ struct IncrementalParams {
 
 const char* measure_name(InsertionMeasure m);
 std::optional<InsertionMeasure> parse_measure(std::string_view name);
-std::string measure_names();  // comma-separated, for help texts and errors
+std::string measure_names();                       // comma-separated, for help texts and errors
+std::span<const char* const> measure_name_list();  // by enum value
 
 const char* order_name(InsertionOrder o);
 std::optional<InsertionOrder> parse_order(std::string_view name);
 std::string order_names();
+std::span<const char* const> order_name_list();
 
-// Empty when valid; otherwise a message naming the parameter, its value and the valid range.
-std::string validate(const InsertionOptParams& p);
-std::string validate(const IncrementalParams& p);
+// validate() of both: core/bvh/build/build_params.h (the parameter table).
 
 }  // namespace accelscope

@@ -1,0 +1,26 @@
+#pragma once
+// The builders the tests iterate, read from the builder table (core/bvh/build/builders.h), so a
+// new row is checked by every test without an edit here.
+#include <vector>
+
+#include "core/bvh/build/builders.h"
+
+namespace accelscope::test {
+
+// Builders that make a tree from the primitives alone (not the insertion builders).
+inline std::vector<BvhBuilder> top_down_builders() {
+    std::vector<BvhBuilder> v;
+    for (const BuilderRow& r : bvh_builders())
+        if (!r.insertion) v.push_back(r.id);
+    return v;
+}
+
+// Builders whose tree insertion-opt (BHH13) can start from.
+inline std::vector<BvhBuilder> bhh13_seed_builders() {
+    std::vector<BvhBuilder> v;
+    for (const BuilderRow& r : bvh_builders())
+        if (r.seeds_bhh13) v.push_back(r.id);
+    return v;
+}
+
+}  // namespace accelscope::test
