@@ -6,7 +6,9 @@
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_invoke.h>
 #include <tbb/parallel_reduce.h>
+#include <tbb/parallel_sort.h>
 
+#include <algorithm>
 #include <cstddef>
 
 namespace accelscope {
@@ -55,6 +57,16 @@ class Executor {
                 return map(r.begin(), r.end(), acc);
             },
             join);
+    }
+
+    // Sorts [first, last) by operator< (tbb::parallel_sort or std::sort; the same result for a
+    // strict total order, such as unique keys).
+    template <class It>
+    void sort(It first, It last) const {
+        if (parallel_)
+            tbb::parallel_sort(first, last);
+        else
+            std::sort(first, last);
     }
 
   private:

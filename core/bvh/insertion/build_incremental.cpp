@@ -4,20 +4,9 @@
 #include <numeric>
 #include <random>
 
-namespace accelscope {
+#include "core/geometry/morton.h"
 
-namespace {
-// Spreads the low 21 bits of v to every third bit.
-uint64_t spread_bits(uint64_t v) {
-    v &= 0x1fffff;
-    v = (v | v << 32) & 0x1f00000000ffffull;
-    v = (v | v << 16) & 0x1f0000ff0000ffull;
-    v = (v | v << 8) & 0x100f00f00f00f00full;
-    v = (v | v << 4) & 0x10c30c30c30c30c3ull;
-    v = (v | v << 2) & 0x1249249249249249ull;
-    return v;
-}
-}  // namespace
+namespace accelscope {
 
 std::vector<uint32_t> insertion_order(const BuildPrims& prims, InsertionOrder order,
                                       uint64_t seed) {
@@ -29,13 +18,9 @@ std::vector<uint32_t> insertion_order(const BuildPrims& prims, InsertionOrder or
     } else if (order == InsertionOrder::Morton) {
         Aabb cb;
         for (size_t i = 0; i < prims.size(); ++i) cb.grow(prims.centroid(i));
-        const glm::vec3 ext = glm::max(cb.extent(), glm::vec3(1e-30f));
         std::vector<std::pair<uint64_t, uint32_t>> keys(prims.size());
         tbb::parallel_for(size_t(0), prims.size(), [&](size_t i) {
-            const glm::vec3 u = glm::clamp((prims.centroid(i) - cb.min) / ext, 0.0f, 1.0f);
-            const glm::uvec3 q = glm::uvec3(u * 2097151.0f);
-            keys[i] = {spread_bits(q.x) << 2 | spread_bits(q.y) << 1 | spread_bits(q.z),
-                       uint32_t(i)};
+            keys[i] = {morton63(prims.centroid(i), cb), uint32_t(i)};
         });
         std::sort(keys.begin(), keys.end());
         for (size_t i = 0; i < keys.size(); ++i) ids[i] = keys[i].second;
