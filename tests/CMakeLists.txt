@@ -17,7 +17,8 @@ function(accelscope_test_suite name dir)
   target_compile_options(${name} PRIVATE ${ACCELSCOPE_WARNINGS})
   target_compile_definitions(${name} PRIVATE
     ACCELSCOPE_SHARED_SCENES="${ACCELSCOPE_SHARED_SCENES}"
-    ACCELSCOPE_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
+    ACCELSCOPE_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
+    ACCELSCOPE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 ${SUITE_PROPERTIES})
 endfunction()
 
