@@ -8,6 +8,7 @@
 
 #include "core/bvh/build/build.h"
 #include "core/bvh/build/build_binned_sah.h"
+#include "core/bvh/build/build_lbvh.h"
 #include "core/bvh/build/build_median.h"
 #include "core/bvh/build/build_sweep_sah.h"
 #include "core/bvh/insertion/build_incremental.h"
@@ -31,6 +32,11 @@ Bvh sweep_sah(const BuildPrims &p, const BvhBuildParams &s, const Executor &e, c
 Bvh binned_sah(const BuildPrims &p, const BvhBuildParams &s, const Executor &e, const JobControl &j,
                BvhBuildLog *) {
     return build_binned_sah(p, s.binned_sah(), e, j);
+}
+
+Bvh lbvh(const BuildPrims &p, const BvhBuildParams &s, const Executor &e, const JobControl &j,
+         BvhBuildLog *) {
+    return build_lbvh(p, s.top_down(), e, j);
 }
 
 // BHH15's own parallel variant is IncrementalParams::parallel; the executor is
@@ -113,6 +119,12 @@ constexpr BuilderRow kRows[] = {
      .insertion = true,
      .incremental = true,
      .build = incremental},
+    {.id = BvhBuilder::Lbvh,
+     .name = "lbvh",
+     .summary = "LBVH (Karras 2012): 30-bit Morton codes, radix tree, leaves "
+                "of up to max-leaf",
+     .reads = {.parallel = true},
+     .build = lbvh},
 };
 
 constexpr bool in_enum_order() {

@@ -24,6 +24,7 @@ enum class BvhBuilder : uint8_t {
     BinnedSah,      // Wald 2007 binning, parallel top levels (the default)
     InsertionOpt,   // BHH13: the tree of `insertion_from`, optimised by re-insertions
     Incremental,    // BHH15: primitives inserted one by one, with global BHH13 updates
+    Lbvh,           // Karras 2012: Morton codes, radix tree, leaves collapsed to max-leaf
 };
 
 // Which of the shared parameters a builder's tree depends on (the explorer greys out the others,
