@@ -1,5 +1,5 @@
-# app: the accelscope executable (command-line subcommands and the explorer, `accelscope view`).
-file(GLOB APP_LIB_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+# app: the accelscope executable: the command line (cli/) and the explorer (explorer/, `view`).
+file(GLOB_RECURSE APP_LIB_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(REMOVE_ITEM APP_LIB_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
 add_library(accelscope_app STATIC ${APP_LIB_SOURCES})
 target_link_libraries(accelscope_app PUBLIC accelscope_core accelscope_assets accelscope_ui

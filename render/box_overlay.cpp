@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "core/bvh/stats/node_queries.h"
+#include "core/bvh/bvh_adapter.h"
 #include "core/render/color_map.h"
 #include "render/gl.h"
 
@@ -61,7 +61,8 @@ double BoxOverlay::node_value(uint32_t n, BoxColorMode mode) const {
 std::string BoxOverlay::init() { return batch_.init(); }
 
 void BoxOverlay::set_tree(const Bvh& bvh, const SahCost& cost) {
-    set_nodes(overlay_nodes(bvh, cost));
+    // The BVH adapter's node table (core/bvh/bvh_adapter.h) makes the entries.
+    set_nodes(bvh_adapter().node_table(Accel::borrow(bvh), 0, cost)->overlay());
 }
 
 void BoxOverlay::set_nodes(std::vector<OverlayNode> nodes,

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "core/accel/overlay_nodes.h"
+#include "core/accel/node_table.h"
 #include "core/bvh/bvh.h"
 #include "core/cost/sah_cost.h"
 #include "core/render/image.h"

@@ -33,4 +33,12 @@ std::string OffscreenTarget::resize(uint32_t width, uint32_t height) {
 
 void OffscreenTarget::bind() const { glBindFramebuffer(GL_FRAMEBUFFER, fbo_); }
 
+void OffscreenTarget::blit_to(unsigned target, uint32_t x, uint32_t y,
+                              uint32_t target_height) const {
+    const GLint y0 = GLint(target_height) - GLint(y) - GLint(height_);  // GL's origin: bottom
+    glDisable(GL_SCISSOR_TEST);
+    glBlitNamedFramebuffer(fbo_, target, 0, 0, GLint(width_), GLint(height_), GLint(x), y0,
+                           GLint(x + width_), y0 + GLint(height_), GL_COLOR_BUFFER_BIT, GL_NEAREST);
+}
+
 }  // namespace accelscope

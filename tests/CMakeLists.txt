@@ -26,6 +26,8 @@ accelscope_test_suite(core_tests core accelscope_core accelscope_assets)
 accelscope_test_suite(assets_tests assets accelscope_assets)
 accelscope_test_suite(render_tests render accelscope_render accelscope_assets)
 accelscope_test_suite(ui_tests ui accelscope_ui accelscope_assets)
+# The explorer's controllers and state (app/explorer), without a window.
+accelscope_test_suite(explorer_tests explorer accelscope_app accelscope_assets)
 # The view tests start X servers (xvfb-run -a), and two of those can race for one display number:
 # the app tests hold one lock, so they never run at the same time as each other.
 accelscope_test_suite(app_tests app accelscope_app PROPERTIES RESOURCE_LOCK x_display)

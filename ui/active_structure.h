@@ -1,42 +1,29 @@
 #pragma once
-// Lookups on the active structure of any kind (state.accel) that the panels and the app share:
-// how many nodes (a grid: cells) can be selected, and the box of the selected one (a BVH node's
-// box, a kd-tree node's voxel, a grid cell).
-#include <cstddef>
-#include <optional>
+// The active structure as the tree view, the node inspector and the overlays read it (set by
+// the app whenever the active structure changes), and the selection in it.
+#include <cstdint>
+#include <memory>
+#include <unordered_set>
 
-#include "ui/explorer_state.h"
+#include "core/accel/accel.h"
+#include "core/accel/node_table.h"
+#include "core/geometry/ray.h"
 
 namespace accelscope {
 
-inline size_t selectable_count(const ExplorerState& s) {
-    if (s.accel.empty()) return 0;
-    switch (s.accel.kind) {
-        case StructureKind::Bvh:
-            return s.accel.bvh->nodes.size();
-        case StructureKind::Kdtree:
-            return s.accel.kd->nodes.size();
-        case StructureKind::Grid:
-            return size_t(s.accel.grid->cell_count());
-    }
-    return 0;
-}
+struct ActiveStructure {
+    Accel accel;                             // shared: jobs hold it while they run
+    std::shared_ptr<const NodeTable> nodes;  // null: nothing active
+};
 
-inline bool has_selection(const ExplorerState& s) { return s.selected_node < selectable_count(s); }
+struct Selection {
+    uint32_t node = kInvalidId;         // a node id of the active structure (a grid: a cell)
+    bool reveal = false;                // tree view: open the node's ancestors and scroll to it
+    std::unordered_set<uint32_t> open;  // the tree view's open nodes
+};
 
-inline std::optional<Aabb> selected_box(const ExplorerState& s) {
-    if (!has_selection(s)) return std::nullopt;
-    const uint32_t n = s.selected_node;
-    switch (s.accel.kind) {
-        case StructureKind::Bvh:
-            return s.accel.bvh->nodes[n].box();
-        case StructureKind::Kdtree:
-            if (s.kd_index && n < s.kd_index->voxels.size()) return s.kd_index->voxels[n];
-            break;
-        case StructureKind::Grid:
-            return s.accel.grid->cell_box(n);
-    }
-    return std::nullopt;
+inline bool has_selection(const ActiveStructure& a, const Selection& s) {
+    return a.nodes && a.nodes->has(s.node);
 }
 
 }  // namespace accelscope

@@ -1,6 +1,6 @@
-// Boxes panel: which node boxes the overlay draws and how they are coloured, with a legend. For a
-// kd-tree the boxes are its split planes and leaf voxels; a grid's non-empty cells are always
-// coloured by reference count (core/accel/overlay_nodes.h).
+// Boxes panel: which node boxes the overlay draws and how they are coloured, with a legend. What
+// the boxes are comes from the active structure's node table (a kd-tree's split planes and leaf
+// voxels, a grid's non-empty cells always coloured by reference count).
 #include <algorithm>
 
 #include "core/render/color_map.h"
@@ -64,38 +64,33 @@ void draw_value_legend(BoxColorMode mode, const char* count_name, const BoxValue
 
 }  // namespace
 
-void draw_boxes_panel(ExplorerState& state) {
-    if (!ImGui::Begin("Boxes")) {
-        ImGui::End();
-        return;
-    }
-    ImGui::Checkbox("show boxes", &state.view.show_boxes);
-    if (state.accel.kind == StructureKind::Grid) {
-        ImGui::TextWrapped("grid: the non-empty cells, coloured by their reference count");
-        draw_value_legend(BoxColorMode::PrimCount, "references", state.box_range);
-        ImGui::Text("%llu cells drawn", static_cast<unsigned long long>(state.boxes_drawn));
-        ImGui::End();
-        return;
-    }
-    const bool kd = state.accel.kind == StructureKind::Kdtree;
-    if (kd) {
+void draw_boxes_panel(ViewState& view, const ViewStatus& status, const NodeTable* nodes) {
+    ImGui::Checkbox("show boxes", &view.view.show_boxes);
+    const char* count_word = nodes ? nodes->count_word() : "primitives";
+    if (nodes && nodes->overlay_note()) {
         ImGui::PushTextWrapPos(0.0f);
-        ImGui::TextDisabled("kd-tree: inner nodes as split planes, leaves as voxels");
+        ImGui::TextDisabled("%s", nodes->overlay_note());
         ImGui::PopTextWrapPos();
     }
-    BoxSelection& s = state.boxes;
+    if (nodes && nodes->overlay_by_count()) {
+        draw_value_legend(BoxColorMode::PrimCount, count_word, status.box_range);
+        ImGui::Text("%llu cells drawn", static_cast<unsigned long long>(status.boxes_drawn));
+        return;
+    }
+    BoxSelection& s = view.boxes;
+    const uint32_t tree_depth = status.tree_depth;
     // The depth range: one slider with two handles (range_slider.h), so min <= max.
-    int lo = int(std::min(s.depth_min, state.tree_depth));
-    int hi = int(std::min(s.depth_max, state.tree_depth));
-    if (range_slider_int("depth range", lo, hi, 0, int(state.tree_depth))) {
+    int lo = int(std::min(s.depth_min, tree_depth));
+    int hi = int(std::min(s.depth_max, tree_depth));
+    if (range_slider_int("depth range", lo, hi, 0, int(tree_depth))) {
         s.depth_min = uint32_t(lo);
         s.depth_max = uint32_t(hi);
     }
     if (ImGui::IsItemHovered())
         ImGui::SetTooltip("drag either handle: boxes from depth %d to %d (0 = root, deepest %u)",
-                          lo, hi, state.tree_depth);
+                          lo, hi, tree_depth);
     ImGui::Checkbox("leaves only", &s.leaves_only);
-    ImGui::Checkbox("hide boxes outside the selected subtree", &s.hide_unlit);
+    ImGui::Checkbox("only the selected subtree", &s.hide_unlit);
     tooltip("with a node selected: draw only its subtree (otherwise the rest is dimmed)");
     // Colour by one of the values, or one colour for all boxes.
     const char* current = s.color_by_depth ? box_color_mode_name(s.mode) : "one colour";
@@ -111,9 +106,8 @@ void draw_boxes_panel(ExplorerState& state) {
     if (!s.color_by_depth) ImGui::ColorEdit3("colour", &s.color.x);
     if (s.color_by_depth && s.mode == BoxColorMode::Depth) draw_depth_legend(s);
     if (s.color_by_depth && s.mode != BoxColorMode::Depth)
-        draw_value_legend(s.mode, kd ? "references" : "primitives", state.box_range);
-    ImGui::Text("%llu boxes drawn", static_cast<unsigned long long>(state.boxes_drawn));
-    ImGui::End();
+        draw_value_legend(s.mode, count_word, status.box_range);
+    ImGui::Text("%llu boxes drawn", static_cast<unsigned long long>(status.boxes_drawn));
 }
 
 }  // namespace accelscope

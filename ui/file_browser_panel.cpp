@@ -1,5 +1,5 @@
 // "Open scene" panel: the file browser (ui/file_browser.h) on the current folder, a path field,
-// the procedural scenes and the recent ones; choosing one raises state.open_requested.
+// the procedural scenes and the recent ones; choosing one pushes an OpenScene command.
 #include <cstring>
 #include <memory>
 
@@ -18,20 +18,14 @@ void copy_to(char* buf, size_t size, const std::string& s) {
 
 }  // namespace
 
-void draw_file_browser_panel(ExplorerState& state) {
+void draw_file_browser_panel(const SceneInfo& scene, Commands& out) {
     static std::unique_ptr<FileBrowser> browser;
     static char path[1024] = "";
     static std::string error;
     if (!browser) {
-        browser = std::make_unique<FileBrowser>(state.scene_extensions);
+        browser = std::make_unique<FileBrowser>(scene.extensions);
         error = browser->open(std::filesystem::current_path());
         copy_to(path, sizeof path, browser->dir().string());
-    }
-    bool open = true;
-    if (!ImGui::Begin(panel_names()[kFileBrowserPanel], &open)) {
-        ImGui::End();
-        if (!open) state.panel_open[kFileBrowserPanel] = false;
-        return;
     }
     const auto navigated = [&](std::string err) {
         error = std::move(err);
@@ -50,7 +44,7 @@ void draw_file_browser_panel(ExplorerState& state) {
             navigated(browser->open(typed));
         else if (std::strncmp(path, "procedural:", 11) == 0 ||
                  std::filesystem::is_regular_file(typed, ec))
-            state.open_requested = path;
+            out.push(CommandKind::OpenScene, 0, path);
         else
             error = std::string(path) + ": no such file or folder";
     }
@@ -69,25 +63,23 @@ void draw_file_browser_panel(ExplorerState& state) {
             if (e.is_dir)
                 enter = e.name;
             else
-                state.open_requested = (browser->dir() / e.name).string();
+                out.push(CommandKind::OpenScene, 0, (browser->dir() / e.name).string());
         }
     }
-    for (const std::string& spec : state.procedural_specs)
+    for (const std::string& spec : scene.procedural_specs)
         if (ImGui::Selectable(spec.c_str(), false, ImGuiSelectableFlags_AllowDoubleClick) &&
             ImGui::IsMouseDoubleClicked(ImGuiMouseButton_Left))
-            state.open_requested = spec;
+            out.push(CommandKind::OpenScene, 0, spec);
     ImGui::EndChild();
     if (!enter.empty()) navigated(browser->enter(enter));
     ImGui::TextDisabled("double-click a file to open it, a folder to enter it");
     if (ImGui::BeginCombo("Recent",
-                          state.recent.empty() ? "(none)" : state.recent.front().c_str())) {
-        for (const std::string& spec : state.recent)
-            if (ImGui::Selectable(spec.c_str())) state.open_requested = spec;
+                          scene.recent.empty() ? "(none)" : scene.recent.front().c_str())) {
+        for (const std::string& spec : scene.recent)
+            if (ImGui::Selectable(spec.c_str())) out.push(CommandKind::OpenScene, 0, spec);
         ImGui::EndCombo();
     }
-    if (state.loading) ImGui::Text("loading %s ...", state.loading_spec.c_str());
-    ImGui::End();
-    if (!open) state.panel_open[kFileBrowserPanel] = false;
+    if (scene.loading) ImGui::Text("loading %s ...", scene.loading_spec.c_str());
 }
 
 }  // namespace accelscope

@@ -102,16 +102,7 @@ void draw_plot(const HybridPanelState& s, const HybridDecision& d) {
 
 }  // namespace
 
-void draw_hybrid_panel(ExplorerState& state) {
-    // Opaque, as the stepper: it opens over other panels.
-    ImGui::PushStyleColor(ImGuiCol_WindowBg, ImVec4(0.07f, 0.07f, 0.09f, 1.0f));
-    const bool open = ImGui::Begin("Hybrid", &state.panel_open[kHybridPanel]);
-    ImGui::PopStyleColor();
-    if (!open) {
-        ImGui::End();
-        return;
-    }
-    HybridPanelState& s = state.hybrid;
+void draw_hybrid_panel(HybridPanelState& s, Commands& out) {
     ImGui::TextWrapped(
         "Grid or hierarchy (HKH11): build the grid, trace a ray sample through it, predict the "
         "BVH's costs from calibrated constants, compare the total times at R rays.");
@@ -122,7 +113,7 @@ void draw_hybrid_panel(ExplorerState& state) {
     ImGui::Text("R = %.3g rays", s.rays);
     ImGui::Checkbox("verify (build the BVH and trace)", &s.verify);
     ImGui::BeginDisabled(s.running);
-    if (ImGui::Button("Decide")) s.requested = true;
+    if (ImGui::Button("Decide")) out.push(CommandKind::HybridDecide);
     ImGui::EndDisabled();
     if (s.running) {
         ImGui::SameLine();
@@ -130,7 +121,6 @@ void draw_hybrid_panel(ExplorerState& state) {
     }
     if (!s.decision) {
         ImGui::TextDisabled("no decision yet");
-        ImGui::End();
         return;
     }
     const HybridDecision& d = *s.decision;
@@ -159,7 +149,6 @@ void draw_hybrid_panel(ExplorerState& state) {
                     v.choice_correct ? "right" : "wrong");
     }
     ImGui::TextDisabled("constants: %s", s.constants_source.c_str());
-    ImGui::End();
 }
 
 }  // namespace accelscope

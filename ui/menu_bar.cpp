@@ -1,35 +1,39 @@
 // The main menu bar: File (Open... shows the file browser, Recent, Screenshot as F12, Quit) and
-// View (shows and hides each panel). The app acts on the requests it raises.
+// View (shows and hides each panel; Tab hides them all). The app acts on the commands it pushes.
 #include "ui/imgui_include.h"
 #include "ui/panels.h"
 
 namespace accelscope {
 
-void draw_menu_bar(ExplorerState& state) {
-    if (!ImGui::BeginMainMenuBar()) return;
+float draw_menu_bar(const SceneInfo& scene, LayoutState& layout, Commands& out) {
+    if (layout.hidden || !ImGui::BeginMainMenuBar()) return 0.0f;
     if (ImGui::BeginMenu("File")) {
-        if (ImGui::MenuItem("Open...", nullptr, false)) state.panel_open[kFileBrowserPanel] = true;
-        if (ImGui::BeginMenu("Recent", !state.recent.empty())) {
-            for (const std::string& spec : state.recent)
-                if (ImGui::MenuItem(spec.c_str())) state.open_requested = spec;
+        if (ImGui::MenuItem("Open...", nullptr, false)) layout.set_open(PanelId::FileBrowser, true);
+        if (ImGui::BeginMenu("Recent", !scene.recent.empty())) {
+            for (const std::string& spec : scene.recent)
+                if (ImGui::MenuItem(spec.c_str())) out.push(CommandKind::OpenScene, 0, spec);
             ImGui::EndMenu();
         }
         ImGui::Separator();
-        if (ImGui::MenuItem("Screenshot", "F12")) state.screenshot_requested = true;
+        if (ImGui::MenuItem("Screenshot", "F12")) out.push(CommandKind::Screenshot);
         ImGui::Separator();
-        if (ImGui::MenuItem("Quit")) state.quit_requested = true;
+        if (ImGui::MenuItem("Quit")) out.push(CommandKind::Quit);
         ImGui::EndMenu();
     }
     if (ImGui::BeginMenu("View")) {
-        for (size_t i = 0; i < kPanelCount; ++i)
-            ImGui::MenuItem(panel_names()[i], nullptr, &state.panel_open[i]);
+        for (const PanelInfo& p : panel_infos())
+            ImGui::MenuItem(p.title, nullptr, &layout.open[size_t(p.id)]);
+        ImGui::Separator();
+        if (ImGui::MenuItem("Hide all panels", "Tab")) layout.hidden = true;
         ImGui::EndMenu();
     }
-    if (state.loading) {
+    if (scene.loading) {
         ImGui::Separator();
-        ImGui::TextDisabled("loading %s ...", state.loading_spec.c_str());
+        ImGui::TextDisabled("loading %s ...", scene.loading_spec.c_str());
     }
+    const float height = ImGui::GetWindowSize().y;
     ImGui::EndMainMenuBar();
+    return height;
 }
 
 }  // namespace accelscope

@@ -6,15 +6,11 @@
 
 namespace accelscope {
 
-void draw_messages_panel(ExplorerState& state) {
-    if (!ImGui::Begin("Messages")) {
-        ImGui::End();
-        return;
-    }
-    if (ImGui::SmallButton("Clear")) state.log.clear();
+void draw_messages_panel(MessageLog& log) {
+    if (ImGui::SmallButton("Clear")) log.clear();
     ImGui::Separator();
     ImGui::BeginChild("log", ImVec2(0, 0), false, ImGuiWindowFlags_HorizontalScrollbar);
-    for (const MessageLog::Entry& e : state.log.entries()) {
+    for (const MessageLog::Entry& e : log.entries()) {
         ImGui::TextDisabled("%s", e.time.c_str());
         ImGui::SameLine();
         if (e.level == MessageLog::Level::Error)
@@ -24,7 +20,6 @@ void draw_messages_panel(ExplorerState& state) {
     }
     if (ImGui::GetScrollY() >= ImGui::GetScrollMaxY()) ImGui::SetScrollHereY(1.0f);
     ImGui::EndChild();
-    ImGui::End();
 }
 
 }  // namespace accelscope

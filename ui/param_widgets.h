@@ -1,26 +1,24 @@
 #pragma once
-// Small ImGui widgets the parameter panels share: every field limited to the range core
-// validate() accepts, so a panel never holds a value a build would refuse.
-#include <algorithm>
-#include <cstddef>
-#include <cstdint>
+// Widgets for the rows of a parameter table (core/params/param_table.h): each row drawn as its
+// type asks, limited to its valid range, greyed out where the build ignores it, with its help and
+// range as the tooltip; and the small widgets the panels share.
+#include <span>
 
+#include "core/params/param_table.h"
 #include "ui/imgui_include.h"
 
 namespace accelscope {
 
-// An unsigned field edited as an int, clamped to [lo, hi] (InputInt itself does not clamp); the
-// tooltip gives the help text and the range.
-inline void input_uint(const char* label, uint32_t& value, uint32_t lo, uint32_t hi,
-                       const char* help) {
-    int v = int(value);
-    if (ImGui::InputInt(label, &v)) value = uint32_t(std::clamp<int64_t>(v, lo, hi));
-    if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s (%u..%u)", help, lo, hi);
-}
+// One row; true when the value changed. `siblings`: the rows a hi_key names.
+bool param_widget(const ParamRow& row, void* owner, std::span<const ParamRow> siblings);
+// Every row of the used sections: inline ones in order, folded ones under their fold titles.
+bool param_sections_widgets(std::span<const ParamSection> sections, void* owner);
+// The rows of one section's owner (the Replay panel's BHH13 / BHH15 parameters).
+bool param_rows_widgets(std::span<const ParamRow> rows, void* owner);
 
 // The tooltip of the item drawn last, while it is hovered.
 inline void tooltip(const char* text) {
-    if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", text);
+    if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) ImGui::SetTooltip("%s", text);
 }
 
 // A button with its tooltip; true when pressed.
@@ -28,16 +26,6 @@ inline bool button(const char* label, const char* tip) {
     const bool pressed = ImGui::Button(label);
     tooltip(tip);
     return pressed;
-}
-
-// A combo over an enum's options, each shown by name(option).
-template <class T, size_t N, class Name>
-void enum_combo(const char* label, T& value, const T (&options)[N], Name&& name) {
-    if (ImGui::BeginCombo(label, name(value))) {
-        for (T o : options)
-            if (ImGui::Selectable(name(o), o == value)) value = o;
-        ImGui::EndCombo();
-    }
 }
 
 }  // namespace accelscope

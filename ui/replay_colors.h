@@ -1,7 +1,7 @@
 #pragma once
-// The optimisation replay's colours: the 3D overlay (app/explorer_replay.cpp) draws with them and
-// the replay panel's legend shows them. Candidates popped are coloured by induced cost (viridis,
-// core/render/color_map.h: dark = low, yellow = high over the search).
+// The optimisation replay's colours: the 3D overlay (app/explorer/replay_controller.cpp) draws with
+// them and the replay panel's legend shows them. Candidates popped are coloured by induced cost
+// (viridis, core/render/color_map.h: dark = low, yellow = high over the search).
 #include "core/render/image.h"
 
 namespace accelscope::replay_colors {

@@ -4,18 +4,19 @@
 // the global update, scrub, or auto-play over the recorded events. Shows the current event and
 // what it means, the pass, the update, the counts, the tree cost, and the tree-cost curve over the
 // events with the current step and the global updates marked (a click on the curve moves there).
-// The 3D overlay (app/explorer_replay.cpp) shows the removed node or the leaf being inserted, the
-// candidates popped by the current search coloured by induced cost, and the chosen position; for
-// an incremental build also the tree so far and the inserted triangles (the rest ghosted).
+// The 3D overlay (app/explorer/replay_controller.cpp) shows the removed node or the leaf being
+// inserted, the candidates popped by the current search coloured by induced cost, and the chosen
+// position; for an incremental build also the tree so far and the inserted triangles (the rest
+// ghosted).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <vector>
 
+#include "core/bvh/build/bvh_param_table.h"
 #include "core/observer/event_names.h"
 #include "core/render/color_map.h"
 #include "ui/imgui_include.h"
-#include "ui/insertion_parameters.h"
 #include "ui/panels.h"
 #include "ui/param_widgets.h"
 #include "ui/replay_colors.h"
@@ -195,7 +196,7 @@ void search_events_combo(ReplayState& s) {
 
 // The streaming preview: BHH15 on a background job, chunks nearest the camera first, the view
 // ray-traced from the tree built so far.
-void stream_controls(ReplayState& s, const std::string& err) {
+void stream_controls(ReplayState& s, const std::string& err, Commands& out) {
     auto& st = s.stream;
     if (st.shown) ImGui::SetNextItemOpen(true, ImGuiCond_Once);
     if (!ImGui::TreeNode("Streaming preview")) return;
@@ -209,7 +210,7 @@ void stream_controls(ReplayState& s, const std::string& err) {
                        ImGuiSliderFlags_AlwaysClamp);
     tooltip("pause after each chunk: how fast the geometry arrives");
     ImGui::BeginDisabled(!err.empty());
-    if (ImGui::Button(st.running ? "Restart" : "Start")) st.start_requested = true;
+    if (ImGui::Button(st.running ? "Restart" : "Start")) out.push(CommandKind::StreamStart);
     ImGui::EndDisabled();
     if (ImGui::IsItemHovered())
         ImGui::SetTooltip(
@@ -217,18 +218,18 @@ void stream_controls(ReplayState& s, const std::string& err) {
             "above, order aside), ray-tracing the view from the tree after every chunk");
     ImGui::SameLine();
     ImGui::BeginDisabled(!st.running);
-    if (ImGui::Button("Stop")) st.stop_requested = true;
+    if (ImGui::Button("Stop")) out.push(CommandKind::StreamStop);
     ImGui::EndDisabled();
     ImGui::SameLine();
     ImGui::BeginDisabled(!st.finished);
-    if (ImGui::Button("Add tree")) st.add_requested = true;
+    if (ImGui::Button("Add tree")) out.push(CommandKind::StreamAddStructure);
     ImGui::EndDisabled();
     tooltip("put the finished tree into the Structures list");
     if (st.shown) {
         ImGui::SameLine();
         if (ImGui::Button("Close preview")) {
             st.shown = false;
-            st.stop_requested = true;
+            out.push(CommandKind::StreamStop);
         }
         ImGui::ProgressBar(st.total ? float(double(st.inserted) / double(st.total)) : 0.0f,
                            ImVec2(-1.0f, 0.0f));
@@ -245,15 +246,8 @@ void stream_controls(ReplayState& s, const std::string& err) {
 
 }  // namespace
 
-void draw_replay_panel(ExplorerState& state) {
-    ImGui::PushStyleColor(ImGuiCol_WindowBg, ImVec4(0.07f, 0.07f, 0.09f, 1.0f));
-    const bool open = ImGui::Begin("Replay", &state.panel_open[kReplayPanel]);
-    ImGui::PopStyleColor();
-    if (!open) {
-        ImGui::End();
-        return;
-    }
-    ReplayState& s = state.replay;
+void draw_replay_panel(ReplayState& s, BvhBuildParams& params, const BuiltStructure* active,
+                       Commands& out) {
     int source = int(s.source);
     ImGui::RadioButton("BHH13 optimisation", &source, int(RecordingKind::Optimisation));
     tooltip("record the insertion-based optimisation of the active structure");
@@ -262,21 +256,21 @@ void draw_replay_panel(ExplorerState& state) {
     tooltip("record an incremental build of the whole scene");
     s.source = RecordingKind(source);
     const bool incremental_source = s.source == RecordingKind::IncrementalBuild;
-    const bool can_record = incremental_source || state.tree;
+    const bool can_record = incremental_source || (active && active->bvh());
     if (!can_record)
         ImGui::TextDisabled(
-            state.structures.active()
-                ? "the active structure is not a BVH: BHH13 optimises BVHs (make a BVH active)"
-                : "build a BVH first: BHH13 optimises the active structure");
+            active ? "the active structure is not a BVH: BHH13 optimises BVHs (make a BVH active)"
+                   : "build a BVH first: BHH13 optimises the active structure");
     if (ImGui::TreeNode(incremental_source ? "BHH15 parameters" : "BHH13 parameters")) {
-        draw_insertion_parameters(state.params, {false, incremental_source, false});
+        if (incremental_source) param_rows_widgets(incremental_param_rows(), &params.incremental);
+        param_rows_widgets(insertion_opt_param_rows(), &params.insertion);
         if (incremental_source) search_events_combo(s);
         ImGui::TreePop();
     }
-    std::string err = validate(state.params.insertion);
-    if (err.empty() && incremental_source) err = validate(state.params.incremental);
+    std::string err = validate(params.insertion);
+    if (err.empty() && incremental_source) err = validate(params.incremental);
     ImGui::BeginDisabled(!err.empty() || !can_record || s.recording);
-    if (ImGui::Button("Record")) s.record_requested = true;
+    if (ImGui::Button("Record")) out.push(CommandKind::ReplayRecord);
     ImGui::EndDisabled();
     if (ImGui::IsItemHovered())
         ImGui::SetTooltip(
@@ -286,27 +280,25 @@ void draw_replay_panel(ExplorerState& state) {
                 : "optimise a copy of the active structure's tree, recording every step (the "
                   "structure itself is unchanged)");
     if (!err.empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.4f, 1), "%s", err.c_str());
-    if (incremental_source) stream_controls(s, err);
+    if (incremental_source) stream_controls(s, err, out);
     if (s.recording) {
         ImGui::ProgressBar(s.record_progress, ImVec2(-70.0f, 0.0f));
         ImGui::SameLine();
-        if (ImGui::Button("Cancel")) s.cancel_requested = true;
+        if (ImGui::Button("Cancel")) out.push(CommandKind::ReplayCancel);
     }
     if (!s.has_recording()) {
         if (incremental_source)
             ImGui::TextDisabled("record to replay the incremental build of the scene");
         else
-            ImGui::TextDisabled(
-                "record to replay the optimisation of %s",
-                state.structures.active() ? state.structures.active()->name.c_str() : "-");
-        ImGui::End();
+            ImGui::TextDisabled("record to replay the optimisation of %s",
+                                active ? active->name.c_str() : "-");
         return;
     }
     const InsertionRecording& r = *s.rec;
     const bool incremental = s.incremental();
     if (!incremental_source)
         ImGui::SameLine();  // beside Record (incremental: below the streaming preview)
-    if (ImGui::Button("Add result as a structure")) s.add_structure_requested = true;
+    if (ImGui::Button("Add result as a structure")) out.push(CommandKind::ReplayAddStructure);
     if (ImGui::IsItemHovered())
         ImGui::SetTooltip(incremental
                               ? "put the built (compacted) tree into the Structures list"
@@ -413,7 +405,6 @@ void draw_replay_panel(ExplorerState& state) {
     }
     ImGui::Separator();
     cost_curve(s);
-    ImGui::End();
 }
 
 }  // namespace accelscope

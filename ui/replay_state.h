@@ -1,7 +1,7 @@
 #pragma once
 // What the replay panel (ui/replay_panel.cpp) edits and shows (BHH13 and BHH15, ALGORITHMS.md
 // sections 5, 6 and 9). The panel asks for a recording and moves the position; the app
-// (app/explorer_replay.h) records either the BHH13 optimisation of a copy of the active
+// (app/explorer/replay_controller.h) records either the BHH13 optimisation of a copy of the active
 // structure's tree or a BHH15 incremental build of the scene, with the parameters of the
 // Structure panel, replays the events up to the position, advances auto-play and draws the 3D
 // overlay.
@@ -21,11 +21,6 @@ struct ReplayState {
     // What Record records: BHH13 on the active tree, or BHH15 from nothing.
     RecordingKind source = RecordingKind::Optimisation;
     SearchEvents search_events = SearchEvents::Auto;
-
-    // Requests the panel raises; the app clears them.
-    bool record_requested = false;         // record (source), replacing the recording
-    bool cancel_requested = false;         // stop a recording running in the background
-    bool add_structure_requested = false;  // put the optimised / built tree into the structure list
 
     // A recording running in the background (incremental builds; set by the app).
     bool recording = false;
@@ -51,9 +46,8 @@ struct ReplayState {
 
     // Streaming preview (BHH15, ALGORITHMS.md section 6): the scene inserted on a background job
     // in chunks nearest the camera first, as geometry arriving over time, and the ray-traced view
-    // rendered from the tree built so far after each chunk (app/explorer_streaming.h).
+    // rendered from the tree built so far after each chunk (app/explorer/streaming_preview.h).
     struct Stream {
-        bool start_requested = false, stop_requested = false, add_requested = false;
         uint32_t chunks = 32;    // [1, kMaxChunks]
         float delay_ms = 50.0f;  // pause after each chunk [0, kMaxDelayMs]: the arrival rate
         uint32_t stop_after =

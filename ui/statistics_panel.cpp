@@ -1,7 +1,9 @@
 // Statistics panel: the scene, the active structure of any kind (core compute_accel_stats: the
-// common figures, then the kind's own) and the frame time.
+// figures every kind has, named as its kind row names them, then the kind's own fields) and the
+// frame time.
 #include <string>
 
+#include "core/accel/structure_kinds.h"
 #include "ui/imgui_include.h"
 #include "ui/panels.h"
 
@@ -19,48 +21,26 @@ void row(const char* name, const char* fmt, auto value) {
 
 }  // namespace
 
-void draw_statistics_panel(const ExplorerState& state) {
-    if (!ImGui::Begin("Statistics")) {
-        ImGui::End();
-        return;
+void draw_statistics_panel(const SceneInfo& scene, const BuiltStructure* active, double frame_ms) {
+    if (!ImGui::BeginTable("stats", 2, ImGuiTableFlags_RowBg)) return;
+    using ull = unsigned long long;
+    row("scene", "%s", scene.name.c_str());
+    row("triangles", "%llu", ull(scene.triangles));
+    if (active) {
+        const AccelStats& a = active->summary;
+        const StructureKindRow& k = kind_row(active->kind());
+        row("structure", "%s", active->name.c_str());
+        row(k.node_word, "%llu", ull(a.nodes));
+        row(k.leaf_word, "%llu", ull(a.leaves));
+        if (k.has_depth) row("depth", "%u", a.depth_max);
+        for (const StatField& f : a.fields)
+            if (f.in_panel) row(f.label, "%s", f.text().c_str());
+        row(k.cost_word, "%.3f", a.cost);
+        row("memory", "%.2f MiB", double(a.memory_bytes) / (1024.0 * 1024.0));
+        row("build", "%.3f s", active->seconds);
     }
-    if (ImGui::BeginTable("stats", 2, ImGuiTableFlags_RowBg)) {
-        using ull = unsigned long long;
-        row("scene", "%s", state.scene_name.c_str());
-        row("triangles", "%llu", ull(state.scene_triangles));
-        // As many rows as the BVH always had, so the View panel placed below does not cover them.
-        if (const BuiltStructure* active = state.structures.active()) {
-            const AccelStats& a = active->summary;
-            row("structure", "%s", active->name.c_str());
-            if (a.grid) {
-                row("resolution", "%s",
-                    (std::to_string(a.grid->res.x) + "x" + std::to_string(a.grid->res.y) + "x" +
-                     std::to_string(a.grid->res.z))
-                        .c_str());
-                row("non-empty cells", "%s",
-                    (std::to_string(a.leaves) + " of " + std::to_string(a.nodes)).c_str());
-                row("refs / triangle", "%.2f", a.grid->refs_per_triangle);
-                row("max refs in a cell", "%u", a.grid->max_refs);
-                row("expected cost", "%.3f", a.cost);
-            } else {
-                row("nodes", "%llu", ull(a.nodes));
-                row("leaves", "%llu", ull(a.leaves));
-                row("depth", "%u", a.depth_max);
-                if (a.bvh) row("mean leaf depth", "%.2f", a.bvh->depth_avg);
-                if (a.kd)
-                    row("dup refs / empty", "%s",
-                        (std::to_string(a.kd->duplicated_refs) + " / " +
-                         std::to_string(a.kd->empty_leaves))
-                            .c_str());
-                row("SAH cost", "%.3f", a.cost);
-            }
-            row("memory", "%.2f MiB", double(a.memory_bytes) / (1024.0 * 1024.0));
-            row("build", "%.3f s", active->seconds);
-        }
-        row("frame", "%.2f ms", state.frame_ms);
-        ImGui::EndTable();
-    }
-    ImGui::End();
+    row("frame", "%.2f ms", frame_ms);
+    ImGui::EndTable();
 }
 
 }  // namespace accelscope

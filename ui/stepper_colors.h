@@ -1,6 +1,6 @@
 #pragma once
-// The traversal stepper's colours: the 3D overlay (app/explorer_stepper.cpp) draws with them and
-// the stepper panel's legend shows them, so the two cannot disagree.
+// The traversal stepper's colours: the 3D overlay (app/explorer/stepper_controller.cpp) draws with
+// them and the stepper panel's legend shows them, so the two cannot disagree.
 #include "core/render/image.h"
 
 namespace accelscope::stepper_colors {

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "core/accel/structure_kinds.h"
 #include "core/observer/event_names.h"
 #include "core/stepper/step_explanation.h"
 #include "ui/imgui_include.h"
@@ -71,7 +72,7 @@ bool traversal_combo(const char* label, Traversal& t) {
     return changed;
 }
 
-void ray_section(StepperState& s) {
+void ray_section(StepperState& s, Commands& out) {
     switch (s.source) {
         case StepperRaySource::None:
             ImGui::TextDisabled("no ray yet");
@@ -100,7 +101,7 @@ void ray_section(StepperState& s) {
     // Secondary: from the hit of the current ray.
     const bool hit = s.a && s.a->hit.valid();
     ImGui::BeginDisabled(!hit);
-    if (ImGui::Button("Secondary from hit")) s.secondary_requested = true;
+    if (ImGui::Button("Secondary from hit")) out.push(CommandKind::StepperSecondary);
     ImGui::EndDisabled();
     ImGui::SameLine();
     int bounce = s.bounce == Bounce::Mirror ? 0 : 1;
@@ -119,7 +120,7 @@ void ray_section(StepperState& s) {
         const bool valid = s.typed_dir != glm::vec3(0.0f) && std::isfinite(s.typed_dir.x) &&
                            std::isfinite(s.typed_dir.y) && std::isfinite(s.typed_dir.z);
         ImGui::BeginDisabled(!valid);
-        if (ImGui::Button("Trace typed ray")) s.typed_requested = true;
+        if (ImGui::Button("Trace typed ray")) out.push(CommandKind::StepperTypedRay);
         ImGui::EndDisabled();
         if (!valid) {
             ImGui::SameLine();
@@ -150,8 +151,9 @@ void state_section(const char* title, const StepperState& s, const TraceRecordin
                 static_cast<unsigned long long>(st.leaves));
     ImGui::Text("box tests %llu, prim tests %llu", static_cast<unsigned long long>(st.box_tests),
                 static_cast<unsigned long long>(st.prim_tests));
-    if (rec.traversal != "stackless" && rec.traversal != "dda" && rec.traversal != "sequential" &&
-        rec.traversal != "restart" && rec.traversal != "push-down" && rec.traversal != "ropes") {
+    if (const char* no_stack = traversal_row(rec.traversal).no_stack) {
+        ImGui::TextDisabled("no stack: %s", no_stack);
+    } else {
         // Top of the stack first: the node popped next.
         ImGui::Text("stack (%zu)%s", st.stack.size(),
                     st.stack.empty() ? ": empty" : ", top first:");
@@ -161,12 +163,6 @@ void state_section(const char* title, const StepperState& s, const TraceRecordin
             ImGui::BulletText("node %u, entry t %s", it->node, t_text(it->t).c_str());
         if (st.stack.size() > size_t(kShownStack))
             ImGui::TextDisabled("  ... %zu more", st.stack.size() - size_t(kShownStack));
-    } else {
-        ImGui::TextDisabled("no stack: %s", rec.traversal == "stackless"
-                                                ? "the state and parent links say where to go"
-                                            : rec.traversal == "dda"
-                                                ? "the DDA walks cell by cell"
-                                                : "the tree is re-entered for each leaf");
     }
     if (applied > 0) {
         const Event& e = rec.events[applied - 1];
@@ -181,32 +177,22 @@ void state_section(const char* title, const StepperState& s, const TraceRecordin
 
 }  // namespace
 
-void draw_stepper_panel(ExplorerState& state) {
-    // Long text over the 3D view and other panels: an opaque background keeps it readable.
-    ImGui::PushStyleColor(ImGuiCol_WindowBg, ImVec4(0.07f, 0.07f, 0.09f, 1.0f));
-    const bool open = ImGui::Begin("Stepper", &state.panel_open[kStepperPanel]);
-    ImGui::PopStyleColor();
-    if (!open) {
-        ImGui::End();
-        return;
-    }
-    StepperState& s = state.stepper;
-    if (state.accel.empty()) {
+void draw_stepper_panel(StepperState& s, bool has_structure, bool bvh_active, Commands& out) {
+    if (!has_structure) {
         ImGui::TextDisabled("build a structure first");
-        ImGui::End();
         return;
     }
-    ray_section(s);
+    ray_section(s, out);
     ImGui::Separator();
     bool retrace = traversal_combo("traversal", s.traversal);
     retrace |= ImGui::Checkbox("any hit", &s.any_hit);
     ImGui::SameLine();
     retrace |= ImGui::Checkbox("side by side", &s.side_by_side);
     if (s.side_by_side) retrace |= traversal_combo("with", s.traversal_b);
-    if (retrace) s.retrace_requested = true;
+    if (retrace) out.push(CommandKind::StepperRetrace);
     // BVH traversals step through the active BVH; the kd-tree and grid ones through the active
     // kd-tree / grid, or one the stepper builds with default parameters.
-    if (!state.tree && (structure_of(s.traversal) == StructureKind::Bvh ||
+    if (!bvh_active && (structure_of(s.traversal) == StructureKind::Bvh ||
                         (s.side_by_side && structure_of(s.traversal_b) == StructureKind::Bvh)))
         ImGui::TextColored(ImVec4(1, 0.85f, 0.2f, 1),
                            "a BVH traversal needs a BVH as the active structure");
@@ -216,7 +202,6 @@ void draw_stepper_panel(ExplorerState& state) {
 
     if (!s.has_trace()) {
         ImGui::TextDisabled("choose a ray to step through its traversal");
-        ImGui::End();
         return;
     }
     ImGui::TextDisabled("on %s", s.structure_name.c_str());
@@ -259,13 +244,13 @@ void draw_stepper_panel(ExplorerState& state) {
                     c.steps_a ? double(c.steps_b) / double(c.steps_a) : 0.0);
         if (ImGui::BeginTable("side", 2, ImGuiTableFlags_BordersInnerV)) {
             ImGui::TableNextColumn();
-            state_section(s.a->traversal.c_str(), s, *s.a, s.state_a, s.state_a.applied);
+            state_section(traversal_name(s.a->traversal), s, *s.a, s.state_a, s.state_a.applied);
             ImGui::TableNextColumn();
-            state_section(s.b->traversal.c_str(), s, *s.b, s.state_b, s.state_b.applied);
+            state_section(traversal_name(s.b->traversal), s, *s.b, s.state_b, s.state_b.applied);
             ImGui::EndTable();
         }
     } else {
-        state_section(s.a->traversal.c_str(), s, *s.a, s.state_a, s.state_a.applied);
+        state_section(traversal_name(s.a->traversal), s, *s.a, s.state_a, s.state_a.applied);
     }
     if (s.position == end) {
         ImGui::Separator();
@@ -274,7 +259,6 @@ void draw_stepper_panel(ExplorerState& state) {
         else
             ImGui::Text("result: no hit");
     }
-    ImGui::End();
 }
 
 }  // namespace accelscope

@@ -1,14 +1,14 @@
 #pragma once
 // What the traversal stepper panel (ui/stepper_panel.cpp) edits and shows (ALGORITHMS.md sections
 // 7 and 9). The panel chooses the ray and the traversals and moves the position; the app
-// (app/explorer_stepper.h) records the traversals of the ray on the active structure, replays
-// the events up to the position, advances auto-play and draws the 3D overlay.
+// (app/explorer/stepper_controller.h) records the traversals of the ray on the active structure,
+// replays the events up to the position, advances auto-play and draws the 3D overlay.
 #include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
 
-#include "core/accel/traversal.h"
+#include "core/accel/traversals.h"
 #include "core/geometry/ray.h"
 #include "core/observer/events.h"
 #include "core/render/ray_gen.h"
@@ -20,7 +20,7 @@ namespace accelscope {
 // One recorded traversal of the stepper's ray.
 struct TraceRecording {
     StructureKind kind = StructureKind::Bvh;  // the structure it ran on (node ids are its own)
-    std::string traversal;                    // its name, as traversal_name() gives it
+    Traversal traversal = Traversal::Stack;
     std::vector<Event> events;
     Hit hit;  // the traversal's result (prim kInvalidId: no hit)
 };
@@ -37,11 +37,6 @@ struct StepperState {
     glm::vec3 typed_origin{0.0f}, typed_dir{0.0f, 0.0f, 1.0f};
     Bounce bounce = Bounce::Mirror;
     uint32_t bounce_index = 0;  // the diffuse sample number
-
-    // Requests the panel raises; the app clears them.
-    bool typed_requested = false;      // trace the typed ray
-    bool secondary_requested = false;  // trace the bounce of the current ray's hit
-    bool retrace_requested = false;    // traversals or any-hit changed: record again
 
     // Any traversal of core/accel/traversal.h: the BVH ones run on the active structure, the
     // kd-tree and grid ones on a kd-tree / grid the stepper builds for the scene (default

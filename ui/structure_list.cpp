@@ -2,40 +2,18 @@
 
 #include <algorithm>
 
+#include "core/accel/structure_kinds.h"
+
 namespace accelscope {
 
-AccelBuildParams BuiltStructure::build_params() const {
-    return AccelBuildParams{kind, params, kd_params, grid_params};
-}
-
-bool BuiltStructure::empty() const {
-    switch (kind) {
-        case StructureKind::Bvh:
-            return bvh.empty();
-        case StructureKind::Kdtree:
-            return !kd || kd->empty();
-        case StructureKind::Grid:
-            return !grid || grid->empty();
-    }
-    return true;
-}
-
-std::string structure_title(const AccelBuildParams& p) {
-    switch (p.kind) {
-        case StructureKind::Bvh:
-            return std::string("BVH ") + builder_name(p.bvh.builder);
-        case StructureKind::Kdtree:
-            return "kd-tree SAH";
-        case StructureKind::Grid:
-            return "grid";
-    }
-    return "?";
-}
+std::string structure_title(const AccelBuildParams& p) { return adapter_of(p.kind).title(p); }
 
 void StructureList::name(BuiltStructure& s) {
     s.serial = next_serial_++;
-    s.name = structure_title(s.build_params()) + " #" + std::to_string(s.serial);
-    if (s.kind == StructureKind::Bvh && !s.summary.bvh) s.summary = accel_stats_of(s.stats);
+    s.name = structure_title(s.params) + " #" + std::to_string(s.serial);
+    // A structure added without its statistics (the replay's results) gets them here.
+    if (s.summary.nodes == 0 && !s.accel.empty())
+        s.summary = compute_accel_stats(s.accel, s.cost());
 }
 
 const BuiltStructure& StructureList::add(BuiltStructure s) {

@@ -9,34 +9,22 @@
 #include <vector>
 
 #include "core/accel/accel_build.h"
-#include "core/bvh/build/build_params.h"
 #include "core/bvh/bvh.h"
-#include "core/bvh/stats/bvh_stats.h"
 
 namespace accelscope {
 
 struct BuiltStructure {
-    uint32_t serial = 0;  // unique in the list's lifetime, never reused; set by StructureList
-    std::string name;     // "BVH binned-sah #2"; set by StructureList
-    StructureKind kind = StructureKind::Bvh;
-    // kind == Bvh (the BVH panels and the BHH13 replay read these).
-    BvhBuildParams params;
-    Bvh bvh;
-    BvhStats stats;
-    // kind == Kdtree.
-    KdBuildParams kd_params;
-    std::shared_ptr<const KdTree> kd;
-    // kind == Grid.
-    GridBuildParams grid_params;
-    std::shared_ptr<const Grid> grid;
-    // Every kind's figures (ALGORITHMS.md section 1 cost per kind); set by StructureList from
-    // `stats` for a BVH added without them.
-    AccelStats summary;
-    double seconds = 0.0;  // build wall time
+    uint32_t serial = 0;      // unique in the list's lifetime, never reused; set by StructureList
+    std::string name;         // "BVH binned-sah #2"; set by StructureList
+    AccelBuildParams params;  // the kind and the settings it was built with
+    Accel accel;              // the structure, shared read-only
+    AccelStats summary;       // every kind's figures (docs/algorithms.md section 1 per kind)
+    double seconds = 0.0;     // build wall time
 
-    AccelBuildParams build_params() const;  // kind and its parameters
-    SahCost cost() const { return build_params().cost(); }
-    bool empty() const;
+    StructureKind kind() const { return params.kind; }
+    SahCost cost() const { return cost_of(params); }
+    bool empty() const { return accel.empty(); }
+    const Bvh* bvh() const { return accel.get<Bvh>(); }
 };
 
 // "BVH binned-sah", "kd-tree SAH", "grid": what was or is being built, in names and messages.

@@ -1,12 +1,14 @@
 // Structures panel: the comparison table of the built structures of every kind side by side
-// (nodes or cells, leaves or non-empty cells, depth, cost per ALGORITHMS.md section 1 for each
-// kind as AccelStats computes it, memory, build time, and the kind's own figures: duplicated
-// references and empty leaves of a kd-tree, a grid's resolution), a radio button on each name to
-// make one active and a button to delete one.
-#include <cstddef>
-#include <optional>
+// (nodes or cells, leaves or non-empty cells, depth, the cost of docs/algorithms.md section 1 for
+// each kind, memory, build time, and the columns the kinds' statistics fields name), a radio
+// button on each name to make one active and a button to delete one.
+#include <cstring>
+#include <string>
 #include <vector>
 
+#include "core/accel/structure_kinds.h"
+#include "core/bvh/build/bvh_param_table.h"
+#include "core/params/param_table.h"
 #include "ui/imgui_include.h"
 #include "ui/panels.h"
 #include "ui/param_widgets.h"
@@ -15,53 +17,42 @@ namespace accelscope {
 
 namespace {
 
-void parameters_tooltip(const BuiltStructure& s) {
-    switch (s.kind) {
-        case StructureKind::Bvh: {
-            ImGui::SetTooltip("%s  %s", builder_name(s.params.builder),
-                              parameter_summary(s.params).c_str());
-            break;
-        }
-        case StructureKind::Kdtree: {
-            const KdBuildParams& p = s.kd_params;
-            ImGui::SetTooltip("K_T %.3f  K_I %.3f  empty bonus %.3f  max depth %u%s  min leaf %u%s",
-                              p.cost.kt, p.cost.ki, p.empty_bonus, p.max_depth,
-                              p.max_depth == 0 ? " (auto)" : "", p.min_leaf,
-                              p.ropes ? "  ropes" : "");
-            break;
-        }
-        case StructureKind::Grid: {
-            const GridBuildParams& p = s.grid_params;
-            ImGui::SetTooltip("lambda %.2f  max resolution %u  %s overlap", p.lambda,
-                              p.max_resolution, p.exact_overlap ? "exact" : "bounding-box");
-            break;
+// The used parameters of a structure, "name value" each, as its tooltip.
+std::string parameters_text(const BuiltStructure& s) {
+    const StructureAdapter& a = adapter_of(s.kind());
+    const void* owner = a.settings(s.params);
+    std::string text;
+    for (const ParamSection& sec : a.param_sections()) {
+        if (!section_used(sec, owner)) continue;
+        const void* o = section_owner(sec, owner);
+        for (const ParamRow& r : sec.rows) {
+            if (!param_used(r, o)) continue;
+            char value[64];
+            if (r.type == ParamType::Choice)
+                std::snprintf(value, sizeof value, "%s", choice_name(r, o));
+            else if (r.type == ParamType::Bool)
+                std::snprintf(value, sizeof value, "%s", param_value(r, o) != 0.0 ? "on" : "off");
+            else
+                std::snprintf(value, sizeof value, "%.6g", param_value(r, o));
+            text += (text.empty() ? "" : "  ");
+            text += r.label;
+            text += ' ';
+            text += value;
         }
     }
+    return text;
 }
 
 }  // namespace
 
-void draw_structures_panel(ExplorerState& state) {
-    if (!ImGui::Begin("Structures")) {
-        ImGui::End();
-        return;
-    }
-    StructureList& list = state.structures;
+void draw_structures_panel(const StructureList& list, Commands& out) {
     if (list.empty()) ImGui::TextDisabled("nothing built yet: press Build in the Structure panel");
     constexpr ImGuiTableFlags kFlags =
         ImGuiTableFlags_RowBg | ImGuiTableFlags_Borders | ImGuiTableFlags_SizingFixedFit;
-    std::optional<size_t> remove, activate;
-    // The kd-tree and grid columns only when such a structure is in the list; units sit in the
-    // headers and the radio button carries the name, so BVHs, kd-trees and grids together fit
-    // the panel's default width (tests/ui/test_structures_table.cpp).
-    bool has_kd = false, has_grid = false;
-    for (const BuiltStructure& s : list.items()) {
-        has_kd |= s.summary.kd.has_value();
-        has_grid |= s.summary.grid.has_value();
-    }
     struct Column {
         const char* name;
         const char* tip;
+        const char* field = nullptr;  // a kind's statistics field
     };
     std::vector<Column> cols = {
         {"structure", "the radio button makes a structure active; hover a name for its parameters"},
@@ -69,81 +60,71 @@ void draw_structures_panel(ExplorerState& state) {
         {"leaves", "leaves (grid: non-empty cells)"},
         {"depth", "deepest leaf"},
         {"cost",
-         "SAH cost of a tree, expected cost of a random line for a grid (ALGORITHMS.md section 1)"},
+         "SAH cost of a tree, expected cost of a random line for a grid "
+         "(docs/algorithms.md section 1)"},
         {"MiB", "memory in MiB"},
         {"build s", "build time in seconds"}};
-    if (has_kd) {
-        cols.push_back({"dup refs", "kd-tree: primitive references beyond one per primitive"});
-        cols.push_back({"empty", "kd-tree: leaves without primitives"});
-    }
-    if (has_grid) cols.push_back({"grid res", "grid: cells per axis"});
+    // The kinds' own columns, when a structure in the list has them; units sit in the headers and
+    // the radio button carries the name, so BVHs, kd-trees and grids together fit the strip.
+    for (const BuiltStructure& s : list.items())
+        for (const StatField& f : s.summary.fields) {
+            if (!f.column) continue;
+            bool have = false;
+            for (const Column& c : cols) have |= c.field && std::strcmp(c.field, f.key) == 0;
+            if (!have) cols.push_back({f.column, f.column_tip ? f.column_tip : f.label, f.key});
+        }
     cols.push_back({"", "delete the structure"});
-    if (!list.empty() &&
-        ImGui::BeginTable("structures", int(cols.size()), kFlags | ImGuiTableFlags_ScrollX)) {
-        for (const Column& c : cols) ImGui::TableSetupColumn(c.name);
-        ImGui::TableNextRow(ImGuiTableRowFlags_Headers);
-        for (size_t c = 0; c < cols.size(); ++c) {
-            ImGui::TableSetColumnIndex(int(c));
-            ImGui::TableHeader(cols[c].name);
-            tooltip(cols[c].tip);
-        }
-        using ull = unsigned long long;
-        for (size_t i = 0; i < list.size(); ++i) {
-            const BuiltStructure& s = list.items()[i];
-            ImGui::PushID(int(s.serial));
-            ImGui::TableNextRow();
-            ImGui::TableNextColumn();
-            if (ImGui::RadioButton(s.name.c_str(), i == list.active_index())) activate = i;
-            if (ImGui::IsItemHovered()) parameters_tooltip(s);
-            const AccelStats& a = s.summary;
-            ImGui::TableNextColumn();
-            ImGui::Text("%llu", ull(a.nodes));
-            ImGui::TableNextColumn();
-            ImGui::Text("%llu", ull(a.leaves));
-            if (a.grid && ImGui::IsItemHovered()) ImGui::SetTooltip("non-empty cells");
-            ImGui::TableNextColumn();
-            if (a.grid)
-                ImGui::TextDisabled("-");
-            else
-                ImGui::Text("%u", a.depth_max);
-            ImGui::TableNextColumn();
-            ImGui::Text("%.3f", a.cost);
-            if (a.grid && ImGui::IsItemHovered())
-                ImGui::SetTooltip(
-                    "expected cost of a random line: K_T * cells + K_I * references stabbed");
-            ImGui::TableNextColumn();
-            ImGui::Text("%.2f", double(a.memory_bytes) / (1024.0 * 1024.0));
-            ImGui::TableNextColumn();
-            ImGui::Text("%.3f", s.seconds);
-            if (has_kd) {
-                ImGui::TableNextColumn();
-                if (a.kd)
-                    ImGui::Text("%llu", ull(a.kd->duplicated_refs));
-                else
-                    ImGui::TextDisabled("-");
-                ImGui::TableNextColumn();
-                if (a.kd)
-                    ImGui::Text("%llu", ull(a.kd->empty_leaves));
-                else
-                    ImGui::TextDisabled("-");
-            }
-            if (has_grid) {
-                ImGui::TableNextColumn();
-                if (a.grid)
-                    ImGui::Text("%ux%ux%u", a.grid->res.x, a.grid->res.y, a.grid->res.z);
-                else
-                    ImGui::TextDisabled("-");
-            }
-            ImGui::TableNextColumn();
-            if (ImGui::SmallButton("delete")) remove = i;
-            ImGui::PopID();
-        }
-        ImGui::EndTable();
+    if (list.empty() ||
+        !ImGui::BeginTable("structures", int(cols.size()), kFlags | ImGuiTableFlags_ScrollX))
+        return;
+    for (const Column& c : cols) ImGui::TableSetupColumn(c.name);
+    ImGui::TableNextRow(ImGuiTableRowFlags_Headers);
+    for (size_t c = 0; c < cols.size(); ++c) {
+        ImGui::TableSetColumnIndex(int(c));
+        ImGui::TableHeader(cols[c].name);
+        tooltip(cols[c].tip);
     }
-    // After the table, so the rows drawn this frame match the list they were drawn from.
-    if (activate) list.set_active(*activate);
-    if (remove) list.remove(*remove);
-    ImGui::End();
+    using ull = unsigned long long;
+    for (size_t i = 0; i < list.size(); ++i) {
+        const BuiltStructure& s = list.items()[i];
+        const StructureKindRow& k = kind_row(s.kind());
+        ImGui::PushID(int(s.serial));
+        ImGui::TableNextRow();
+        ImGui::TableNextColumn();
+        if (ImGui::RadioButton(s.name.c_str(), i == list.active_index()))
+            out.push(CommandKind::ActivateStructure, i);
+        if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", parameters_text(s).c_str());
+        const AccelStats& a = s.summary;
+        ImGui::TableNextColumn();
+        ImGui::Text("%llu", ull(a.nodes));
+        ImGui::TableNextColumn();
+        ImGui::Text("%llu", ull(a.leaves));
+        if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", k.leaf_word);
+        ImGui::TableNextColumn();
+        if (k.has_depth)
+            ImGui::Text("%u", a.depth_max);
+        else
+            ImGui::TextDisabled("-");
+        ImGui::TableNextColumn();
+        ImGui::Text("%.3f", a.cost);
+        if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", k.cost_word);
+        ImGui::TableNextColumn();
+        ImGui::Text("%.2f", double(a.memory_bytes) / (1024.0 * 1024.0));
+        ImGui::TableNextColumn();
+        ImGui::Text("%.3f", s.seconds);
+        for (const Column& c : cols) {
+            if (!c.field) continue;
+            ImGui::TableNextColumn();
+            if (const StatField* f = a.field(c.field))
+                ImGui::TextUnformatted(f->text().c_str());
+            else
+                ImGui::TextDisabled("-");
+        }
+        ImGui::TableNextColumn();
+        if (ImGui::SmallButton("delete")) out.push(CommandKind::DeleteStructure, i);
+        ImGui::PopID();
+    }
+    ImGui::EndTable();
 }
 
 }  // namespace accelscope

@@ -5,9 +5,9 @@
 #include "core/render/color_map.h"
 #include "core/render/render_modes.h"
 #include "render/mesh_renderer.h"
-#include "ui/active_structure.h"
 #include "ui/imgui_include.h"
 #include "ui/panels.h"
+#include "ui/param_widgets.h"
 
 namespace accelscope {
 
@@ -35,64 +35,59 @@ void draw_heatmap_bar(const char* label, uint32_t scale) {
 
 }  // namespace
 
-void draw_view_panel(ExplorerState& state) {
-    if (!ImGui::Begin("View")) {
-        ImGui::End();
-        return;
-    }
-    ImGui::Checkbox("ray traced", &state.raytrace);
-    if (ImGui::IsItemHovered()) ImGui::SetTooltip("show the CPU ray tracer's image of this camera");
-    if (state.raytrace) {
-        if (ImGui::BeginCombo("mode", render_mode_name(state.raytrace_mode))) {
+void draw_view_panel(ViewState& v, const ViewStatus& status, bool has_selection, Commands& out) {
+    ImGui::Checkbox("ray traced", &v.raytrace);
+    tooltip("show the CPU ray tracer's image of this camera");
+    if (v.raytrace) {
+        if (ImGui::BeginCombo("mode", render_mode_name(v.raytrace_mode))) {
             for (RenderMode m : render_modes())
-                if (ImGui::Selectable(render_mode_name(m), m == state.raytrace_mode))
-                    state.raytrace_mode = m;
+                if (ImGui::Selectable(render_mode_name(m), m == v.raytrace_mode))
+                    v.raytrace_mode = m;
             ImGui::EndCombo();
         }
-        if (state.raytrace_running)
-            ImGui::ProgressBar(float(state.raytrace_progress), ImVec2(-1, 0), "tracing");
+        if (status.raytrace_running)
+            ImGui::ProgressBar(float(status.raytrace_progress), ImVec2(-1, 0), "tracing");
         else
             ImGui::TextDisabled("traced");
-        if (state.raytrace_pass_scale > 1)
-            ImGui::TextDisabled("showing the 1/%u resolution pass", state.raytrace_pass_scale);
-        if (is_heatmap(state.raytrace_mode))
-            draw_heatmap_bar(heatmap_label(state.raytrace_mode), state.raytrace_scale);
+        if (status.raytrace_pass_scale > 1)
+            ImGui::TextDisabled("showing the 1/%u resolution pass", status.raytrace_pass_scale);
+        if (is_heatmap(v.raytrace_mode))
+            draw_heatmap_bar(heatmap_label(v.raytrace_mode), status.raytrace_scale);
     }
     // The raster mesh options; the ray tracer draws the mesh itself.
-    ImGui::BeginDisabled(state.raytrace);
-    ImGui::Checkbox("mesh", &state.view.show_mesh);
+    ImGui::BeginDisabled(v.raytrace);
+    ImGui::Checkbox("mesh", &v.view.show_mesh);
     ImGui::SameLine();
-    ImGui::Checkbox("wireframe", &state.view.wireframe);
-    int shading = state.view.smooth ? 1 : 0;
+    ImGui::Checkbox("wireframe", &v.view.wireframe);
+    int shading = v.view.smooth ? 1 : 0;
     ImGui::RadioButton("flat", &shading, 0);
     ImGui::SameLine();
     ImGui::RadioButton("smooth", &shading, 1);
-    state.view.smooth = shading == 1;
-    ImGui::ColorEdit3("background", &state.view.background.x, ImGuiColorEditFlags_NoInputs);
-    ImGui::Checkbox("simplified mesh while moving", &state.view.lod_while_moving);
+    v.view.smooth = shading == 1;
+    ImGui::ColorEdit3("background", &v.view.background.x, ImGuiColorEditFlags_NoInputs);
+    ImGui::Checkbox("simplified mesh while moving", &v.view.lod_while_moving);
     if (ImGui::IsItemHovered())
         ImGui::SetTooltip(
             "meshes over %zu triangles are drawn as a clustered stand-in of at most %zu triangles\n"
             "while the camera moves, and in full as soon as it stops",
             MeshRenderer::kLodThreshold, MeshRenderer::kLodTriangles);
     ImGui::EndDisabled();
-    if (ImGui::Button("Reset camera")) state.reset_camera_requested = true;
+    if (ImGui::Button("Reset camera")) out.push(CommandKind::ResetCamera);
     ImGui::SameLine();
-    if (ImGui::Button("Frame all")) state.frame_all_requested = true;
+    if (ImGui::Button("Frame all")) out.push(CommandKind::FrameAll);
     ImGui::SameLine();
-    ImGui::BeginDisabled(!has_selection(state));
-    if (ImGui::Button("Frame selection")) state.frame_selection_requested = true;
+    ImGui::BeginDisabled(!has_selection);
+    if (ImGui::Button("Frame selection")) out.push(CommandKind::FrameSelection);
     ImGui::EndDisabled();
-    ImGui::Checkbox("fly camera", &state.fly_camera);
-    if (state.fly_camera) {
+    ImGui::Checkbox("fly camera", &v.fly_camera);
+    if (v.fly_camera) {
         ImGui::TextDisabled("WASD: move, Q/E: down/up");
         ImGui::TextDisabled("right drag: look, wheel: zoom");
     } else {
         ImGui::TextDisabled("left drag: orbit, right drag: pan");
         ImGui::TextDisabled("wheel: zoom");
     }
-    ImGui::TextDisabled("F12: screenshot");
-    ImGui::End();
+    ImGui::TextDisabled("F12: screenshot, Tab: hide the panels");
 }
 
 }  // namespace accelscope

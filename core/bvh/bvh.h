@@ -19,6 +19,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/accel/structure_kind.h"
 #include "core/geometry/aabb.h"
 #include "core/geometry/ray.h"
 #include "core/huge_page_allocator.h"
@@ -61,6 +62,11 @@ struct Bvh {
     }
     // Recomputes parents[] from the child links.
     void compute_parents();
+};
+
+template <>
+struct StructureTraits<Bvh> {
+    static constexpr StructureKind kind = StructureKind::Bvh;
 };
 
 }  // namespace accelscope

@@ -13,6 +13,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/accel/structure_kind.h"
 #include "core/geometry/aabb.h"
 #include "core/huge_page_allocator.h"
 
@@ -72,6 +73,11 @@ struct Grid {
     size_t memory_bytes() const {
         return cell_start.size() * sizeof(uint32_t) + refs.size() * sizeof(uint32_t);
     }
+};
+
+template <>
+struct StructureTraits<Grid> {
+    static constexpr StructureKind kind = StructureKind::Grid;
 };
 
 }  // namespace accelscope

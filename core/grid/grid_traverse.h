@@ -183,4 +183,22 @@ inline bool intersect_any_grid(const Grid& g, const Triangle* tris, const Ray& r
     return intersect_any_grid(g, tris, ray, mb, obs);
 }
 
+// The traversal table's entry (core/accel/traversals.cpp). The mailbox is a per-primitive stamp,
+// so each thread has its own.
+struct GridDdaTraversal {
+    using Structure = Grid;
+    static GridMailbox& mailbox() {
+        thread_local GridMailbox mb;
+        return mb;
+    }
+    template <class O>
+    static bool closest(const Grid& g, const Triangle* t, const Ray& r, Hit& h, O& o) {
+        return intersect_closest_grid(g, t, r, h, mailbox(), o);
+    }
+    template <class O>
+    static bool any(const Grid& g, const Triangle* t, const Ray& r, O& o) {
+        return intersect_any_grid(g, t, r, mailbox(), o);
+    }
+};
+
 }  // namespace accelscope

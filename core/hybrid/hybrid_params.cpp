@@ -2,6 +2,8 @@
 
 #include <sstream>
 
+#include "core/bvh/build/bvh_param_table.h"
+
 namespace accelscope {
 
 const char* ray_kind_name(HybridRayKind k) {

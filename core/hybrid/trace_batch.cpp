@@ -42,7 +42,7 @@ void trace_bvh_batch(const Bvh& bvh, const Scene& scene, const std::vector<Ray>&
     hits.assign(rays.size(), Hit{});
     const Triangle* tris = scene.triangles.data();
     for_each_chunk(rays.size(), [&](size_t begin, size_t end) {
-        for (size_t i = begin; i < end; ++i) intersect_closest(bvh, tris, rays[i], hits[i]);
+        for (size_t i = begin; i < end; ++i) intersect_closest_stack(bvh, tris, rays[i], hits[i]);
     });
 }
 

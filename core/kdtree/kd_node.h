@@ -21,6 +21,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/accel/structure_kind.h"
 #include "core/geometry/aabb.h"
 #include "core/geometry/ray.h"
 
@@ -68,6 +69,11 @@ struct KdTree {
         return ropes.size() * sizeof(ropes[0]) + voxels.size() * sizeof(Aabb);
     }
     size_t memory_bytes() const { return nodes_bytes() + ropes_bytes(); }
+};
+
+template <>
+struct StructureTraits<KdTree> {
+    static constexpr StructureKind kind = StructureKind::Kdtree;
 };
 
 }  // namespace accelscope

@@ -20,4 +20,18 @@ inline bool intersect_closest_kd_pushdown(const KdTree& tree, const Triangle* tr
     return intersect_closest_kd_pushdown(tree, tris, ray, hit, obs);
 }
 
+// The traversal table's entry (core/accel/traversals.cpp); any-hit queries of every kd-tree
+// traversal use the recursive traversal's walk.
+struct KdPushDownTraversal {
+    using Structure = KdTree;
+    template <class O>
+    static bool closest(const KdTree& k, const Triangle* t, const Ray& r, Hit& h, O& o) {
+        return intersect_closest_kd_pushdown(k, t, r, h, o);
+    }
+    template <class O>
+    static bool any(const KdTree& k, const Triangle* t, const Ray& r, O& o) {
+        return intersect_any_kd_recursive(k, t, r, o);
+    }
+};
+
 }  // namespace accelscope

@@ -159,4 +159,18 @@ bool intersect_any_kd_recursive(const KdTree& tree, const Triangle* tris, const 
     return found;
 }
 
+// The traversal table's entry (core/accel/traversals.cpp); any-hit queries of every kd-tree
+// traversal use the recursive traversal's walk.
+struct KdRecursiveTraversal {
+    using Structure = KdTree;
+    template <class O>
+    static bool closest(const KdTree& k, const Triangle* t, const Ray& r, Hit& h, O& o) {
+        return intersect_closest_kd_recursive(k, t, r, h, o);
+    }
+    template <class O>
+    static bool any(const KdTree& k, const Triangle* t, const Ray& r, O& o) {
+        return intersect_any_kd_recursive(k, t, r, o);
+    }
+};
+
 }  // namespace accelscope

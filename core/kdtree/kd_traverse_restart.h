@@ -6,6 +6,7 @@
 // The push-down variant (section 4.2, kd_traverse_pushdown.h) restarts instead at the deepest
 // node met so far whose subtree contains the whole remaining segment [t_min, t_end].
 #include "core/kdtree/kd_traverse_common.h"
+#include "core/kdtree/kd_traverse_recursive.h"
 
 namespace accelscope {
 
@@ -51,5 +52,19 @@ inline bool intersect_closest_kd_restart(const KdTree& tree, const Triangle* tri
     NullObserver obs;
     return intersect_closest_kd_restart(tree, tris, ray, hit, obs);
 }
+
+// The traversal table's entry (core/accel/traversals.cpp); any-hit queries of every kd-tree
+// traversal use the recursive traversal's walk.
+struct KdRestartTraversal {
+    using Structure = KdTree;
+    template <class O>
+    static bool closest(const KdTree& k, const Triangle* t, const Ray& r, Hit& h, O& o) {
+        return intersect_closest_kd_restart(k, t, r, h, o);
+    }
+    template <class O>
+    static bool any(const KdTree& k, const Triangle* t, const Ray& r, O& o) {
+        return intersect_any_kd_recursive(k, t, r, o);
+    }
+};
 
 }  // namespace accelscope

@@ -12,6 +12,7 @@
 // near faces at or before t, its far faces after t, and the Z side for a ray in one of its
 // faces); if the check fails the step restarts at the root, which is always right.
 #include "core/kdtree/kd_traverse_common.h"
+#include "core/kdtree/kd_traverse_recursive.h"
 
 namespace accelscope {
 
@@ -85,5 +86,19 @@ inline bool intersect_closest_kd_ropes(const KdTree& tree, const Triangle* tris,
     NullObserver obs;
     return intersect_closest_kd_ropes(tree, tris, ray, hit, obs);
 }
+
+// The traversal table's entry (core/accel/traversals.cpp); any-hit queries of every kd-tree
+// traversal use the recursive traversal's walk.
+struct KdRopesTraversal {
+    using Structure = KdTree;
+    template <class O>
+    static bool closest(const KdTree& k, const Triangle* t, const Ray& r, Hit& h, O& o) {
+        return intersect_closest_kd_ropes(k, t, r, h, o);
+    }
+    template <class O>
+    static bool any(const KdTree& k, const Triangle* t, const Ray& r, O& o) {
+        return intersect_any_kd_recursive(k, t, r, o);
+    }
+};
 
 }  // namespace accelscope

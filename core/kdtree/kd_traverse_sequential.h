@@ -6,6 +6,7 @@
 // selects the far side, kd_traverse_common.h) instead of nudging a point in space by an epsilon,
 // so a leaf is never skipped however thin it is, and the walk always progresses.
 #include "core/kdtree/kd_traverse_common.h"
+#include "core/kdtree/kd_traverse_recursive.h"
 
 namespace accelscope {
 
@@ -33,5 +34,19 @@ inline bool intersect_closest_kd_sequential(const KdTree& tree, const Triangle* 
     NullObserver obs;
     return intersect_closest_kd_sequential(tree, tris, ray, hit, obs);
 }
+
+// The traversal table's entry (core/accel/traversals.cpp); any-hit queries of every kd-tree
+// traversal use the recursive traversal's walk.
+struct KdSequentialTraversal {
+    using Structure = KdTree;
+    template <class O>
+    static bool closest(const KdTree& k, const Triangle* t, const Ray& r, Hit& h, O& o) {
+        return intersect_closest_kd_sequential(k, t, r, h, o);
+    }
+    template <class O>
+    static bool any(const KdTree& k, const Triangle* t, const Ray& r, O& o) {
+        return intersect_any_kd_recursive(k, t, r, o);
+    }
+};
 
 }  // namespace accelscope

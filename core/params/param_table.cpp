@@ -84,7 +84,6 @@ const char* param_name(const ParamRow& row) { return row.flag ? row.flag : row.k
 std::string param_range_text(const ParamRow& row, std::span<const ParamRow> siblings) {
     if (!numeric(row.type)) return {};
     std::ostringstream s = number_stream();
-    if (row.zero_means) s << "0 (" << row.zero_means << ") or ";
     s << (row.lo_open ? "(" : "[") << row.lo << ", ";
     const ParamRow* hi = row.hi_key ? find_row(siblings, row.hi_key) : nullptr;
     if (hi)
@@ -92,6 +91,7 @@ std::string param_range_text(const ParamRow& row, std::span<const ParamRow> sibl
     else
         s << row.hi;
     s << (row.hi_open ? ")" : "]");
+    if (row.zero_means) s << " (or 0: " << row.zero_means << ")";
     return s.str();
 }
 
@@ -105,7 +105,7 @@ std::string validate_params(std::span<const ParamRow> rows, const void* owner) {
             std::string valid;
             for (size_t i = 0; i < n; ++i)
                 if (!row.allowed || row.allowed(uint8_t(i)))
-                    valid += (valid.empty() ? "" : ", ") + std::string(row.choices()[i]);
+                    valid.append(valid.empty() ? "" : ", ").append(row.choices()[i]);
             return std::string(param_name(row)) + " = " + choice_name(row, owner) +
                    " is not a valid choice; valid: " + valid;
         }
@@ -117,9 +117,12 @@ std::string validate_params(std::span<const ParamRow> rows, const void* owner) {
         const bool hi_ok = row.hi_open ? v < hi : v <= hi;
         if (lo_ok && hi_ok) continue;  // NaN fails both
         std::ostringstream s = number_stream();
-        s << param_name(row) << " = " << v << " is outside the valid range "
-          << param_range_text(row, rows);
-        if (hi_row) s << " = " << hi;
+        s << param_name(row) << " = " << v << " is outside the valid range ";
+        if (hi_row)  // the upper end named and given: "[1, max-leaf = 4]"
+            s << (row.lo_open ? "(" : "[") << row.lo << ", " << param_name(*hi_row) << " = " << hi
+              << (row.hi_open ? ")" : "]");
+        else
+            s << param_range_text(row, rows);
         return s.str();
     }
     return {};

@@ -80,7 +80,7 @@ const char* choice_name(const ParamRow& row, const void* owner);
 // The row's name in messages: its flag, else its key.
 const char* param_name(const ParamRow& row);
 
-// "[1, 1048576]", "(0, 1024]", "[1, max-leaf]", "0 (automatic) or [1, 64]"; empty for a bool.
+// "[1, 1048576]", "(0, 1024]", "[1, max-leaf]", "[1, 64] (or 0: automatic)"; empty for a bool.
 std::string param_range_text(const ParamRow& row, std::span<const ParamRow> siblings);
 
 // The first row out of its range, as "max-leaf = 0 is outside the valid range [1, 1048576]";

@@ -4,6 +4,8 @@
 
 #include <glm/gtc/constants.hpp>
 
+#include "core/accel/traversals.h"
+
 namespace accelscope {
 
 std::vector<Ray> make_primary_rays(const Camera& camera, uint32_t width, uint32_t height) {
@@ -61,7 +63,7 @@ Ray bounce_ray(const Scene& scene, const Ray& incoming, const Hit& hit, Bounce k
 std::vector<Ray> make_diffuse_rays(const Scene& scene, const Accel& accel,
                                    const std::vector<Ray>& primary, uint32_t seed) {
     std::vector<Hit> hits(primary.size());
-    const Traversal t = default_traversal(accel.kind);
+    const Traversal t = default_traversal(accel.kind());
     tbb::parallel_for(size_t(0), primary.size(), [&](size_t i) {
         intersect_closest(accel, t, scene.triangles.data(), primary[i], hits[i]);
     });

@@ -3,6 +3,7 @@
 #include <vector>
 
 #include "core/accel/accel.h"
+#include "core/bvh/bvh.h"
 #include "core/render/camera.h"
 #include "core/scene/scene.h"
 

@@ -22,28 +22,11 @@ bool same_settings(const RenderSettings& a, const RenderSettings& b) {
 
 }  // namespace
 
-namespace {
-
-const void* structure_ptr(const Accel& a) {
-    switch (a.kind) {
-        case StructureKind::Bvh:
-            return a.bvh.get();
-        case StructureKind::Kdtree:
-            return a.kd.get();
-        case StructureKind::Grid:
-            return a.grid.get();
-    }
-    return nullptr;
-}
-
-}  // namespace
-
 bool RaytraceJob::request(const Scene& scene, Accel accel, const RenderSettings& settings) {
-    if (last_ && last_structure_ == structure_ptr(accel) && same_settings(*last_, settings))
-        return false;
+    if (last_ && last_structure_ == accel.data() && same_settings(*last_, settings)) return false;
     cancel();
     last_ = settings;
-    last_structure_ = structure_ptr(accel);
+    last_structure_ = accel.data();
     progress_ = 0.0;
     passes_done_ = 0;
     running_ = true;

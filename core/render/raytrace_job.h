@@ -39,7 +39,7 @@ class RaytraceJob {
     // settings and tree of the render running or last finished. Returns whether it started one.
     bool request(const Scene& scene, std::shared_ptr<const Bvh> bvh,
                  const RenderSettings& settings) {
-        return request(scene, Accel{StructureKind::Bvh, std::move(bvh), {}, {}}, settings);
+        return request(scene, Accel::of(std::move(bvh)), settings);
     }
     // The same over a structure of any kind (shared: the job holds it while rendering).
     bool request(const Scene& scene, Accel accel, const RenderSettings& settings);

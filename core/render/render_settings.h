@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "core/accel/traversal.h"
+#include "core/accel/traversals.h"
 #include "core/render/camera.h"
 #include "core/render/image.h"
 #include "core/render/render_modes.h"

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <vector>
 
+#include "core/accel/traversals.h"
 #include "core/render/pixel_shading.h"
 #include "core/render/tile_loop.h"
 
@@ -17,11 +18,16 @@ TileLoopResult trace_primary(const Scene& scene, const Accel& accel, const Rende
                              const JobControl& job, std::vector<PixelSample>& samples) {
     const Triangle* tris = scene.triangles.data();
     const CameraRays pixel_ray(s.camera, s.width, s.height);
+    const TraversalEntries& run = traversal_for(accel, s.traversal).run;
+    const void* structure = accel.data();
     return for_each_pixel_tiled(s.width, s.height, s.tile, job, [&](uint32_t x, uint32_t y) {
         const Ray ray = pixel_ray(x, y);
         Hit hit;
         Observer obs;
-        intersect_closest(accel, s.traversal, tris, ray, hit, obs);
+        if constexpr (Observer::kEnabled)
+            run.closest_counted(structure, tris, ray, hit, obs);
+        else
+            run.closest(structure, tris, ray, hit);
         PixelSample& out = samples[size_t(y) * s.width + x];
         out.t = hit.t;
         out.prim = hit.prim;

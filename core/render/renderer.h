@@ -3,6 +3,7 @@
 // traced tile by tile with oneTBB (tile_loop.h), shaded in the selected mode (pixel_shading.h). The
 // GUI's CPU view, `accelscope render` and the tests all call render().
 #include "core/accel/accel.h"
+#include "core/bvh/bvh.h"
 #include "core/job.h"
 #include "core/render/render_settings.h"
 #include "core/scene/scene.h"

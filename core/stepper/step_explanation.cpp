@@ -2,6 +2,7 @@
 
 #include <cstdio>
 
+#include "core/accel/traversals.h"
 #include "core/observer/event_names.h"
 
 namespace accelscope {
@@ -12,92 +13,6 @@ std::string num(float v) {
     char buf[32];
     std::snprintf(buf, sizeof buf, "%.6g", double(v));
     return buf;
-}
-
-// The kd-tree and grid traversals (ALGORITHMS.md sections 2 and 3; their events in
-// core/kdtree/kd_traverse_*.h and core/grid/grid_traverse.h).
-std::string explain_other_enter(std::string_view traversal, VisitState s) {
-    if (traversal == "dda")
-        return s == VisitState::Root
-                   ? "The ray enters the grid's box: locate the cell holding the entry point."
-                   : "3D-DDA step (Amanatides & Woo): into the neighbour cell across the face the "
-                     "ray "
-                     "leaves through first. Test the cell's triangles, skipping any the mailbox "
-                     "says "
-                     "this ray has tested already; a hit inside this cell ends the walk, a hit "
-                     "beyond "
-                     "its exit may still be beaten by a later cell.";
-    if (s == VisitState::Root) {
-        if (traversal == "sequential")
-            return "Point location (Kaplan): descend from the root to the leaf containing the "
-                   "current "
-                   "point of the ray, choosing at each node the side of the split plane it lies "
-                   "on.";
-        if (traversal == "restart")
-            return "kd-restart (Foley & Sugerman): start again at the root with t_min moved to the "
-                   "exit of the last leaf; no stack is kept.";
-        if (traversal == "push-down")
-            return "kd-push-down: restart from the deepest node whose voxel contained the whole "
-                   "remaining segment, not from the root.";
-        return "Start at the root: clip the ray to the scene box, giving [t_entry, t_exit].";
-    }
-    if (s == VisitState::FromSibling && traversal == "ropes")
-        return "Followed the exit face's rope to the neighbour node; descend from it to the leaf "
-               "that "
-               "contains the exit point.";
-    if (s == VisitState::FromStack)
-        return "Popped the far child with its exit point: the near part of the segment produced no "
-               "closer hit, so the far part is searched now.";
-    return "Descend to the child on the ray's side of the split plane (the near child first when "
-           "the segment crosses the plane).";
-}
-
-std::string explain_enter(std::string_view traversal, VisitState s) {
-    const bool stackless = traversal == "stackless";
-    const bool axis = traversal == "stack-axis";
-    const bool bvh = stackless || axis || traversal == "stack";
-    if (!bvh) return explain_other_enter(traversal, s);
-    switch (s) {
-        case VisitState::Root:
-            return "Start at the root: test the ray against the root's box. If it misses, the ray "
-                   "misses everything in the structure and the traversal ends.";
-        case VisitState::FromParent:
-            if (stackless)
-                return "fromParent: reached from the parent as its near child (near = the child "
-                       "on the side the ray direction points to along the parent's split axis). "
-                       "Test this box, culled by the closest hit. Miss, or a leaf once its "
-                       "primitives are tested: go to the sibling (fromSibling). Inner node hit: "
-                       "descend to its near child (fromParent).";
-            if (axis)
-                return "Visited as the near child (by the ray direction's sign on the parent's "
-                       "split axis). Test this box, culled by the closest hit. Inner node hit: "
-                       "push the far child and visit the near one. Leaf hit: test its "
-                       "primitives. Miss or leaf done: pop the next node from the stack.";
-            return "Descended to the nearer of the parent's hit children (ordered by entry "
-                   "distance; its box was tested at the parent). Inner node: test both child "
-                   "boxes, visit the nearer hit one, push the farther. Leaf: test its "
-                   "primitives, then pop.";
-        case VisitState::FromSibling:
-            return "fromSibling: reached from the near sibling, whose whole subtree is finished. "
-                   "Test this box, culled by the closest hit (which may have shrunk in the "
-                   "sibling's subtree). Miss, or a leaf once tested: go up to the parent "
-                   "(fromChild). Inner node hit: descend to its near child (fromParent).";
-        case VisitState::FromChild:
-            return "fromChild: climbing back up from a finished child; no box test. At the root "
-                   "the traversal is done. If the child we came from was this node's near child, "
-                   "its far child is still to do: go to it (fromSibling). Otherwise this node is "
-                   "finished too: go up to its parent (fromChild). These climbs are the extra "
-                   "steps the stack-less traversal pays for keeping no stack (HDW11).";
-        case VisitState::FromStack:
-            if (axis)
-                return "Popped from the stack: the far child of an earlier node whose near "
-                       "subtree is finished. Its box is tested only now, so it is culled by any "
-                       "hit found meanwhile (the same test, at the same moment, as the stack-less "
-                       "traversal's fromSibling step).";
-            return "Popped from the stack: a farther child deferred at its parent. Its entry "
-                   "distance was checked against the closest hit when popped; visit it.";
-    }
-    return "Entered a node.";
 }
 
 }  // namespace
@@ -139,10 +54,13 @@ std::string explain_kd_case(KdCase c) {
     return "kd case";
 }
 
-std::string explain_event(std::string_view traversal, const Event& e) {
+std::string explain_event(Traversal traversal, const Event& e) {
     switch (e.type) {
-        case EventType::NodeEnter:
-            return explain_enter(traversal, static_cast<VisitState>(e.state));
+        case EventType::NodeEnter: {
+            const char* text =
+                enter_text_of(traversal_row(traversal), static_cast<VisitState>(e.state));
+            return text ? text : "Entered a node.";
+        }
         case EventType::BoxTest:
             if (e.flag)
                 return "Box hit: the ray is inside the box for t in [" + num(e.a) + ", " +

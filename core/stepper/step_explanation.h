@@ -9,9 +9,11 @@
 
 namespace accelscope {
 
-// `traversal` is the traversal's name as the CLI and the stepper list it ("stack", "stack-axis",
-// "stackless", a kd-tree or grid traversal name); unknown names get the generic text.
-std::string explain_event(std::string_view traversal, const Event& e);
+enum class Traversal : uint8_t;
+
+// What `traversal` does at event e; entering a node is explained by the traversal's row
+// (core/accel/traversals.cpp), the other events alike for every traversal.
+std::string explain_event(Traversal traversal, const Event& e);
 
 // The Havran TA_B^rec case in words (N1..N5, P1..P5, Z): which children the ray segment visits.
 const char* kd_case_name(KdCase c);

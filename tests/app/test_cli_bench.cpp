@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 #include <tbb/parallel_for.h>
 
-#include "app/embree_reference.h"
+#include "app/cli/embree_reference.h"
 #include "assets/load_scene.h"
 #include "cli_runner.h"
 #include "core/brute_force.h"

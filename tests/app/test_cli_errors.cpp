@@ -4,6 +4,7 @@
 
 #include "cli_runner.h"
 #include "core/bvh/build/build_params.h"
+#include "core/bvh/build/bvh_param_table.h"
 
 using namespace accelscope;
 using namespace accelscope::test;

@@ -2,10 +2,10 @@
 // xdotool pressing keys, typing and using the mouse as a person would (XTEST events through the X
 // server, GLFW's callbacks, ImGui's input state, the explorer's handlers). Checked: two quick F12
 // taps give two screenshots and an Enter typed into K_T closes the field (taps shorter than a frame
-// used to be lost: app/key_latch.h); the 3D view does not change without input and a left drag
-// orbits it; Build uses the typed K_T, and File > Quit ends the explorer normally. The clicks aim
-// at the default panel layout of ui/panels.cpp at 1280 x 800. Skips without xvfb-run or xdotool
-// (scripts/install-deps.sh installs xdotool where the archive has it).
+// used to be lost: app/explorer/key_latch.h); the 3D view does not change without input and a left
+// drag orbits it; Build uses the typed K_T, and File > Quit ends the explorer normally. The clicks
+// aim at the default docked layout of ui/layout.cpp at 1280 x 800. Skips without xvfb-run or
+// xdotool (scripts/install-deps.sh installs xdotool where the archive has it).
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -40,12 +40,12 @@ xdotool mousedown 1; sleep 0.2
 for x in 660 680 700 720 740 760; do xdotool mousemove --window "$win" $x 500; sleep 0.1; done
 xdotool mouseup 1; sleep 0.3
 shot 3
-at 120 112  # Structure > K_T: a ctrl+click opens the field for typing
+at 100 122  # Structure > K_T: a ctrl+click opens the field for typing
 xdotool keydown ctrl; sleep 0.2; xdotool click 1; sleep 0.2; xdotool keyup ctrl; sleep 0.3
 xdotool key ctrl+a; xdotool type --delay 50 "2.5"; xdotool key Return; sleep 0.3
 at 640 500
 shot 4  # F12 reaches the explorer only once Enter has closed the field
-at 38 273; xdotool click 1; sleep 2  # Structure > Build
+at 29 283; xdotool click 1; sleep 2  # Structure > Build
 at 25 10; xdotool click 1; sleep 0.5  # File
 at 25 92; xdotool click 1  # File > Quit
 for i in $(seq 1 300); do kill -0 $app 2> /dev/null || break; sleep 0.1; done

@@ -1,6 +1,7 @@
-// Settings between explorer runs (app/explorer_settings.h) in a temp XDG_CONFIG_HOME, opening
-// scenes in the running explorer (app/scene_loader.h: a failed load keeps the previous scene, a
-// good one replaces it and clears its structures), and `view` writing and restoring settings.
+// Settings between explorer runs (app/explorer/settings.h) in a temp XDG_CONFIG_HOME, opening
+// scenes in the running explorer (app/explorer/scene_loader.h: a failed load keeps the previous
+// scene, a good one replaces it and clears its structures), and `view` writing and restoring
+// settings.
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -8,8 +9,8 @@
 #include <fstream>
 #include <thread>
 
-#include "app/explorer_settings.h"
-#include "app/scene_loader.h"
+#include "app/explorer/scene_loader.h"
+#include "app/explorer/settings.h"
 #include "cli_runner.h"
 
 using namespace accelscope;
@@ -141,17 +142,17 @@ TEST(ExplorerSettings, MissingOrMalformedFileGivesDefaults) {
 
 TEST(ExplorerLoad, ErrorKeepsPreviousScene) {
     ExplorerState state;
-    state.scene_name = "procedural:sphere";
-    state.scene_spec = "procedural:sphere";
-    state.scene_triangles = 123;
+    state.scene.name = "procedural:sphere";
+    state.scene.spec = "procedural:sphere";
+    state.scene.triangles = 123;
     BuiltStructure b;
     state.structures.add(std::move(b));
     SceneLoader loader;
     loader.start("/nonexistent/folder/missing.obj");
     const std::unique_ptr<Scene> next = apply_load(state, loader.spec(), wait_for(loader));
     EXPECT_EQ(next, nullptr);
-    EXPECT_EQ(state.scene_spec, "procedural:sphere");
-    EXPECT_EQ(state.scene_triangles, 123u);
+    EXPECT_EQ(state.scene.spec, "procedural:sphere");
+    EXPECT_EQ(state.scene.triangles, 123u);
     EXPECT_EQ(state.structures.size(), 1u);
     ASSERT_FALSE(state.log.entries().empty());
     EXPECT_EQ(state.log.entries().back().level, MessageLog::Level::Error);
@@ -161,23 +162,23 @@ TEST(ExplorerLoad, ErrorKeepsPreviousScene) {
     loader.start("procedural:no-such-scene");
     EXPECT_EQ(apply_load(state, loader.spec(), wait_for(loader)), nullptr);
     EXPECT_EQ(state.log.entries().back().level, MessageLog::Level::Error);
-    EXPECT_EQ(state.scene_spec, "procedural:sphere");
+    EXPECT_EQ(state.scene.spec, "procedural:sphere");
 }
 
 TEST(ExplorerLoad, SuccessReplacesSceneAndClearsStructures) {
     ExplorerState state;
-    state.scene_spec = "";
+    state.scene.spec = "";
     state.structures.add(BuiltStructure{});
-    state.selected_node = 3;
+    state.selection.node = 3;
     SceneLoader loader;
     loader.start("procedural:sphere:500");
     const std::unique_ptr<Scene> next = apply_load(state, loader.spec(), wait_for(loader));
     ASSERT_NE(next, nullptr);
     EXPECT_GT(next->size(), 0u);
-    EXPECT_EQ(state.scene_spec, "procedural:sphere:500");
-    EXPECT_EQ(state.scene_triangles, next->size());
+    EXPECT_EQ(state.scene.spec, "procedural:sphere:500");
+    EXPECT_EQ(state.scene.triangles, next->size());
     EXPECT_TRUE(state.structures.empty());
-    EXPECT_EQ(state.selected_node, kInvalidId);
+    EXPECT_EQ(state.selection.node, kInvalidId);
     EXPECT_EQ(state.log.entries().back().level, MessageLog::Level::Info);
 }
 

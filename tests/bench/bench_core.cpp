@@ -4,6 +4,7 @@
 
 #include "assets/procedural.h"
 #include "core/bvh/build/build.h"
+#include "core/bvh/build/builders.h"
 #include "core/bvh/insertion/build_incremental.h"
 #include "core/bvh/insertion/insertion_search.h"
 #include "core/bvh/traverse/traverse_stack.h"
@@ -43,7 +44,7 @@ void BM_TraverseClosest(benchmark::State& state) {
         uint32_t hits = 0;
         for (const Ray& r : rays) {
             Hit h;
-            hits += intersect_closest(bvh, s.triangles.data(), r, h);
+            hits += intersect_closest_stack(bvh, s.triangles.data(), r, h);
         }
         benchmark::DoNotOptimize(hits);
     }

@@ -6,8 +6,15 @@
 
 #include "assets/procedural.h"
 #include "core/accel/accel_build.h"
+#include "core/accel/structure_kinds.h"
+#include "core/accel/traversals.h"
 #include "core/brute_force.h"
 #include "core/bvh/build/build.h"
+#include "core/bvh/stats/bvh_stats.h"
+#include "core/bvh/traverse/traverse_stackless.h"
+#include "core/grid/grid_stats.h"
+#include "core/kdtree/kd_stats.h"
+#include "core/observer/event_recorder.h"
 #include "core/render/renderer.h"
 #include "ray_sampling.h"
 
@@ -27,8 +34,8 @@ TEST(AccelDispatch, NamesRoundTripAndBelongToTheirStructure) {
     EXPECT_EQ(n, all_traversals().size());
     EXPECT_FALSE(parse_any_traversal("zigzag"));
     EXPECT_FALSE(parse_structure("octree"));
-    for (BvhTraversal t : bvh_traversals()) EXPECT_EQ(bvh_traversal(to_traversal(t)), t);
-    for (KdTraversal t : kd_traversals()) EXPECT_EQ(kd_traversal(to_traversal(t)), t);
+    for (Traversal t : all_traversals()) EXPECT_EQ(traversal_row(t).id, t);
+    for (StructureKind k : structure_kinds()) EXPECT_EQ(kind_row(k).id, k);
     EXPECT_EQ(
         all_traversal_names(),
         "stack, stack-axis, stackless, sequential, recursive, restart, push-down, ropes, dda");
@@ -50,13 +57,14 @@ TEST(AccelDispatch, EveryStructureAndTraversalGivesTheBruteForceHitsAndTheSameIm
         ASSERT_EQ(validate(p), "");
         const Accel a = build_accel(scene, p);
         ASSERT_FALSE(a.empty()) << structure_name(k);
-        const AccelStats st = compute_accel_stats(a, p.cost());
+        const AccelStats st = compute_accel_stats(a, cost_of(p));
         EXPECT_GT(st.nodes, 0u);
         EXPECT_GT(st.cost, 0.0);
         EXPECT_GT(st.memory_bytes, 0u);
-        EXPECT_EQ(st.bvh.has_value(), k == StructureKind::Bvh);
-        EXPECT_EQ(st.kd.has_value(), k == StructureKind::Kdtree);
-        EXPECT_EQ(st.grid.has_value(), k == StructureKind::Grid);
+        EXPECT_EQ(st.detail_as<BvhStats>() != nullptr, k == StructureKind::Bvh);
+        EXPECT_EQ(st.detail_as<KdStats>() != nullptr, k == StructureKind::Kdtree);
+        EXPECT_EQ(st.detail_as<GridStats>() != nullptr, k == StructureKind::Grid);
+        EXPECT_EQ(st.kind, k);
         for (Traversal t : traversals_of(k)) {
             SCOPED_TRACE(traversal_name(t));
             for (size_t i = 0; i < rays.size(); ++i) {
@@ -91,4 +99,38 @@ TEST(AccelDispatch, ValidateNamesTheKindsParameter) {
     EXPECT_EQ(validate(p), "") << "the grid's parameters do not matter for a kd-tree";
     p.kd.empty_bonus = 1.5f;
     EXPECT_NE(validate(p).find("empty"), std::string::npos) << validate(p);
+}
+
+// The observed entry points (any observer, through ObserverRef) see the events the algorithm
+// reports when called directly with that observer, and find the same hit as the fast path.
+TEST(AccelDispatch, ObservedEntryPointsSeeEveryEvent) {
+    const Scene scene = make_default_scene();
+    const std::vector<Ray> rays = test::random_rays(scene.bounds, 200, 5);
+    const Accel bvh = build_accel(scene, AccelBuildParams{});
+    const Bvh& tree = *bvh.get<Bvh>();
+    for (const Ray& r : rays) {
+        EventRecorder through_table, direct;
+        Hit a, b, fast;
+        intersect_closest(bvh, Traversal::Stackless, scene.triangles.data(), r, a, through_table);
+        intersect_closest_stackless(tree, scene.triangles.data(), r, b, direct);
+        intersect_closest(bvh, Traversal::Stackless, scene.triangles.data(), r, fast);
+        ASSERT_EQ(through_table.events.size(), direct.events.size());
+        for (size_t i = 0; i < direct.events.size(); ++i) {
+            EXPECT_EQ(through_table.events[i].type, direct.events[i].type);
+            EXPECT_EQ(through_table.events[i].node, direct.events[i].node);
+        }
+        EXPECT_EQ(a.prim, b.prim);
+        EXPECT_EQ(a.prim, fast.prim);
+        EXPECT_GT(direct.events.size(), 0u);
+    }
+}
+
+// A traversal's row may refuse settings it cannot run on (ropes without ropes).
+TEST(AccelDispatch, RowsRefuseWhatTheyCannotRunOn) {
+    AccelBuildParams p;
+    p.kind = StructureKind::Kdtree;
+    EXPECT_EQ(traversal_refusal(Traversal::KdRopes, p), "");
+    p.kd.ropes = false;
+    EXPECT_NE(traversal_refusal(Traversal::KdRopes, p).find("ropes"), std::string::npos);
+    EXPECT_EQ(traversal_refusal(Traversal::KdRecursive, p), "");
 }

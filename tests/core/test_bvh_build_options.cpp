@@ -9,6 +9,7 @@
 #include "bvh_invariants.h"
 #include "core/brute_force.h"
 #include "core/bvh/build/build.h"
+#include "core/bvh/build/bvh_param_table.h"
 #include "core/bvh/stats/bvh_stats.h"
 #include "core/bvh/traverse/traverse_stack.h"
 #include "ray_sampling.h"
@@ -114,7 +115,7 @@ TEST(BvhBuild, DegenerateInputsBuildValidTrees) {
         r.origin = {0.25f, 0.25f, 1.0f};
         r.dir = {0, 0, -1};
         Hit h;
-        ASSERT_TRUE(intersect_closest(bvh, scene.triangles.data(), r, h));
+        ASSERT_TRUE(intersect_closest_stack(bvh, scene.triangles.data(), r, h));
         EXPECT_EQ(h.prim, 0u) << "ties at equal t go to the smallest primitive id";
         EXPECT_FLOAT_EQ(h.t, 1.0f);
     }
@@ -199,7 +200,7 @@ TEST(BvhTraversal, AnyHitAgreesWithBruteForce) {
         Ray r = rays[i];
         r.tmax = 0.05f + 0.3f * float(i % 7);  // finite shadow-ray segments
         NullObserver obs;
-        const bool a = intersect_any(bvh, scene.triangles.data(), r, obs);
+        const bool a = intersect_any_stack(bvh, scene.triangles.data(), r, obs);
         wrong += a != brute_force_any(scene, r);
         occluded += a;
     }
@@ -215,7 +216,7 @@ TEST(BvhTraversal, CountingObserverSeesEveryTest) {
     for (const Ray& r : rays) {
         CountingObserver c;
         Hit h;
-        intersect_closest(bvh, scene.triangles.data(), r, h, c);
+        intersect_closest_stack(bvh, scene.triangles.data(), r, h, c);
         EXPECT_GE(c.box_tests, 1u);  // at least the root
         // Box tests come in pairs below the root; every visited node was box-tested.
         EXPECT_EQ((c.box_tests - 1) % 2, 0u);

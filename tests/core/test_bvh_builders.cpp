@@ -76,7 +76,7 @@ void check_builder(const Reference& ref, BvhBuilder builder) {
     std::atomic<size_t> wrong_prim{0}, wrong_t{0}, hits{0};
     tbb::parallel_for(size_t(0), ref.rays.size(), [&](size_t i) {
         Hit h;
-        intersect_closest(bvh, ref.scene.triangles.data(), ref.rays[i], h);
+        intersect_closest_stack(bvh, ref.scene.triangles.data(), ref.rays[i], h);
         const Hit& e = ref.hits[i];
         if (h.prim != e.prim) {
             ++wrong_prim;

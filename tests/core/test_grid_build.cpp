@@ -125,9 +125,9 @@ TEST(GridBuild, ValidateNamesTheParameterAndRange) {
     EXPECT_NE(validate(p).find("lambda = nan"), std::string::npos);
     p = {};
     p.max_resolution = 0;
-    EXPECT_EQ(validate(p), "max-resolution = 0 is outside the valid range [1, 4096]");
+    EXPECT_EQ(validate(p), "grid-max-res = 0 is outside the valid range [1, 4096]");
     p.max_resolution = 5000;
-    EXPECT_EQ(validate(p), "max-resolution = 5000 is outside the valid range [1, 4096]");
+    EXPECT_EQ(validate(p), "grid-max-res = 5000 is outside the valid range [1, 4096]");
 }
 
 TEST(GridBuild, SatOverlapAgreesWithClipping) {

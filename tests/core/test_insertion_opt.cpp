@@ -12,6 +12,8 @@
 #include "bvh_invariants.h"
 #include "core/brute_force.h"
 #include "core/bvh/build/build.h"
+#include "core/bvh/build/builders.h"
+#include "core/bvh/build/bvh_param_table.h"
 #include "core/bvh/insertion/dynamic_bvh.h"
 #include "core/bvh/insertion/insertion_search.h"
 #include "core/bvh/insertion/optimize_insertion.h"

@@ -221,10 +221,10 @@ TEST(KdBuild, ValidateNamesParameterValueAndRange) {
     p = {};
     p.max_depth = 65;
     EXPECT_EQ(validate(p),
-              "max-depth = 65 is outside the valid range [1, 64] (or 0 for automatic)");
+              "kd-max-depth = 65 is outside the valid range [1, 64] (or 0: 8 + 1.3 log2 N)");
     p = {};
     p.min_leaf = 0;
-    EXPECT_EQ(validate(p), "min-leaf = 0 is outside the valid range [1, 1048576]");
+    EXPECT_EQ(validate(p), "kd-min-leaf = 0 is outside the valid range [1, 1048576]");
     p = {};
     p.cost.ki = 0.0f;
     EXPECT_EQ(validate(p), "ki = 0 is outside the valid range [1e-06, 1000000]");

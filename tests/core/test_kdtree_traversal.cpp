@@ -22,12 +22,19 @@
 
 #include "assets/load_scene.h"
 #include "assets/procedural.h"
+#include "core/accel/traversals.h"
 #include "core/brute_force.h"
 #include "core/bvh/build/build.h"
-#include "core/bvh/traverse/traversal_kind.h"
+#include "core/bvh/traverse/traverse_stack.h"
+#include "core/bvh/traverse/traverse_stack_axis.h"
+#include "core/bvh/traverse/traverse_stackless.h"
 #include "core/kdtree/kd_build.h"
 #include "core/kdtree/kd_stats.h"
-#include "core/kdtree/kd_traversal_kind.h"
+#include "core/kdtree/kd_traverse_pushdown.h"
+#include "core/kdtree/kd_traverse_recursive.h"
+#include "core/kdtree/kd_traverse_restart.h"
+#include "core/kdtree/kd_traverse_ropes.h"
+#include "core/kdtree/kd_traverse_sequential.h"
 #include "core/observer/event_recorder.h"
 #include "ray_sampling.h"
 #include "shared_scenes.h"
@@ -142,14 +149,14 @@ std::string describe(const Ray& r, const Hit& got, const Hit& want) {
 void check_against(const Scene& scene, const KdTree& tree, const std::vector<Ray>& rays,
                    const std::vector<Hit>& ref, const char* what) {
     const Triangle* tris = scene.triangles.data();
-    for (KdTraversal t : kd_traversals()) {
-        SCOPED_TRACE(std::string(kd_traversal_name(t)) + " vs " + what);
+    for (Traversal t : traversals_of(StructureKind::Kdtree)) {
+        SCOPED_TRACE(std::string(traversal_name(t)) + " vs " + what);
         Mismatch wrong, wrong_any;
         tbb::parallel_for(size_t(0), rays.size(), [&](size_t i) {
             Hit h;
-            intersect_closest(t, tree, tris, rays[i], h);
+            intersect_closest(Accel::borrow(tree), t, tris, rays[i], h);
             if (h.prim != ref[i].prim || (ref[i].valid() && h.t != ref[i].t)) wrong.add(i);
-            if (t == KdTraversal::Recursive) {
+            if (t == Traversal::KdRecursive) {
                 NullObserver null;
                 if (intersect_any_kd_recursive(tree, tris, rays[i], null) != ref[i].valid())
                     wrong_any.add(i);
@@ -158,7 +165,7 @@ void check_against(const Scene& scene, const KdTree& tree, const std::vector<Ray
         std::string msg;
         if (wrong.count) {
             Hit h;
-            intersect_closest(t, tree, tris, rays[wrong.first], h);
+            intersect_closest(Accel::borrow(tree), t, tris, rays[wrong.first], h);
             msg = describe(rays[wrong.first], h, ref[wrong.first]);
         }
         EXPECT_EQ(wrong.count.load(), 0u) << "of " << rays.size() << " rays; first: " << msg;
@@ -177,7 +184,7 @@ void check_scene(const Scene& scene, size_t n_random, size_t n_brute, size_t n_h
     const Bvh bvh = build_bvh(scene, BvhBuildParams{});
     std::vector<Hit> ref(rays.size());
     tbb::parallel_for(size_t(0), rays.size(), [&](size_t i) {
-        intersect_closest(bvh, scene.triangles.data(), rays[i], ref[i]);
+        intersect_closest_stack(bvh, scene.triangles.data(), rays[i], ref[i]);
     });
     const size_t hits =
         size_t(std::count_if(ref.begin(), ref.end(), [](const Hit& h) { return h.valid(); }));
@@ -192,13 +199,13 @@ void check_scene(const Scene& scene, size_t n_random, size_t n_brute, size_t n_h
     check_against(scene, tree, bf, bref, "brute force");
     // Per-ray cost of each traversal, for the report.
     std::printf("  %zu tris, %zu nodes; steps/ray:", scene.size(), tree.nodes.size());
-    for (KdTraversal t : kd_traversals()) {
+    for (Traversal t : traversals_of(StructureKind::Kdtree)) {
         CountingObserver c;
         for (size_t i = 0; i < std::min<size_t>(rays.size(), 5000); ++i) {
             Hit h;
-            intersect_closest(t, tree, scene.triangles.data(), rays[i], h, c);
+            intersect_closest(Accel::borrow(tree), t, scene.triangles.data(), rays[i], h, c);
         }
-        std::printf(" %s %.1f (%.1f prim tests)", kd_traversal_name(t), double(c.steps) / 5000.0,
+        std::printf(" %s %.1f (%.1f prim tests)", traversal_name(t), double(c.steps) / 5000.0,
                     double(c.prim_tests) / 5000.0);
     }
     std::printf("\n");
@@ -306,11 +313,11 @@ TEST(KdTraversal, DegenerateTrees) {
     brute_force_closest_batch(scene, rays, ref);
     check_against(scene, tree, rays, ref, "brute force");
     const KdTree empty;
-    for (KdTraversal t : kd_traversals()) {
+    for (Traversal t : traversals_of(StructureKind::Kdtree)) {
         EventRecorder rec;
         Hit h;
-        EXPECT_FALSE(intersect_closest(t, empty, nullptr, Ray{}, h, rec));
-        EXPECT_FALSE(intersect_any(t, empty, nullptr, Ray{}, rec));
+        EXPECT_FALSE(intersect_closest(Accel::borrow(empty), t, nullptr, Ray{}, h, rec));
+        EXPECT_FALSE(intersect_any(Accel::borrow(empty), t, nullptr, Ray{}, rec));
         EXPECT_TRUE(rec.events.empty());
     }
 }
@@ -322,18 +329,18 @@ TEST(KdTraversal, EarlierHitIsKeptOrBeaten) {
     const auto rays = test::random_rays(scene.bounds, 3000, 8);
     std::vector<Hit> ref;
     brute_force_closest_batch(scene, rays, ref);
-    for (KdTraversal t : kd_traversals()) {
+    for (Traversal t : traversals_of(StructureKind::Kdtree)) {
         size_t wrong = 0;
         for (size_t i = 0; i < rays.size(); ++i) {
             if (!ref[i].valid()) continue;
             Hit earlier{ref[i].t * 0.5f, 0, 0, 12345};  // a fake closer hit: must be kept
-            intersect_closest(t, tree, scene.triangles.data(), rays[i], earlier);
+            intersect_closest(Accel::borrow(tree), t, scene.triangles.data(), rays[i], earlier);
             wrong += earlier.prim != 12345;
             Hit later{ref[i].t * 2.0f, 0, 0, 12345};  // a farther one: must be beaten
-            intersect_closest(t, tree, scene.triangles.data(), rays[i], later);
+            intersect_closest(Accel::borrow(tree), t, scene.triangles.data(), rays[i], later);
             wrong += later.prim != ref[i].prim || later.t != ref[i].t;
         }
-        EXPECT_EQ(wrong, 0u) << kd_traversal_name(t);
+        EXPECT_EQ(wrong, 0u) << traversal_name(t);
     }
 }
 
@@ -346,14 +353,14 @@ TEST(KdTraversal, EventsReplayAndKdCases) {
     const auto hard = hard_rays(scene, tree, 200, 3);
     rays.insert(rays.end(), hard.begin(), hard.end());
     uint64_t cases[11] = {};
-    for (KdTraversal t : kd_traversals()) {
+    for (Traversal t : traversals_of(StructureKind::Kdtree)) {
         size_t wrong = 0;
         for (const Ray& r : rays) {
             EventRecorder rec;
             CountingObserver c;
             Hit h1, h2;
-            intersect_closest(t, tree, scene.triangles.data(), r, h1, rec);
-            intersect_closest(t, tree, scene.triangles.data(), r, h2, c);
+            intersect_closest(Accel::borrow(tree), t, scene.triangles.data(), r, h1, rec);
+            intersect_closest(Accel::borrow(tree), t, scene.triangles.data(), r, h2, c);
             CountingObserver replay;
             uint64_t inner_enters = 0, kd_cases = 0;
             for (const Event& e : rec.events) {
@@ -366,14 +373,14 @@ TEST(KdTraversal, EventsReplayAndKdCases) {
                 if (e.type == EventType::LeafVisit) replay.leaf_visit(e.node);
                 if (e.type == EventType::KdCaseTaken) {
                     ++kd_cases;
-                    if (t == KdTraversal::Recursive) ++cases[e.state];
+                    if (t == Traversal::KdRecursive) ++cases[e.state];
                 }
             }
             wrong += replay.steps != c.steps || replay.prim_tests != c.prim_tests ||
                      replay.leaves != c.leaves || replay.box_tests != c.box_tests || h1.t != h2.t;
-            if (t == KdTraversal::Recursive) wrong += kd_cases != inner_enters;
+            if (t == Traversal::KdRecursive) wrong += kd_cases != inner_enters;
         }
-        EXPECT_EQ(wrong, 0u) << kd_traversal_name(t);
+        EXPECT_EQ(wrong, 0u) << traversal_name(t);
     }
     for (KdCase c :
          {KdCase::N1, KdCase::N2, KdCase::N5, KdCase::P1, KdCase::P2, KdCase::P5, KdCase::Z})
@@ -381,9 +388,11 @@ TEST(KdTraversal, EventsReplayAndKdCases) {
 }
 
 TEST(KdTraversal, Names) {
-    for (KdTraversal t : kd_traversals()) EXPECT_EQ(parse_kd_traversal(kd_traversal_name(t)), t);
-    EXPECT_EQ(parse_kd_traversal("pushdown"), std::nullopt);
-    EXPECT_EQ(kd_traversal_names(), "sequential, recursive, restart, push-down, ropes");
+    for (Traversal t : traversals_of(StructureKind::Kdtree))
+        EXPECT_EQ(parse_any_traversal(traversal_name(t)), t);
+    EXPECT_EQ(parse_any_traversal("pushdown"), std::nullopt);
+    EXPECT_EQ(traversal_names(StructureKind::Kdtree),
+              "sequential, recursive, restart, push-down, ropes");
 }
 
 // Ten times the rays of the suite (minutes); run with --gtest_also_run_disabled_tests.
@@ -424,14 +433,14 @@ TEST(KdTraversal, DISABLED_Speed) {
         };
         std::printf("%s (%zu rays):", rel, rays.size());
         const auto b = time([&](const Ray& r, Hit& h) {
-            return intersect_closest(bvh, scene.triangles.data(), r, h);
+            return intersect_closest_stack(bvh, scene.triangles.data(), r, h);
         });
         std::printf(" bvh-stack %.2f Mrays/s;", b.first);
-        for (KdTraversal t : kd_traversals()) {
+        for (Traversal t : traversals_of(StructureKind::Kdtree)) {
             const auto k = time([&](const Ray& r, Hit& h) {
-                return intersect_closest(t, tree, scene.triangles.data(), r, h);
+                return intersect_closest(Accel::borrow(tree), t, scene.triangles.data(), r, h);
             });
-            std::printf(" %s %.2f", kd_traversal_name(t), k.first);
+            std::printf(" %s %.2f", traversal_name(t), k.first);
             EXPECT_EQ(k.second, b.second);
         }
         std::printf(" Mrays/s\n");

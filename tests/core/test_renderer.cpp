@@ -233,8 +233,8 @@ TEST_F(RendererTest, HeatmapsMatchIndependentCounts) {
             for (uint32_t x = 0; x < kW; ++x) {
                 CountingObserver obs;
                 Hit h;
-                intersect_closest(bvh_, scene_.triangles.data(), camera_.primary_ray(x, y, kW, kH),
-                                  h, obs);
+                intersect_closest_stack(bvh_, scene_.triangles.data(),
+                                        camera_.primary_ray(x, y, kW, kH), h, obs);
                 expected[y * kW + x] =
                     uint32_t(mode == RenderMode::BoxTests ? obs.box_tests : obs.prim_tests);
                 box_total += obs.box_tests;

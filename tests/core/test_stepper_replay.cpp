@@ -15,8 +15,11 @@
 #include <vector>
 
 #include "assets/procedural.h"
+#include "core/accel/traversals.h"
 #include "core/bvh/build/build.h"
-#include "core/bvh/traverse/traversal_kind.h"
+#include "core/bvh/traverse/traverse_stack.h"
+#include "core/bvh/traverse/traverse_stack_axis.h"
+#include "core/bvh/traverse/traverse_stackless.h"
 #include "core/observer/event_recorder.h"
 #include "core/stepper/step_explanation.h"
 #include "core/stepper/test_sequence.h"
@@ -48,13 +51,13 @@ const Fixture& fixture() {
     return f;
 }
 
-std::vector<Event> record(BvhTraversal t, const Ray& ray, bool any, Hit& hit) {
+std::vector<Event> record(Traversal t, const Ray& ray, bool any, Hit& hit) {
     const Fixture& f = fixture();
     EventRecorder rec;
     if (any)
-        intersect_any(t, f.bvh, f.scene.triangles.data(), ray, rec);
+        intersect_any(Accel::borrow(f.bvh), t, f.scene.triangles.data(), ray, rec);
     else
-        intersect_closest(t, f.bvh, f.scene.triangles.data(), ray, hit, rec);
+        intersect_closest(Accel::borrow(f.bvh), t, f.scene.triangles.data(), ray, hit, rec);
     return rec.events;
 }
 
@@ -62,7 +65,7 @@ std::vector<Event> record(BvhTraversal t, const Ray& ray, bool any, Hit& hit) {
 
 TEST(StepperReplay, FinalStateMatchesCountingObserverAndHit) {
     const Fixture& f = fixture();
-    for (BvhTraversal t : bvh_traversals()) {
+    for (Traversal t : traversals_of(StructureKind::Bvh)) {
         for (bool any : {false, true}) {
             size_t hits = 0;
             for (const Ray& ray : f.rays) {
@@ -71,9 +74,10 @@ TEST(StepperReplay, FinalStateMatchesCountingObserverAndHit) {
                 CountingObserver count;
                 Hit again;
                 if (any)
-                    intersect_any(t, f.bvh, f.scene.triangles.data(), ray, count);
+                    intersect_any(Accel::borrow(f.bvh), t, f.scene.triangles.data(), ray, count);
                 else
-                    intersect_closest(t, f.bvh, f.scene.triangles.data(), ray, again, count);
+                    intersect_closest(Accel::borrow(f.bvh), t, f.scene.triangles.data(), ray, again,
+                                      count);
                 const TraceState s = replay_trace(ev, ev.size(), ray);
                 ASSERT_EQ(s.applied, ev.size());
                 ASSERT_EQ(s.box_tests, count.box_tests) << traversal_name(t);
@@ -102,7 +106,7 @@ TEST(StepperReplay, FinalStateMatchesCountingObserverAndHit) {
 
 TEST(StepperReplay, EveryPrefixEqualsOneEventAtATimeAndStepsBackIdentically) {
     const Fixture& f = fixture();
-    for (BvhTraversal t : bvh_traversals()) {
+    for (Traversal t : traversals_of(StructureKind::Bvh)) {
         for (size_t r = 0; r < f.rays.size(); r += 37) {
             const Ray& ray = f.rays[r];
             Hit hit;
@@ -156,7 +160,7 @@ TEST(StepperReplay, JumpsLandOnTheEventTheyName) {
     std::vector<Event> ev;
     for (; r < f.rays.size(); ++r) {
         hit = Hit{};
-        ev = record(BvhTraversal::Stackless, f.rays[r], false, hit);
+        ev = record(Traversal::Stackless, f.rays[r], false, hit);
         if (hit.valid()) break;
     }
     ASSERT_TRUE(hit.valid());
@@ -191,9 +195,9 @@ TEST(StepperTestSequence, StacklessEqualsStackAxisAndLockstepPositionsHoldKTests
     for (size_t r = 0; r < f.rays.size(); ++r) {
         const Ray& ray = f.rays[r];
         Hit h1, h2, h3;
-        const std::vector<Event> sl = record(BvhTraversal::Stackless, ray, false, h1);
-        const std::vector<Event> sa = record(BvhTraversal::StackAxis, ray, false, h2);
-        const std::vector<Event> st = record(BvhTraversal::Stack, ray, false, h3);
+        const std::vector<Event> sl = record(Traversal::Stackless, ray, false, h1);
+        const std::vector<Event> sa = record(Traversal::StackAxis, ray, false, h2);
+        const std::vector<Event> st = record(Traversal::Stack, ray, false, h3);
         const SequenceComparison c = compare_test_sequences(sl, sa);
         ASSERT_TRUE(c.identical) << "ray " << r << ": differ at test " << c.common;
         ASSERT_EQ(c.common, c.tests_a);
@@ -221,20 +225,20 @@ TEST(StepperTestSequence, StacklessEqualsStackAxisAndLockstepPositionsHoldKTests
 TEST(StepperExplanation, EveryEmittedEventIsExplained) {
     const Fixture& f = fixture();
     std::set<std::string> texts;
-    for (BvhTraversal t : bvh_traversals()) {
+    for (Traversal t : traversals_of(StructureKind::Bvh)) {
         for (size_t r = 0; r < f.rays.size(); r += 101) {
             Hit hit;
             for (const Event& e : record(t, f.rays[r], false, hit)) {
-                const std::string text = explain_event(traversal_name(t), e);
+                const std::string text = explain_event(t, e);
                 ASSERT_GT(text.size(), 20u) << int(e.type);
                 texts.insert(text.substr(0, 12));
             }
         }
     }
     const Event from_child{EventType::NodeEnter, 0, uint16_t(VisitState::FromChild), 5, 0, 0};
-    EXPECT_NE(explain_event("stackless", from_child).find("fromChild"), std::string::npos);
+    EXPECT_NE(explain_event(Traversal::Stackless, from_child).find("fromChild"), std::string::npos);
     const Event popped{EventType::NodeEnter, 0, uint16_t(VisitState::FromStack), 5, 0, 0};
-    EXPECT_NE(explain_event("stack-axis", popped), explain_event("stack", popped));
+    EXPECT_NE(explain_event(Traversal::StackAxis, popped), explain_event(Traversal::Stack, popped));
     for (int c = 0; c <= int(KdCase::Z); ++c)
         EXPECT_NE(explain_kd_case(KdCase(c)).find(kd_case_name(KdCase(c))), std::string::npos);
     EXPECT_GT(texts.size(), 8u);  // the texts say different things for different events

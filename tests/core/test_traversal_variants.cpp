@@ -19,9 +19,13 @@
 
 #include "assets/load_scene.h"
 #include "assets/procedural.h"
+#include "core/accel/traversals.h"
 #include "core/brute_force.h"
 #include "core/bvh/build/build.h"
-#include "core/bvh/traverse/traversal_kind.h"
+#include "core/bvh/build/builders.h"
+#include "core/bvh/traverse/traverse_stack.h"
+#include "core/bvh/traverse/traverse_stack_axis.h"
+#include "core/bvh/traverse/traverse_stackless.h"
 #include "core/observer/event_names.h"
 #include "core/observer/event_recorder.h"
 #include "core/render/renderer.h"
@@ -105,7 +109,7 @@ void check_variants(const Scene& scene, const Bvh& bvh, const std::vector<Ray>& 
                 // Closest hit.
                 Hit h_stack, h_axis, h_sl;
                 stack_count.reset();
-                intersect_closest(bvh, tris, ray, h_stack, stack_count);
+                intersect_closest_stack(bvh, tris, ray, h_stack, stack_count);
                 axis.clear();
                 sl.clear();
                 intersect_closest_stack_axis(bvh, tris, ray, h_axis, axis);
@@ -130,7 +134,7 @@ void check_variants(const Scene& scene, const Bvh& bvh, const std::vector<Ray>& 
                 axis.clear();
                 sl.clear();
                 NullObserver null;
-                const bool a_stack = intersect_any(bvh, tris, ray, null);
+                const bool a_stack = intersect_any_stack(bvh, tris, ray, null);
                 const bool a_axis = intersect_any_stack_axis(bvh, tris, ray, axis);
                 const bool a_sl = intersect_any_stackless(bvh, tris, ray, sl);
                 if (axis.tests != sl.tests) any_seq.add(i, "any-hit test sequences differ");
@@ -165,12 +169,12 @@ void check_brute_force(const Scene& scene, const Bvh& bvh, const std::vector<Ray
     const size_t ref_hits =
         size_t(std::count_if(ref.begin(), ref.end(), [](const Hit& h) { return h.valid(); }));
     EXPECT_GT(ref_hits, rays.size() / 50) << "too few brute-force hits for a meaningful comparison";
-    for (BvhTraversal t : bvh_traversals()) {
+    for (Traversal t : traversals_of(StructureKind::Bvh)) {
         SCOPED_TRACE(traversal_name(t));
         std::atomic<size_t> wrong{0};
         tbb::parallel_for(size_t(0), rays.size(), [&](size_t i) {
             Hit h;
-            intersect_closest(t, bvh, scene.triangles.data(), rays[i], h);
+            intersect_closest(Accel::borrow(bvh), t, scene.triangles.data(), rays[i], h);
             wrong += h.prim != ref[i].prim || (ref[i].valid() && h.t != ref[i].t);
         });
         EXPECT_EQ(wrong.load(), 0u) << "rays whose nearest hit differs from brute force";
@@ -181,7 +185,7 @@ void check_brute_force(const Scene& scene, const Bvh& bvh, const std::vector<Ray
 // traversal, closest and any hit: the stepper, the heatmaps and the statistics agree.
 void check_replay(const Scene& scene, const Bvh& bvh, const std::vector<Ray>& rays, size_t count) {
     const Triangle* tris = scene.triangles.data();
-    for (BvhTraversal t : bvh_traversals()) {
+    for (Traversal t : traversals_of(StructureKind::Bvh)) {
         for (const bool any : {false, true}) {
             SCOPED_TRACE(std::string(traversal_name(t)) + (any ? " any hit" : " closest hit"));
             size_t wrong = 0;
@@ -189,12 +193,12 @@ void check_replay(const Scene& scene, const Bvh& bvh, const std::vector<Ray>& ra
                 EventRecorder rec;
                 CountingObserver c;
                 if (any) {
-                    intersect_any(t, bvh, tris, rays[i], rec);
-                    intersect_any(t, bvh, tris, rays[i], c);
+                    intersect_any(Accel::borrow(bvh), t, tris, rays[i], rec);
+                    intersect_any(Accel::borrow(bvh), t, tris, rays[i], c);
                 } else {
                     Hit h1, h2;
-                    intersect_closest(t, bvh, tris, rays[i], h1, rec);
-                    intersect_closest(t, bvh, tris, rays[i], h2, c);
+                    intersect_closest(Accel::borrow(bvh), t, tris, rays[i], h1, rec);
+                    intersect_closest(Accel::borrow(bvh), t, tris, rays[i], h2, c);
                 }
                 CountingObserver replayed;
                 for (const Event& e : rec.events) {
@@ -283,11 +287,11 @@ TEST(TraversalVariants, RootLeaf) {
 TEST(TraversalVariants, EmptyBvh) {
     const Bvh bvh;
     const Ray r;
-    for (BvhTraversal t : bvh_traversals()) {
+    for (Traversal t : traversals_of(StructureKind::Bvh)) {
         EventRecorder rec;
         Hit h;
-        EXPECT_FALSE(intersect_closest(t, bvh, nullptr, r, h, rec));
-        EXPECT_FALSE(intersect_any(t, bvh, nullptr, r, rec));
+        EXPECT_FALSE(intersect_closest(Accel::borrow(bvh), t, nullptr, r, h, rec));
+        EXPECT_FALSE(intersect_any(Accel::borrow(bvh), t, nullptr, r, rec));
         EXPECT_TRUE(rec.events.empty());
     }
 }
@@ -343,15 +347,15 @@ TEST(TraversalVariants, StacklessStateTransitionsFollowTheStateMachine) {
 }
 
 TEST(TraversalKind, NamesRoundTrip) {
-    ASSERT_EQ(bvh_traversals().size(), 3u);
-    for (BvhTraversal t : bvh_traversals()) {
-        const auto parsed = parse_traversal(traversal_name(t));
+    ASSERT_EQ(traversals_of(StructureKind::Bvh).size(), 3u);
+    for (Traversal t : traversals_of(StructureKind::Bvh)) {
+        const auto parsed = parse_any_traversal(traversal_name(t));
         ASSERT_TRUE(parsed);
         EXPECT_EQ(*parsed, t);
     }
-    EXPECT_EQ(traversal_names(), "stack, stack-axis, stackless");
-    EXPECT_FALSE(parse_traversal("Stack"));
-    EXPECT_FALSE(parse_traversal(""));
+    EXPECT_EQ(traversal_names(StructureKind::Bvh), "stack, stack-axis, stackless");
+    EXPECT_FALSE(parse_any_traversal("Stack"));
+    EXPECT_FALSE(parse_any_traversal(""));
     EXPECT_STREQ(visit_state_name(VisitState::FromSibling), "fromSibling");
     EXPECT_STREQ(event_type_name(EventType::BoxTest), "box_test");
 }
@@ -365,9 +369,9 @@ TEST(TraversalKind, RendererImagesAreIdenticalAcrossTraversals) {
     s.height = 48;
     s.camera = Camera::benchmark(scene.bounds);
     const RenderResult ref = render(scene, bvh, s);
-    for (BvhTraversal t : bvh_traversals()) {
+    for (Traversal t : traversals_of(StructureKind::Bvh)) {
         SCOPED_TRACE(traversal_name(t));
-        s.traversal = to_traversal(t);
+        s.traversal = t;
         s.mode = RenderMode::Shaded;
         EXPECT_EQ(render(scene, bvh, s).image.pixels, ref.image.pixels);
         s.mode = RenderMode::BoxTests;

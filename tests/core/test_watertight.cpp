@@ -55,7 +55,7 @@ TEST(Watertight, RaysFromInsideAClosedSphereNeverEscape) {
             size_t escaped = 0, escaped_bf = 0;
             for (size_t i = 0; i < rays.size(); ++i) {
                 Hit h;
-                escaped += !intersect_closest(bvh, sphere.triangles.data(), rays[i], h);
+                escaped += !intersect_closest_stack(bvh, sphere.triangles.data(), rays[i], h);
                 if (b == BvhBuilder::BinnedSah && i % 8 == 0) {
                     Hit hb;
                     escaped_bf += !brute_force_closest(sphere, rays[i], hb);

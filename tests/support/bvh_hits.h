@@ -20,7 +20,7 @@ inline void expect_hits_match(const Bvh& bvh, const Scene& scene, size_t rays_n,
     size_t wrong = 0, hits = 0;
     for (size_t i = 0; i < rays.size(); ++i) {
         Hit h;
-        intersect_closest(bvh, scene.triangles.data(), rays[i], h);
+        intersect_closest_stack(bvh, scene.triangles.data(), rays[i], h);
         wrong += h.prim != ref[i].prim || (h.prim != kInvalidId && h.t != ref[i].t);
         hits += h.prim != kInvalidId;
     }

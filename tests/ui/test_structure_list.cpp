@@ -9,7 +9,7 @@ namespace {
 
 BuiltStructure structure(BvhBuilder b) {
     BuiltStructure s;
-    s.params.builder = b;
+    s.params.bvh.builder = b;
     return s;
 }
 

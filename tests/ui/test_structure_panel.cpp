@@ -18,8 +18,9 @@ namespace {
 class StructurePanelTest : public test::ImguiPanelTest<400, 360> {
   protected:
     // Pixels of the progress bar's fill colour after a few frames (the panel auto-fits first).
-    size_t progress_fill_pixels(const ExplorerState& s) {
-        ExplorerState state = s;
+    size_t progress_fill_pixels(const BuildStatus& status) {
+        BuildSettings settings;
+        Commands commands;
         Image img;
         for (int frame = 0; frame < 3; ++frame) {
             glClearColor(0, 0, 0, 1);
@@ -27,7 +28,9 @@ class StructurePanelTest : public test::ImguiPanelTest<400, 360> {
             imgui_->begin_frame(kW, kH, 1.0f / 60.0f);
             ImGui::SetNextWindowPos(ImVec2(0, 0), ImGuiCond_Always);
             ImGui::SetNextWindowSize(ImVec2(float(kW), float(kH)), ImGuiCond_Always);
-            draw_structure_panel(state);
+            ImGui::Begin("Structure");
+            draw_structure_panel(settings, status, nullptr, commands);
+            ImGui::End();
             imgui_->end_frame();
         }
         img = read_framebuffer(kW, kH);
@@ -42,15 +45,15 @@ class StructurePanelTest : public test::ImguiPanelTest<400, 360> {
 };
 
 TEST_F(StructurePanelTest, ProgressBarOnlyWhileBuilding) {
-    ExplorerState idle;
+    BuildStatus idle;
     EXPECT_EQ(progress_fill_pixels(idle), 0u);
 
-    ExplorerState running;
-    running.build_running = true;
-    running.build_progress = 0.25f;
+    BuildStatus running;
+    running.running = true;
+    running.progress = 0.25f;
     const size_t quarter = progress_fill_pixels(running);
     EXPECT_GT(quarter, 100u);
-    running.build_progress = 0.75f;
+    running.progress = 0.75f;
     const size_t three_quarters = progress_fill_pixels(running);
     // The fill grows with the progress: about three times as wide.
     EXPECT_GT(three_quarters, 2 * quarter);

@@ -1,14 +1,19 @@
-// The Structures panel's comparison table at the explorer's default size (1280 x 800, the default
-// panel layout of ui/panels.cpp): with a BVH, a kd-tree and a grid listed, figures as wide as
-// those of an 871k-triangle scene, every column fits the panel (no sideways scrolling), and the
-// kind-specific columns appear only with their kind. Skips without EGL surfaceless.
+// The Structures panel's comparison table at the explorer's default size (1280 x 800, in the
+// bottom strip of the default layout, ui/layout.h, unfolded): with a BVH, a kd-tree and a grid
+// listed, figures as wide as those of an 871k-triangle scene, every column fits the panel (no
+// sideways scrolling), and the kinds' columns appear only with their kind. Skips without EGL.
 #include <imgui_internal.h>
 
 #include <string>
 #include <vector>
 
+#include "core/bvh/bvh_adapter.h"
+#include "core/bvh/stats/bvh_stats.h"
+#include "core/grid/grid_adapter.h"
+#include "core/grid/grid_stats.h"
+#include "core/kdtree/kd_adapter.h"
+#include "core/kdtree/kd_stats.h"
 #include "imgui_panel_test.h"
-#include "ui/explorer_state.h"
 #include "ui/imgui_include.h"
 #include "ui/panels.h"
 
@@ -21,24 +26,30 @@ class StructuresTableTest : public test::ImguiPanelTest<1280, 800> {
     void SetUp() override {
         ImguiPanelTest::SetUp();
         if (IsSkipped()) return;
-        state_.panel_open.fill(false);
-        state_.panel_open[kStructuresPanel] = true;
+        layout_.open.fill(false);
+        layout_.set_open(PanelId::Structures, true);
+        layout_.set_open(PanelId::Messages, true);
+        layout_.bottom_folded = false;
     }
     // Draws the panels a few frames (the table sizes its columns from the frame before).
     void draw() {
         for (int f = 0; f < 3; ++f) {
             imgui_->begin_frame(kW, kH, 1.0f / 60.0f);
-            draw_panels(state_);
+            draw_layout(
+                layout_, 0.0f,
+                [&](PanelId id) {
+                    if (id == PanelId::Structures) draw_structures_panel(list_, commands_);
+                    if (id == PanelId::Messages) draw_messages_panel(log_);
+                },
+                "");
             imgui_->end_frame();
         }
     }
     // The table's own scrolling window inside the panel.
     static ImGuiWindow* table_window() {
-        ImGuiWindow* panel = ImGui::FindWindowByName("Structures");
-        if (!panel) return nullptr;
         for (ImGuiWindow* w : ImGui::GetCurrentContext()->Windows)
-            if (w->ParentWindow == panel &&
-                std::string(w->Name).find("structures") != std::string::npos)
+            if ((w->Flags & ImGuiWindowFlags_ChildWindow) &&
+                std::string(w->Name).find("/structures_") != std::string::npos)
                 return w;
         return nullptr;
     }
@@ -54,39 +65,64 @@ class StructuresTableTest : public test::ImguiPanelTest<1280, 800> {
         return out;
     }
 
+    // The statistics the kinds' adapters would report, with figures of the 871k dragon's size.
     void add_bvh() {
         BuiltStructure s;
-        s.kind = StructureKind::Bvh;
-        s.params.builder = BvhBuilder::MedianSpatial;  // the longest builder name
-        s.summary = {1742611, 871306, 33, 51.4305, 58'000'000, {}, {}, {}};
-        s.summary.bvh = BvhStats{};
+        s.params.bvh.builder = BvhBuilder::MedianSpatial;  // the longest builder name
+        BvhStats b;
+        b.nodes = 1742611;
+        b.leaves = 871306;
+        b.inner = 871305;
+        b.depth_max = 33;
+        b.sah_cost = 51.4305;
+        b.memory_bytes = 58'000'000;
+        s.summary = bvh_accel_stats(b);
         s.seconds = 14.123;
-        state_.structures.add(std::move(s));
+        list_.add(std::move(s));
     }
     void add_kd() {
         BuiltStructure s;
-        s.kind = StructureKind::Kdtree;
-        s.summary = {12345678, 6172839, 41, 61.252, 1'294'967'296, {}, KdStats{}, {}};
-        s.summary.kd->duplicated_refs = 9876543;
-        s.summary.kd->empty_leaves = 3456789;
+        s.params.kind = StructureKind::Kdtree;
+        s.summary.kind = StructureKind::Kdtree;
+        s.summary.nodes = 12345678;
+        s.summary.leaves = 6172839;
+        s.summary.depth_max = 41;
+        s.summary.cost = 61.252;
+        s.summary.memory_bytes = 1'294'967'296;
+        s.summary.fields = {
+            {.key = "empty_leaves", .label = "empty leaves", .value = 3456789, .column = "empty"},
+            {.key = "duplicated_refs",
+             .label = "duplicated refs",
+             .value = 9876543,
+             .column = "dup refs"}};
         s.seconds = 123.456;
-        state_.structures.add(std::move(s));
+        list_.add(std::move(s));
     }
     void add_grid() {
         BuiltStructure s;
-        s.kind = StructureKind::Grid;
-        s.summary = {3484224, 1234567, 0, 1234.567, 400'000'000, {}, {}, GridStats{}};
-        s.summary.grid->res = glm::uvec3(181, 127, 152);  // lambda 4 on the 871k dragon
+        s.params.kind = StructureKind::Grid;
+        s.summary.kind = StructureKind::Grid;
+        s.summary.nodes = 3484224;
+        s.summary.leaves = 1234567;
+        s.summary.cost = 1234.567;
+        s.summary.memory_bytes = 400'000'000;
+        s.summary.fields = {{.key = "resolution",
+                             .label = "resolution",
+                             .values = {181, 127, 152},
+                             .column = "grid res"}};  // lambda 4
         s.seconds = 3.5;
-        state_.structures.add(std::move(s));
+        list_.add(std::move(s));
     }
 
-    ExplorerState state_;
+    LayoutState layout_;
+    StructureList list_;
+    Commands commands_;
+    MessageLog log_;
 };
 
 TEST_F(StructuresTableTest, MixedKindsFitTheDefaultPanelWithoutScrolling) {
     for (int i = 0; i < 12; ++i) add_bvh();  // two-digit serials in the names
-    for (int i = 0; i < 10; ++i) state_.structures.remove(0);
+    for (int i = 0; i < 10; ++i) list_.remove(0);
     add_kd();
     add_grid();
     draw();
@@ -96,8 +132,8 @@ TEST_F(StructuresTableTest, MixedKindsFitTheDefaultPanelWithoutScrolling) {
                                     << w->InnerRect.GetWidth() << " px panel";
     const std::vector<std::string> h = headers();
     ASSERT_EQ(h.size(), 11u);
-    EXPECT_EQ(h[7], "dup refs");
-    EXPECT_EQ(h[8], "empty");
+    EXPECT_EQ(h[7], "empty");
+    EXPECT_EQ(h[8], "dup refs");
     EXPECT_EQ(h[9], "grid res");
     EXPECT_EQ(debug().errors(), 0u);
 }
@@ -111,13 +147,13 @@ TEST_F(StructuresTableTest, KindColumnsOnlyWithTheirKind) {
     std::vector<std::string> h = headers();
     ASSERT_EQ(h.size(), 9u);
     EXPECT_EQ(h[7], "grid res");
-    state_.structures.remove(1);
+    list_.remove(1);
     add_kd();
     draw();
     h = headers();
     ASSERT_EQ(h.size(), 10u);
-    EXPECT_EQ(h[7], "dup refs");
-    EXPECT_EQ(h[8], "empty");
+    EXPECT_EQ(h[7], "empty");
+    EXPECT_EQ(h[8], "dup refs");
 }
 
 }  // namespace

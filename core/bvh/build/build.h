@@ -4,7 +4,9 @@
 #include "core/bvh/build/build_log.h"
 #include "core/bvh/build/build_params.h"
 #include "core/bvh/build/build_prims.h"
+#include "core/bvh/build/builders.h"
 #include "core/bvh/bvh.h"
+#include "core/bvh/insertion/optimize_tree.h"
 #include "core/exec/executor.h"
 #include "core/job.h"
 #include "core/scene/scene.h"
@@ -20,10 +22,5 @@ Bvh build_bvh(const BuildPrims& prims, const BvhBuildParams& params, const JobCo
               BvhBuildLog* log = nullptr);
 Bvh build_bvh(const Scene& scene, const BvhBuildParams& params, const JobControl& job = {},
               BvhBuildLog* log = nullptr);
-
-// BHH13 on a built tree: converts to one primitive per leaf, optimises, compacts.
-Bvh optimize_insertion(const Bvh& initial, const BuildPrims& prims,
-                       const InsertionOptConfig& config, const JobControl& job = {},
-                       BvhBuildLog* log = nullptr);
 
 }  // namespace accelscope

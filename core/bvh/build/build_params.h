@@ -1,17 +1,15 @@
 #pragma once
 // The BVH build settings a user edits (CLI, Structure panel, JSON): the builder and every
-// builder's parameters, each described once in the parameter table (bvh_param_sections()).
-// Each builder takes only its own Config, made from these settings (docs/algorithms.md 4-6).
+// builder's parameters (their table: bvh_param_table.h). Each builder takes only its own
+// Config, made from these settings (docs/algorithms.md sections 4-6).
 #include <cstdint>
-#include <span>
 #include <string>
 
-#include "core/bvh/build/builders.h"
+#include "core/bvh/build/builder_id.h"
 #include "core/bvh/build/top_down_config.h"
 #include "core/bvh/insertion/insertion_config.h"
 #include "core/bvh/insertion/insertion_params.h"
 #include "core/cost/sah_cost.h"
-#include "core/params/param_table.h"
 
 namespace accelscope {
 
@@ -41,24 +39,5 @@ struct BvhBuildParams {
     }
     InsertionOptConfig insertion_opt() const { return {insertion, cost, max_leaf, max_depth}; }
 };
-
-// The builder whose tree the settings build: the builder itself, or insertion-opt's initial one.
-BvhBuilder tree_builder(const BvhBuildParams& p);
-// Which shared parameters that tree depends on (builder_row(tree_builder(p)).reads).
-BvhParamUse param_use(const BvhBuildParams& p);
-// The parameters a build uses, for reports: "kt 1, ki 1, max-leaf 4, min-leaf 1, bins 16,
-// max-depth 64, parallel" (incremental: "... sequential insertion"; insertion-opt adds how its
-// passes run).
-std::string parameter_summary(const BvhBuildParams& p);
-
-// The parameter table: the shared rows, then insertion-opt's "from", BHH15's and BHH13's rows.
-std::span<const ParamSection> bvh_param_sections();
-std::span<const ParamRow> insertion_opt_param_rows();  // over InsertionOptParams
-std::span<const ParamRow> incremental_param_rows();    // over IncrementalParams
-
-// Empty when valid; otherwise a message naming the parameter, its value and the valid range.
-std::string validate(const BvhBuildParams& p);
-std::string validate(const InsertionOptParams& p);
-std::string validate(const IncrementalParams& p);
 
 }  // namespace accelscope

@@ -5,13 +5,15 @@
 
 #include <array>
 #include <chrono>
+#include <sstream>
 
-#include "core/bvh/build/build.h"
 #include "core/bvh/build/build_binned_sah.h"
 #include "core/bvh/build/build_lbvh.h"
 #include "core/bvh/build/build_median.h"
+#include "core/bvh/build/build_params.h"
 #include "core/bvh/build/build_sweep_sah.h"
 #include "core/bvh/insertion/build_incremental.h"
+#include "core/bvh/insertion/optimize_tree.h"
 
 namespace accelscope {
 
@@ -143,7 +145,10 @@ constexpr std::array<const char *, std::size(kRows)> names_of_rows() {
 std::string join_names(bool (*keep)(const BuilderRow &)) {
     std::string s;
     for (const BuilderRow &r : kRows)
-        if (keep(r)) s += (s.empty() ? "" : ", ") + std::string(r.name);
+        if (keep(r)) {
+            if (!s.empty()) s += ", ";
+            s += r.name;
+        }
     return s;
 }
 
@@ -177,6 +182,32 @@ std::string builder_names() {
 
 std::string insertion_from_names() {
     return join_names([](const BuilderRow &r) { return r.seeds_bhh13; });
+}
+
+BvhBuilder tree_builder(const BvhBuildParams &p) {
+    return p.builder == BvhBuilder::InsertionOpt ? p.insertion_from : p.builder;
+}
+
+BvhParamUse param_use(const BvhBuildParams &p) { return builder_row(tree_builder(p)).reads; }
+
+std::string parameter_summary(const BvhBuildParams &p) {
+    const BvhParamUse use = param_use(p);
+    std::ostringstream s;
+    s << "kt " << p.cost.kt << ", ki " << p.cost.ki << ", max-leaf " << p.max_leaf;
+    if (use.min_leaf) s << ", min-leaf " << p.min_leaf;
+    if (use.bins) s << ", bins " << p.bins;
+    s << ", max-depth " << p.max_depth << ", ";
+    if (use.parallel)
+        s << (p.parallel ? "parallel" : "sequential");
+    else
+        s << (p.incremental.parallel ? "parallel insertion" : "sequential insertion");
+    if (p.builder == BvhBuilder::InsertionOpt) {
+        if (p.insertion.parallel_round > 0)
+            s << ", parallel passes (rounds of " << p.insertion.parallel_round << ")";
+        else
+            s << ", sequential passes";
+    }
+    return s.str();
 }
 
 }  // namespace accelscope

@@ -8,6 +8,8 @@
 #include <string>
 #include <string_view>
 
+#include "core/bvh/build/builder_id.h"
+
 namespace accelscope {
 
 struct Bvh;
@@ -16,16 +18,6 @@ struct BvhBuildParams;
 struct BvhBuildLog;
 class Executor;
 struct JobControl;
-
-enum class BvhBuilder : uint8_t {
-    MedianSpatial,  // split the centroid box at the middle of its longest axis
-    MedianObject,   // split the centroid-sorted list in half on the longest axis
-    SweepSah,       // full sweep over all centroid-sorted positions on all three axes
-    BinnedSah,      // Wald 2007 binning, parallel top levels (the default)
-    InsertionOpt,   // BHH13: the tree of `insertion_from`, optimised by re-insertions
-    Incremental,    // BHH15: primitives inserted one by one, with global BHH13 updates
-    Lbvh,           // Karras 2012: Morton codes, radix tree, leaves collapsed to max-leaf
-};
 
 // Which of the shared parameters a builder's tree depends on (the explorer greys out the others,
 // the reports leave them out): bins, min-leaf, and the executor (`parallel`: oneTBB tasks).
@@ -63,5 +55,14 @@ std::span<const char* const> builder_name_list();
 std::string builder_names();
 // The builders insertion-opt can start from, comma-separated.
 std::string insertion_from_names();
+
+// The builder whose tree the settings build: the builder itself, or insertion-opt's initial one.
+BvhBuilder tree_builder(const BvhBuildParams& p);
+// Which shared parameters that tree depends on (builder_row(tree_builder(p)).reads).
+BvhParamUse param_use(const BvhBuildParams& p);
+// The parameters a build uses, for reports: "kt 1, ki 1, max-leaf 4, min-leaf 1, bins 16,
+// max-depth 64, parallel" (incremental: "... sequential insertion"; insertion-opt adds how its
+// passes run).
+std::string parameter_summary(const BvhBuildParams& p);
 
 }  // namespace accelscope

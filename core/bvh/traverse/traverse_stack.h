@@ -19,8 +19,8 @@ inline float cull_distance(float hit_t) { return hit_t * kSlabFarScale; }
 
 // Closest hit in [ray.tmin, min(ray.tmax, hit.t)]. `hit` may carry an earlier hit to beat.
 template <class Observer = NullObserver>
-bool intersect_closest(const Bvh& bvh, const Triangle* tris, const Ray& ray, Hit& hit,
-                       Observer& obs) {
+bool intersect_closest_stack(const Bvh& bvh, const Triangle* tris, const Ray& ray, Hit& hit,
+                             Observer& obs) {
     if (bvh.empty()) return false;
     const RayBoxPrecomp rb(ray);
     const WatertightRay wr(ray);
@@ -90,14 +90,15 @@ bool intersect_closest(const Bvh& bvh, const Triangle* tris, const Ray& ray, Hit
     return hit.t != hit_t_in || hit.prim != prim_in;
 }
 
-inline bool intersect_closest(const Bvh& bvh, const Triangle* tris, const Ray& ray, Hit& hit) {
+inline bool intersect_closest_stack(const Bvh& bvh, const Triangle* tris, const Ray& ray,
+                                    Hit& hit) {
     NullObserver obs;
-    return intersect_closest(bvh, tris, ray, hit, obs);
+    return intersect_closest_stack(bvh, tris, ray, hit, obs);
 }
 
 // Any hit in [ray.tmin, ray.tmax] (shadow / occlusion rays): stops at the first hit found.
 template <class Observer = NullObserver>
-bool intersect_any(const Bvh& bvh, const Triangle* tris, const Ray& ray, Observer& obs) {
+bool intersect_any_stack(const Bvh& bvh, const Triangle* tris, const Ray& ray, Observer& obs) {
     if (bvh.empty()) return false;
     const RayBoxPrecomp rb(ray);
     const WatertightRay wr(ray);
@@ -142,5 +143,18 @@ bool intersect_any(const Bvh& bvh, const Triangle* tris, const Ray& ray, Observe
         state = VisitState::FromStack;
     }
 }
+
+// The traversal table's entry (core/accel/traversals.cpp).
+struct StackTraversal {
+    using Structure = Bvh;
+    template <class O>
+    static bool closest(const Bvh& b, const Triangle* t, const Ray& r, Hit& h, O& o) {
+        return intersect_closest_stack(b, t, r, h, o);
+    }
+    template <class O>
+    static bool any(const Bvh& b, const Triangle* t, const Ray& r, O& o) {
+        return intersect_any_stack(b, t, r, o);
+    }
+};
 
 }  // namespace accelscope

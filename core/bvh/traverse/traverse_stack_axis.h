@@ -113,4 +113,17 @@ bool intersect_any_stack_axis(const Bvh& bvh, const Triangle* tris, const Ray& r
     return found;
 }
 
+// The traversal table's entry (core/accel/traversals.cpp).
+struct StackAxisTraversal {
+    using Structure = Bvh;
+    template <class O>
+    static bool closest(const Bvh& b, const Triangle* t, const Ray& r, Hit& h, O& o) {
+        return intersect_closest_stack_axis(b, t, r, h, o);
+    }
+    template <class O>
+    static bool any(const Bvh& b, const Triangle* t, const Ray& r, O& o) {
+        return intersect_any_stack_axis(b, t, r, o);
+    }
+};
+
 }  // namespace accelscope

@@ -129,4 +129,17 @@ bool intersect_any_stackless(const Bvh& bvh, const Triangle* tris, const Ray& ra
     return found;
 }
 
+// The traversal table's entry (core/accel/traversals.cpp).
+struct StacklessTraversal {
+    using Structure = Bvh;
+    template <class O>
+    static bool closest(const Bvh& b, const Triangle* t, const Ray& r, Hit& h, O& o) {
+        return intersect_closest_stackless(b, t, r, h, o);
+    }
+    template <class O>
+    static bool any(const Bvh& b, const Triangle* t, const Ray& r, O& o) {
+        return intersect_any_stackless(b, t, r, o);
+    }
+};
+
 }  // namespace accelscope

@@ -1,0 +1,49 @@
+#pragma once
+// The structure options `build`, `render`, `bench` and `trace` share, beside the BVH options of
+// cli_common.h: --structure (one of the kind table's names), --traversal (one of that kind's
+// traversals; default: its default one) and every other kind's parameter-table rows (the
+// kd-tree's --empty-bonus ..., the grid's --lambda ...; K_T, K_I and --no-parallel are the BVH's).
+#include <string>
+
+#include "app/cli/cli_common.h"
+#include "core/accel/accel_build.h"
+#include "core/accel/traversals.h"
+
+namespace accelscope {
+
+struct StructureOptions {
+    std::string structure = "bvh";
+    std::string traversal;      // "" = the structure's default
+    AccelBuildParams settings;  // the kinds' parameters the options fill (not the BVH's)
+};
+
+// `with_traversal`: also --traversal (commands that trace rays).
+void add_structure_options(CLI::App& cmd, StructureOptions& opts, bool with_traversal);
+
+// Call after resolve_build_options(): fills `out` (the BVH parameters from `bvh`; K_T, K_I and
+// the executor shared by every kind) and, when asked, the traversal; checks the traversal
+// belongs to the structure and can run on it, and runs validate(). Returns kExitOk, or prints
+// the problem and returns kExitUsage.
+int resolve_structure_options(const StructureOptions& opts, const BuildOptions& bvh,
+                              AccelBuildParams& out, Traversal* traversal = nullptr);
+
+// Builds with a progress bar labelled "build" and times it.
+struct TimedAccel {
+    Accel accel;
+    double seconds = 0.0;
+};
+TimedAccel build_accel_with_progress(const Scene& scene, const AccelBuildParams& params);
+
+// "bvh binned-sah", "kdtree (SAH, Wald-Havran O(N log N))", "grid 64x64x32": how reports name
+// what was built (the kind's adapter).
+std::string structure_label(const AccelBuildParams& p, const Accel& a);
+
+// The parameters of the kind built, as reports echo them (its parameter table by key, with
+// "structure"; a BVH's are params_to_json's).
+nlohmann::json accel_params_to_json(const AccelBuildParams& p);
+// The statistics with the BVH report's keys (nodes, leaves, depth_max, sah_cost, memory_bytes)
+// for every kind, plus the kind's own fields (kd: empty leaves, duplicated references, ropes
+// bytes; grid: resolution, cells, references per triangle, ...).
+nlohmann::json accel_stats_to_json(const AccelStats& s);
+
+}  // namespace accelscope

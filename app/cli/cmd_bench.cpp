@@ -1,0 +1,294 @@
+// `accelscope bench [SCENE] [build options] [--structure bvh|kdtree|grid] [--traversal NAME]
+//  [--rays primary|diffuse] [--width W --height H] [--threads N] [--repeat R] [--reference embree]
+//  [--packets] [--json OUT]`
+//
+// Traces one batch of rays (the benchmark camera's primary rays, or one diffuse bounce from their
+// hits) through the chosen structure and optionally through Embree, under the same scheduling: a
+// warm-up pass, then the best of R timed passes. Before anything is compared the two are checked
+// against each other ray by ray (agreement), as tinybvh's speed test does.
+#include <tbb/combinable.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <functional>
+#include <iostream>
+#include <limits>
+#include <memory>
+
+#include "app/cli/cli_common.h"
+#include "app/cli/cli_structure.h"
+#include "app/cli/commands.h"
+#include "app/cli/embree_reference.h"
+#include "app/cli/ray_chunks.h"
+#include "core/accel/structure_kinds.h"
+#include "core/bvh/build/bvh_param_table.h"
+#include "core/render/camera.h"
+#include "core/render/ray_gen.h"
+
+namespace accelscope {
+
+namespace {
+
+struct BenchOptions {
+    std::string scene;
+    BuildOptions build;
+    StructureOptions structure;
+    std::string rays_kind = "primary";
+    uint32_t width = 1280, height = 800;
+    unsigned threads = 0;
+    uint32_t repeat = 5;
+    std::string reference;  // "" or "embree"
+    bool packets = false;
+    std::string json_out;
+};
+
+// The statistics of one traced batch that the report compares between tracers.
+struct TraceSummary {
+    double seconds_best = 0.0;
+    double mrays_per_s = 0.0;
+    uint64_t hits = 0;
+    double checksum_t = 0.0;
+};
+
+// One untimed warm-up (caches, page faults, thread pool start-up), then the best of `repeat`.
+// The hits of the last pass are left in `hits` for the checksum and the agreement check.
+TraceSummary time_trace(const std::function<void(std::vector<Hit>&)>& trace, size_t rays,
+                        uint32_t repeat, std::vector<Hit>& hits) {
+    trace(hits);
+    TraceSummary s;
+    s.seconds_best = std::numeric_limits<double>::infinity();
+    for (uint32_t i = 0; i < repeat; ++i) {
+        const auto t0 = std::chrono::steady_clock::now();
+        trace(hits);
+        s.seconds_best = std::min(s.seconds_best, seconds_since(t0));
+    }
+    s.mrays_per_s = s.seconds_best > 0.0 ? double(rays) / s.seconds_best * 1e-6 : 0.0;
+    // Sequential and in ray order, so the checksum does not depend on the thread count.
+    for (const Hit& h : hits) {
+        if (!h.valid()) continue;
+        ++s.hits;
+        s.checksum_t += double(h.t);
+    }
+    return s;
+}
+
+void trace_ours(Traversal traversal, const Accel& accel, const Scene& scene,
+                const std::vector<Ray>& rays, std::vector<Hit>& hits) {
+    hits.assign(rays.size(), Hit{});
+    const Triangle* tris = scene.triangles.data();
+    for_each_ray_chunk(rays.size(), [&](size_t begin, size_t end) {
+        for (size_t i = begin; i < end; ++i)
+            intersect_closest(accel, traversal, tris, rays[i], hits[i]);
+    });
+}
+
+// The extra, untimed pass with CountingObserver, through the same traversal as the timed passes:
+// per-ray work the timing alone cannot show.
+CountingObserver count_work(Traversal traversal, const Accel& accel, const Scene& scene,
+                            const std::vector<Ray>& rays) {
+    tbb::combinable<CountingObserver> per_thread;
+    const Triangle* tris = scene.triangles.data();
+    for_each_ray_chunk(rays.size(), [&](size_t begin, size_t end) {
+        CountingObserver& obs = per_thread.local();
+        for (size_t i = begin; i < end; ++i) {
+            Hit h;
+            intersect_closest(accel, traversal, tris, rays[i], h, obs);
+        }
+    });
+    CountingObserver total;
+    per_thread.combine_each([&](const CountingObserver& c) {
+        total.box_tests += c.box_tests;
+        total.prim_tests += c.prim_tests;
+        total.steps += c.steps;
+        total.leaves += c.leaves;
+    });
+    return total;
+}
+
+// Fraction of rays whose nearest hit is the same triangle in both, or that both miss.
+double agreement(const std::vector<Hit>& a, const std::vector<Hit>& b) {
+    if (a.empty()) return 1.0;
+    uint64_t same = 0;
+    for (size_t i = 0; i < a.size(); ++i) same += a[i].prim == b[i].prim;
+    return double(same) / double(a.size());
+}
+
+nlohmann::json summary_to_json(const TraceSummary& s) {
+    return {{"mrays_per_s", s.mrays_per_s},
+            {"seconds_best", s.seconds_best},
+            {"hits", s.hits},
+            {"checksum_t", s.checksum_t}};
+}
+
+// build_seconds < 0: the row shares the build of the row above (Embree's packet tracer).
+void print_row(const char* name, const TraceSummary& s, double build_seconds) {
+    std::printf("%-18s %10.3f %12.6f %10llu %20.6f", name, s.mrays_per_s, s.seconds_best,
+                static_cast<unsigned long long>(s.hits), s.checksum_t);
+    if (build_seconds >= 0.0)
+        std::printf(" %10.4f\n", build_seconds);
+    else
+        std::printf(" %10s\n", "-");
+}
+
+int run_bench(const BenchOptions& o) {
+    BenchOptions opts = o;
+    AccelBuildParams params;
+    Traversal traversal = Traversal::Stack;
+    if (const int rc = resolve_build_options(opts.build)) return rc;
+    if (const int rc = resolve_structure_options(opts.structure, opts.build, params, &traversal))
+        return rc;
+    if (!opts.reference.empty() && !embree_available()) {
+        std::cerr << "Embree reference is not available in this build\n";
+        return kExitUsage;
+    }
+    const ThreadLimit limit(opts.threads);
+    const auto scene = load_scene_or_report(opts.scene);
+    if (!scene) return kExitFailure;
+    if (scene->size() == 0) {
+        // The benchmark camera is defined by the scene bounds, which an empty scene lacks.
+        std::cerr << scene_display_name(opts.scene) << ": no triangles to trace\n";
+        return kExitFailure;
+    }
+    const BvhBuildParams& p = opts.build.params;
+    const TimedAccel built = build_accel_with_progress(*scene, params);
+    const AccelStats stats = compute_accel_stats(built.accel, cost_of(params));
+
+    std::vector<Ray> rays =
+        make_primary_rays(Camera::benchmark(scene->bounds), opts.width, opts.height);
+    if (opts.rays_kind == "diffuse") {
+        rays = make_diffuse_rays(*scene, built.accel, rays);
+        if (rays.empty())
+            std::cerr << "warning: no primary ray hits the scene, so there are no diffuse rays\n";
+    }
+    const size_t n = rays.size();
+
+    std::vector<Hit> ours_hits;
+    const TraceSummary ours = time_trace(
+        [&](std::vector<Hit>& h) { trace_ours(traversal, built.accel, *scene, rays, h); }, n,
+        opts.repeat, ours_hits);
+    const CountingObserver work = count_work(traversal, built.accel, *scene, rays);
+    const double per_ray = n ? 1.0 / double(n) : 0.0;
+
+    std::printf("scene              %s\n", scene_display_name(opts.scene).c_str());
+    std::printf("triangles          %zu\n", scene->size());
+    std::printf("structure          %s\n", structure_label(params, built.accel).c_str());
+    if (params.kind == StructureKind::Bvh)
+        std::printf("builder            %s  (%s)\n", builder_name(p.builder),
+                    parameter_summary(p).c_str());
+    std::printf("structure cost     %.4f, %llu nodes, %.2f MiB\n", stats.cost,
+                static_cast<unsigned long long>(stats.nodes),
+                double(stats.memory_bytes) / (1024.0 * 1024.0));
+    std::printf("traversal          %s\n", traversal_name(traversal));
+    std::printf("rays               %zu %s (%ux%u)\n", n, opts.rays_kind.c_str(), opts.width,
+                opts.height);
+    std::printf("threads            %u, best of %u after one warm-up\n", effective_threads(),
+                opts.repeat);
+    std::printf("per ray            %.2f box tests, %.2f triangle tests, %.2f steps\n",
+                double(work.box_tests) * per_ray, double(work.prim_tests) * per_ray,
+                double(work.steps) * per_ray);
+    std::printf("\n%-18s %10s %12s %10s %20s %10s\n", "tracer", "Mrays/s", "best s", "hits",
+                "checksum_t", "build s");
+    print_row("accelscope", ours, built.seconds);
+
+    nlohmann::json j = {
+        {"scene", scene_display_name(opts.scene)},
+        {"triangles", scene->size()},
+        {"structure", structure_name(params.kind)},
+        {"builder", params.kind == StructureKind::Bvh ? nlohmann::json(builder_name(p.builder))
+                                                      : nlohmann::json()},
+        {"params", accel_params_to_json(params)},
+        {"stats", accel_stats_to_json(stats)},
+        {"traversal", traversal_name(traversal)},
+        {"rays_kind", opts.rays_kind},
+        {"rays", n},
+        {"width", opts.width},
+        {"height", opts.height},
+        {"threads", effective_threads()},
+        {"repeat", opts.repeat},
+        {"mrays_per_s", ours.mrays_per_s},
+        {"seconds_best", ours.seconds_best},
+        {"hits", ours.hits},
+        {"checksum_t", ours.checksum_t},
+        {"box_tests_per_ray", double(work.box_tests) * per_ray},
+        {"prim_tests_per_ray", double(work.prim_tests) * per_ray},
+        {"steps_per_ray", double(work.steps) * per_ray},
+        {"build_seconds", built.seconds},
+    };
+
+    if (opts.reference == "embree") {
+        std::string error;
+        const auto ref = EmbreeReference::create(*scene, error);
+        if (!ref) {
+            std::cerr << error << "\n";
+            return kExitFailure;
+        }
+        std::vector<Hit> ref_hits;
+        const TraceSummary single =
+            time_trace([&](std::vector<Hit>& h) { ref->trace(rays, h); }, n, opts.repeat, ref_hits);
+        const double agree = agreement(ours_hits, ref_hits);
+        const double ratio = single.mrays_per_s > 0.0 ? ours.mrays_per_s / single.mrays_per_s : 0.0;
+        nlohmann::json r = summary_to_json(single);
+        r["name"] = "embree";
+        r["build_seconds"] = ref->build_seconds();
+        print_row("embree", single, ref->build_seconds());
+        if (opts.packets) {
+            if (EmbreeReference::packets8_supported()) {
+                std::vector<Hit> packet_hits;
+                const TraceSummary packet8 =
+                    time_trace([&](std::vector<Hit>& h) { ref->trace_packets8(rays, h); }, n,
+                               opts.repeat, packet_hits);
+                r["mrays_per_s_packet8"] = packet8.mrays_per_s;
+                r["seconds_best_packet8"] = packet8.seconds_best;
+                r["agreement_packet8"] = agreement(ours_hits, packet_hits);
+                print_row("embree packet8", packet8, -1.0);
+            } else {
+                std::printf("embree packet8     skipped: this CPU has no AVX2\n");
+            }
+        }
+        j["reference"] = r;
+        j["agreement"] = agree;
+        j["ratio"] = ratio;
+        std::printf("\nagreement          %.6f (same nearest triangle, or both miss)\n", agree);
+        std::printf("ratio              %.3f (accelscope / embree single-ray Mrays/s)\n", ratio);
+    }
+
+    if (!opts.json_out.empty() && !write_json_file(opts.json_out, j)) return kExitFailure;
+    return kExitOk;
+}
+
+}  // namespace
+
+void add_bench_command(CLI::App& app, CommandResult& result) {
+    auto opts = std::make_shared<BenchOptions>();
+    CLI::App* cmd = app.add_subcommand(
+        "bench", "time closest-hit tracing of a ray batch (optionally against Embree)");
+    add_scene_argument(*cmd, opts->scene);
+    add_build_options(*cmd, opts->build);
+    add_structure_options(*cmd, opts->structure, true);
+    cmd->add_option("--rays", opts->rays_kind,
+                    "primary: the benchmark camera's rays; diffuse: one cosine bounce from their "
+                    "hits")
+        ->check(CLI::IsMember({"primary", "diffuse"}))
+        ->capture_default_str();
+    cmd->add_option("--width", opts->width, "image width in rays")
+        ->check(CLI::Range(1u, 16384u))
+        ->capture_default_str();
+    cmd->add_option("--height", opts->height, "image height in rays")
+        ->check(CLI::Range(1u, 16384u))
+        ->capture_default_str();
+    add_threads_option(*cmd, opts->threads);
+    cmd->add_option("--repeat", opts->repeat, "timed passes after the warm-up; the best counts")
+        ->check(CLI::Range(1u, 1000u))
+        ->capture_default_str();
+    CLI::Option* reference =
+        cmd->add_option("--reference", opts->reference, "also trace the rays with: embree")
+            ->check(CLI::IsMember({"embree"}));
+    cmd->add_flag("--packets", opts->packets,
+                  "with --reference embree: also time rtcIntersect8 (needs AVX2)")
+        ->needs(reference);
+    cmd->add_option("--json", opts->json_out, "also write the results as JSON to this file");
+    cmd->callback([opts, &result] { result.exit_code = run_bench(*opts); });
+}
+
+}  // namespace accelscope

@@ -1,0 +1,141 @@
+// `accelscope render [SCENE] [--mode M] [--width W --height H] [build options]
+//  [--structure bvh|kdtree|grid] [--traversal NAME] [--threads N] --out PNG`: builds the structure,
+//  renders the scene from the benchmark camera on the CPU (core
+// render(), the same renderer the GUI's CPU view uses) and writes a PNG.
+#include <cstdio>
+#include <iostream>
+#include <memory>
+
+#include "app/cli/cli_common.h"
+#include "app/cli/cli_structure.h"
+#include "app/cli/commands.h"
+#include "app/write_png.h"
+#include "core/accel/structure_kinds.h"
+#include "core/render/renderer.h"
+
+namespace accelscope {
+
+namespace {
+
+struct RenderCommandOptions {
+    std::string scene;
+    BuildOptions build;
+    unsigned threads = 0;
+    std::string mode = render_mode_name(RenderMode::Shaded);
+    StructureOptions structure;
+    RenderSettings settings;
+    bool no_legend = false;
+    std::string out;
+};
+
+void print_render_report(const RenderCommandOptions& o, const Scene& scene, const RenderResult& r,
+                         const std::string& structure, double build_seconds) {
+    const RenderSettings& s = o.settings;
+    std::printf("scene      %s (%zu triangles)\n", scene_display_name(o.scene).c_str(),
+                scene.size());
+    std::printf("structure  %s, built in %.4f s\n", structure.c_str(), build_seconds);
+    std::printf("render     %s %u x %u, %s traversal, %u threads\n", render_mode_name(s.mode),
+                s.width, s.height, traversal_name(s.traversal), effective_threads());
+    std::printf("time       %.4f s, %llu rays (%.1f%% hit), %.2f Mrays/s\n", r.seconds,
+                static_cast<unsigned long long>(r.rays),
+                r.rays ? 100.0 * double(r.hits) / double(r.rays) : 0.0, r.mrays_per_second());
+    if (is_heatmap(s.mode)) {
+        std::printf("heatmap    %s: max %u, mean %.2f, colour scale 0..%u\n", heatmap_label(s.mode),
+                    r.max_count,
+                    r.rays ? double(s.mode == RenderMode::BoxTests ? r.box_tests : r.prim_tests) /
+                                 double(r.rays)
+                           : 0.0,
+                    r.heatmap_scale);
+    }
+    std::printf("wrote      %s\n", o.out.c_str());
+}
+
+}  // namespace
+
+void add_render_command(CLI::App& app, CommandResult& result) {
+    auto opts = std::make_shared<RenderCommandOptions>();
+    RenderSettings& s = opts->settings;
+    CLI::App* cmd = app.add_subcommand(
+        "render", "render a scene from the benchmark camera on the CPU and write a PNG");
+    add_scene_argument(*cmd, opts->scene);
+    cmd->add_option("--mode", opts->mode, "what each pixel shows: " + render_mode_names())
+        ->capture_default_str();
+    cmd->add_option("--width", s.width,
+                    "image width in pixels (1.." + std::to_string(RenderSettings::kMaxSize) + ")")
+        ->capture_default_str();
+    cmd->add_option("--height", s.height,
+                    "image height in pixels (1.." + std::to_string(RenderSettings::kMaxSize) + ")")
+        ->capture_default_str();
+    cmd->add_option("--tile", s.tile,
+                    "tile edge in pixels, the unit of parallel work (1.." +
+                        std::to_string(RenderSettings::kMaxTile) + ")")
+        ->capture_default_str();
+    cmd->add_option("--heatmap-max", s.heatmap_max,
+                    "heatmap modes: count at the top of the colour scale, so images are "
+                    "comparable (0 = the image's maximum)")
+        ->capture_default_str();
+    cmd->add_flag("--no-legend", opts->no_legend,
+                  "heatmap modes: leave the colour bar and its scale out of the image");
+    cmd->add_option("--out", opts->out, "PNG file to write")->required();
+    add_build_options(*cmd, opts->build);
+    add_structure_options(*cmd, opts->structure, true);
+    add_threads_option(*cmd, opts->threads);
+
+    cmd->callback([opts, &result] {
+        AccelBuildParams params;
+        RenderSettings& settings = opts->settings;
+        int rc = resolve_build_options(opts->build);
+        if (rc == kExitOk)
+            rc = resolve_structure_options(opts->structure, opts->build, params,
+                                           &settings.traversal);
+        if (rc != kExitOk) {
+            result.exit_code = rc;
+            return;
+        }
+        const auto mode = parse_render_mode(opts->mode);
+        if (!mode) {
+            std::cerr << "mode = " << opts->mode
+                      << " is not a render mode; valid modes: " << render_mode_names() << "\n";
+            result.exit_code = kExitUsage;
+            return;
+        }
+        settings.mode = *mode;
+        settings.legend = !opts->no_legend;
+        // The camera is set from the scene below; validate the rest before loading anything.
+        settings.camera = Camera::benchmark(Aabb{glm::vec3(0.0f), glm::vec3(1.0f)});
+        if (const std::string err = validate(settings); !err.empty()) {
+            std::cerr << err << "\n";
+            result.exit_code = kExitUsage;
+            return;
+        }
+        const ThreadLimit limit(opts->threads);
+        const auto scene = load_scene_or_report(opts->scene);
+        if (!scene) {
+            result.exit_code = kExitFailure;
+            return;
+        }
+        if (scene->size() == 0) {
+            // The benchmark camera is defined by the scene bounds, which an empty scene lacks.
+            std::cerr << scene_display_name(opts->scene) << ": no triangles to render\n";
+            result.exit_code = kExitFailure;
+            return;
+        }
+        settings.camera = Camera::benchmark(scene->bounds);
+        const TimedAccel built = build_accel_with_progress(*scene, params);
+        RenderResult rendered;
+        {
+            ProgressBar bar("render");
+            rendered = render(*scene, built.accel, settings, bar.job());
+        }
+        if (const std::string err = write_png(opts->out, rendered.image); !err.empty()) {
+            std::cerr << err << "\n";
+            result.exit_code = kExitFailure;
+            return;
+        }
+        print_render_report(*opts, *scene, rendered, structure_label(params, built.accel),
+                            built.seconds);
+        result.exit_code = kExitOk;
+    });
+}
+
+}  // namespace accelscope

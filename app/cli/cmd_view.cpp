@@ -1,0 +1,284 @@
+// `accelscope view [SCENE] [build options] [--structure bvh|kdtree|grid, kd-tree / grid options]
+// [--build B1,B2,...] [--frames N --screenshot OUT.png]
+//  [--depth-min A --depth-max B] [--leaves-only] [--wireframe] [--select-node N] [--raytrace MODE]
+//  [--stepper-pixel X,Y [--stepper-traversal T] [--stepper-compare T] [--stepper-position N|end]
+//   [--stepper-any-hit]] [--replay [--replay-position N|end] [--replay-source
+//   optimisation|incremental]] [--width W --height H] [--headless] [--no-settings]`:
+// (with no SCENE, the last scene of the saved settings, when it still loads)
+// the explorer window (or, with --headless, the same frames rendered offscreen through EGL).
+#include <cstdlib>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "app/cli/cli_common.h"
+#include "app/cli/cli_structure.h"
+#include "app/cli/commands.h"
+#include "app/cli/parse_list.h"
+#include "app/explorer/explorer.h"
+#include "core/accel/structure_kinds.h"
+#include "ui/hybrid_state.h"
+#include "ui/replay_state.h"
+
+namespace accelscope {
+
+namespace {
+
+struct ViewCommandOptions {
+    std::string scene;
+    BuildOptions build;
+    StructureOptions structure;       // --structure kdtree|grid and their parameters
+    std::vector<std::string> builds;  // --build: builder names, one structure each
+    unsigned threads = 0;
+    ExplorerOptions explorer;
+    std::string raytrace;  // --raytrace MODE
+    std::string stepper_pixel, stepper_traversal = traversal_name(Traversal::Stackless),
+                               stepper_compare;
+    std::string stepper_position;  // a number or "end"
+    std::string replay_position;   // a number or "end"
+    std::string replay_source = "optimisation";
+};
+
+// --replay-position into e.replay; prints the problem and returns false when it is bad.
+bool resolve_replay_options(const ViewCommandOptions& o, ExplorerOptions& e) {
+    if (!e.replay.enabled) return true;
+    e.replay.source = o.replay_source == "incremental" ? RecordingKind::IncrementalBuild
+                                                       : RecordingKind::Optimisation;
+    if (o.replay_position.empty() || o.replay_position == "end") return true;
+    const auto n = parse_list<size_t>(o.replay_position, 1);
+    if (!n) {
+        std::cerr << "--replay-position: '" << o.replay_position
+                  << "' is neither a non-negative integer nor 'end'\n";
+        return false;
+    }
+    e.replay.position = (*n)[0];
+    return true;
+}
+
+// The --stepper-* options into e.stepper; prints the problem and returns false when one is bad.
+bool resolve_stepper_options(const ViewCommandOptions& o, ExplorerOptions& e) {
+    if (o.stepper_pixel.empty()) return true;
+    const auto xy = parse_list<uint32_t>(o.stepper_pixel, 2);
+    if (!xy) {
+        std::cerr << "--stepper-pixel: '" << o.stepper_pixel
+                  << "' is not X,Y (two non-negative integers)\n";
+        return false;
+    }
+    if ((*xy)[0] >= e.width || (*xy)[1] >= e.height) {
+        std::cerr << "--stepper-pixel: " << (*xy)[0] << "," << (*xy)[1] << " lies outside the "
+                  << e.width << " x " << e.height << " view (x in 0.." << e.width - 1
+                  << ", y in 0.." << e.height - 1 << ")\n";
+        return false;
+    }
+    e.stepper.enabled = true;
+    e.stepper.x = (*xy)[0];
+    e.stepper.y = (*xy)[1];
+    // CLI11 checked the traversal names while parsing.
+    e.stepper.traversal = parse_any_traversal(o.stepper_traversal).value_or(Traversal::Stackless);
+    if (!o.stepper_compare.empty()) e.stepper.compare = parse_any_traversal(o.stepper_compare);
+    if (!o.stepper_position.empty() && o.stepper_position != "end") {
+        const auto n = parse_list<size_t>(o.stepper_position, 1);
+        if (!n) {
+            std::cerr << "--stepper-position: '" << o.stepper_position
+                      << "' is neither a non-negative integer nor 'end'\n";
+            return false;
+        }
+        e.stepper.position = (*n)[0];
+    }
+    return true;
+}
+
+constexpr uint32_t kMaxViewSize = 16384;
+
+}  // namespace
+
+void add_view_command(CLI::App& app, CommandResult& result) {
+    auto opts = std::make_shared<ViewCommandOptions>();
+    ExplorerOptions& e = opts->explorer;
+    CLI::App* cmd = app.add_subcommand(
+        "view", "open the explorer: the scene, its BVH node boxes and the structure panels");
+    add_scene_argument(*cmd, opts->scene);
+    add_build_options(*cmd, opts->build);
+    add_structure_options(*cmd, opts->structure, false);
+    add_threads_option(*cmd, opts->threads);
+    cmd->add_option("--build", opts->builds,
+                    "build one structure per builder named (comma-separated: " + builder_names() +
+                        ") with the build options, side by side; the first is active")
+        ->delimiter(',');
+    cmd->add_option("--frames", e.frames,
+                    "render this many frames, then exit (0 = until the window is closed; "
+                    "--headless: " +
+                        std::to_string(ExplorerOptions::kHeadlessFrames) + ")")
+        ->capture_default_str();
+    cmd->add_option("--screenshot", e.screenshot,
+                    "write the final frame to this PNG (needs --frames or --headless)");
+    cmd->add_option("--depth-min", e.boxes.depth_min, "shallowest node boxes drawn (root = 0)")
+        ->capture_default_str();
+    cmd->add_option("--depth-max", e.boxes.depth_max, "deepest node boxes drawn")
+        ->capture_default_str();
+    cmd->add_flag("--leaves-only", e.boxes.leaves_only,
+                  "draw only the leaf boxes within the depth range");
+    cmd->add_flag(
+        "--hide-unselected", e.boxes.hide_unlit,
+        "with --select-node: draw only the selected node's subtree (otherwise the rest is dimmed)");
+    cmd->add_flag("--wireframe", e.view.wireframe, "draw the triangle edges over the shaded mesh");
+    cmd->add_option(
+        "--select-node", e.select_node,
+        "select this node of the active structure (tree view, inspector, highlighted boxes)");
+    cmd->add_option("--raytrace", opts->raytrace,
+                    "show the CPU ray tracer's image in this mode (" + render_mode_names() + ")");
+    CLI::Option* stepper_pixel =
+        cmd->add_option("--stepper-pixel", opts->stepper_pixel,
+                        "X,Y: open the traversal stepper on the primary ray through this pixel of "
+                        "the window (y = 0 at the top; it must lie in the 3D view)");
+    std::vector<std::string> traversals;
+    for (Traversal t : all_traversals()) traversals.emplace_back(traversal_name(t));
+    cmd->add_option("--stepper-traversal", opts->stepper_traversal,
+                    "stepper: the traversal stepped through (" + all_traversal_names() +
+                        "; kd-tree and grid ones run on a kd-tree / grid built for the scene)")
+        ->check(CLI::IsMember(traversals))
+        ->needs(stepper_pixel)
+        ->capture_default_str();
+    cmd->add_option("--stepper-compare", opts->stepper_compare,
+                    "stepper: a second traversal side by side, in lockstep on the box and "
+                    "primitive tests (" +
+                        all_traversal_names() + ")")
+        ->check(CLI::IsMember(traversals))
+        ->needs(stepper_pixel);
+    cmd->add_option("--stepper-position", opts->stepper_position,
+                    "stepper: events applied (side by side: tests), or 'end' (the default)")
+        ->needs(stepper_pixel);
+    cmd->add_option(
+           "--stepper-orbit", e.stepper.orbit_degrees,
+           "stepper: after choosing the ray, turn the camera this many degrees about its target "
+           "(a primary ray seen from its own camera is a point)")
+        ->check(CLI::Range(-360.0f, 360.0f))
+        ->needs(stepper_pixel);
+    cmd->add_flag("--stepper-any-hit", e.stepper.any_hit, "stepper: an any-hit (occlusion) query")
+        ->needs(stepper_pixel);
+    CLI::Option* replay =
+        cmd->add_flag("--replay", e.replay.enabled,
+                      "open the optimisation replay: record the BHH13 optimisation (--measure, "
+                      "--batch, --passes ...) of the active "
+                      "structure's tree");
+    cmd->add_option("--replay-position", opts->replay_position,
+                    "replay: events applied, or 'end' (the default)")
+        ->needs(replay);
+    CLI::Option* stream = cmd->add_flag(
+        "--stream-preview", e.replay.stream,
+        "open the Replay panel's streaming preview: insert the scene with BHH15 (--order is "
+        "replaced by nearest the "
+        "camera first) in chunks while the ray-traced view renders from the tree built so far");
+    cmd->add_option("--stream-chunks", e.replay.stream_chunks,
+                    "streaming preview: chunks the scene arrives in")
+        ->check(CLI::Range(1u, ReplayState::Stream::kMaxChunks))
+        ->needs(stream);
+    cmd->add_option("--stream-delay", e.replay.stream_delay_ms,
+                    "streaming preview: pause after each chunk, in ms")
+        ->check(CLI::Range(0.0f, ReplayState::Stream::kMaxDelayMs))
+        ->needs(stream);
+    cmd->add_option(
+           "--stream-stop-after", e.replay.stream_stop_after,
+           "streaming preview: stop once this many chunks are in (to look at a partial scene)")
+        ->check(CLI::Range(1u, ReplayState::Stream::kMaxChunks))
+        ->needs(stream);
+    cmd->add_option("--replay-source", opts->replay_source,
+                    "replay: 'optimisation' (BHH13 on the active structure, the default) or "
+                    "'incremental' (a BHH15 "
+                    "build of the scene with --order, --update-growth ...)")
+        ->check(CLI::IsMember({"optimisation", "incremental"}))
+        ->needs(replay);
+    CLI::Option* hybrid =
+        cmd->add_option("--hybrid", e.hybrid.rays,
+                        "open the Hybrid panel and decide grid or BVH (HKH11) for this many rays")
+            ->check(CLI::Range(HybridPanelState::kMinRays, HybridPanelState::kMaxRays));
+    cmd->add_flag("--hybrid-verify", e.hybrid.verify,
+                  "with --hybrid: also build the BVH and measure both")
+        ->needs(hybrid);
+    cmd->add_flag(
+        "--measure-rebuild", e.measure_rebuild,
+        "measure: turn auto-rebuild on, change K_T at the second frame, print the time until the "
+        "rebuilt structure is on screen and exit (--frames bounds the wait; headless default " +
+            std::to_string(ExplorerOptions::kMeasureRebuildFrames) + ")");
+    cmd->add_option("--width", e.width, "window / image width in pixels")
+        ->check(CLI::Range(1u, kMaxViewSize))
+        ->capture_default_str();
+    cmd->add_option("--height", e.height, "window / image height in pixels")
+        ->check(CLI::Range(1u, kMaxViewSize))
+        ->capture_default_str();
+    cmd->add_flag(
+        "--no-settings", e.no_settings,
+        "neither read nor write the settings in the config folder ($XDG_CONFIG_HOME/accelscope)");
+    cmd->add_flag("--headless", e.headless,
+                  "no window: render into an offscreen framebuffer with EGL (no display needed)");
+
+    cmd->callback([opts, &result] {
+        if (const int rc = resolve_build_options(opts->build)) {
+            result.exit_code = rc;
+            return;
+        }
+        ExplorerOptions& e = opts->explorer;
+        if (e.boxes.depth_min > e.boxes.depth_max) {
+            std::cerr << "depth-min = " << e.boxes.depth_min
+                      << " is greater than depth-max = " << e.boxes.depth_max << "\n";
+            result.exit_code = kExitUsage;
+            return;
+        }
+        if (!e.screenshot.empty() && !e.headless && e.frames == 0) {
+            std::cerr
+                << "--screenshot needs --frames N (or --headless): it saves the final frame\n";
+            result.exit_code = kExitUsage;
+            return;
+        }
+        if (!e.headless) {
+            const char* display = std::getenv("DISPLAY");
+            if (!display || !*display) {
+                std::cerr
+                    << "accelscope view: no display (DISPLAY is not set). The explorer window "
+                       "needs an X server: run it on a desktop or under xvfb-run, or pass "
+                       "--headless to render offscreen with EGL.\n";
+                result.exit_code = kExitFailure;
+                return;
+            }
+        }
+        if (!opts->raytrace.empty()) {
+            e.raytrace = parse_render_mode(opts->raytrace);
+            if (!e.raytrace) {
+                std::cerr << "--raytrace: unknown mode '" << opts->raytrace
+                          << "' (valid: " << render_mode_names() << ")\n";
+                result.exit_code = kExitUsage;
+                return;
+            }
+        }
+        if (!resolve_stepper_options(*opts, e) || !resolve_replay_options(*opts, e)) {
+            result.exit_code = kExitUsage;
+            return;
+        }
+        AccelBuildParams structure;
+        if (const int rc = resolve_structure_options(opts->structure, opts->build, structure)) {
+            result.exit_code = rc;
+            return;
+        }
+        const ThreadLimit limit(opts->threads);
+        e.scene = opts->scene;
+        e.params = opts->build.params;
+        e.structure = structure;
+        for (const std::string& name : opts->builds) {
+            const std::optional<BvhBuilder> b = parse_builder(name);
+            if (!b) {
+                std::cerr << "--build: unknown builder '" << name << "' (valid: " << builder_names()
+                          << ")\n";
+                result.exit_code = kExitUsage;
+                return;
+            }
+            BvhBuildParams p = e.params;
+            p.builder = *b;
+            e.builds.push_back(p);
+        }
+        result.exit_code = run_explorer(e);
+    });
+}
+
+}  // namespace accelscope

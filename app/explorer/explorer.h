@@ -1,0 +1,91 @@
+#pragma once
+// The explorer: loads a scene, builds its structures, and runs the frame loop of the 3D view and
+// the docked panels, in a GLFW window or headless (EGL surfaceless into an offscreen framebuffer).
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/accel/accel_build.h"
+#include "core/accel/traversals.h"
+#include "core/bvh/build/build_params.h"
+#include "core/bvh/replay/insertion_replay.h"
+#include "core/render/render_modes.h"
+#include "render/box_overlay.h"
+#include "render/scene_view.h"
+
+namespace accelscope {
+
+// The traversal stepper at start (`view --stepper-pixel` etc.): opens the Stepper panel and traces
+// the primary ray through a pixel of the window (y = 0 at the top) that lies in the 3D view.
+struct StepperStart {
+    bool enabled = false;
+    uint32_t x = 0, y = 0;
+    Traversal traversal = Traversal::Stackless;
+    std::optional<Traversal> compare;  // side by side with this one
+    bool any_hit = false;
+    size_t position = ~size_t(0);  // events (side by side: tests) applied; ~0 = the end
+    float orbit_degrees =
+        0.0f;  // then turn the camera about its target, to see the ray from the side
+};
+
+// The replay at start (`view --replay [--replay-source incremental]`): opens the Replay panel and
+// records the BHH13 optimisation of the active structure's tree with params.insertion, or a BHH15
+// incremental build of the scene with params.incremental.
+struct ReplayStart {
+    bool enabled = false;
+    RecordingKind source = RecordingKind::Optimisation;
+    // `view --stream-preview [--stream-chunks N --stream-delay MS]`: start the streaming preview
+    // (app/explorer/streaming_preview.h) instead of (or besides) a recording.
+    bool stream = false;
+    uint32_t stream_chunks = 32;
+    float stream_delay_ms = 50.0f;
+    uint32_t stream_stop_after = 0;  // > 0: stop once this many chunks are in
+    size_t position = ~size_t(0);    // events applied; ~0 = the end
+};
+
+// The hybrid decision at start (`view --hybrid R [--hybrid-verify]`): opens the Hybrid panel and
+// decides for R rays.
+struct HybridStart {
+    double rays = 0.0;  // 0: not asked
+    bool verify = false;
+};
+
+struct ExplorerOptions {
+    std::string scene;  // a SCENE spec as load_scene takes it
+    BvhBuildParams params;
+    // Structures built before the first frame, the first one active; empty: one of params.
+    std::vector<BvhBuildParams> builds;
+    // `view --structure kdtree|grid`: this kd-tree / grid is built first (and is active), and the
+    // Structure panel starts with its kind and parameters.
+    std::optional<AccelBuildParams> structure;
+    BoxSelection boxes;
+    ViewSettings view;
+    uint32_t width = 1280, height = 800;
+    // Frames to render before exiting; 0 = until the window is closed (headless: kHeadlessFrames).
+    uint32_t frames = 0;
+    std::string screenshot;              // PNG of the final frame, when set
+    uint32_t select_node = kInvalidId;   // node selected in the first structure (tree, inspector)
+    std::optional<RenderMode> raytrace;  // start in the ray-traced view, in this mode
+    StepperStart stepper;
+    HybridStart hybrid;
+    // Measurement: at the second frame turn auto-rebuild on and change K_T as a user would in the
+    // Structure panel; report the time until the rebuilt structure is on screen, then exit.
+    bool measure_rebuild = false;
+    ReplayStart replay;
+    bool headless = false;
+    // Settings (layout, recent scenes, last scene, open panels) are read from and written to
+    // the user's config folder (app/explorer/settings.h) unless this is set.
+    bool no_settings = false;
+    bool hide_panels = false;  // `view --hide-panels`: start as after Tab, the window all view
+
+    // ImGui sizes an auto-fit window during its first frame and shows it from the second: a
+    // headless run draws three frames by default so its final frame shows the panels laid out.
+    static constexpr uint32_t kHeadlessFrames = 3;
+    static constexpr uint32_t kMeasureRebuildFrames = 10000;  // headless --measure-rebuild's bound
+};
+
+// Returns the process exit code (kExitOk, kExitFailure).
+int run_explorer(const ExplorerOptions& options);
+
+}  // namespace accelscope

@@ -1,0 +1,119 @@
+#include "app/explorer/inspection.h"
+
+#include <cstdio>
+
+#include "core/accel/structure_kinds.h"
+#include "core/accel/traversals.h"
+
+namespace accelscope {
+
+std::string Inspection::init() { return image_.init(); }
+
+void Inspection::follow_active(ExplorerState& state, SceneView& view) {
+    const uint32_t serial = state.structures.active_serial();
+    if (serial == serial_) return;
+    serial_ = serial;
+    job_.cancel();  // its image shows the previous structure
+    have_image_ = false;
+    state.selection = Selection{};
+    state.active = ActiveStructure{};
+    const BuiltStructure* active = state.structures.active();
+    BoxOverlay& boxes = view.boxes();
+    if (!active || active->empty()) {
+        boxes.set_nodes({});
+        state.view_status.tree_depth = 0;
+        return;
+    }
+    state.active.accel = active->accel;
+    state.active.nodes =
+        adapter_of(active->kind()).node_table(active->accel, scene_.size(), active->cost());
+    const NodeTable& nodes = *state.active.nodes;
+    boxes.set_nodes(nodes.overlay(), nodes.overlay_by_count()
+                                         ? std::optional(BoxColorMode::PrimCount)
+                                         : std::nullopt);
+    state.view_status.tree_depth = boxes.tree_depth();
+    if (initial_node_ != kInvalidId) {
+        if (nodes.has(initial_node_)) {
+            state.selection.node = initial_node_;
+            state.selection.reveal = true;
+        } else {
+            std::fprintf(stderr, "--select-node %u: %s has %zu %ss, none selected\n", initial_node_,
+                         active->name.c_str(), nodes.size(), nodes.node_word());
+        }
+        initial_node_ = kInvalidId;
+    }
+}
+
+void Inspection::update(ExplorerState& state, SceneView& view, uint32_t width, uint32_t height,
+                        bool wait_for_image) {
+    follow_active(state, view);
+    if (!has_selection(state.active, state.selection)) state.selection.node = kInvalidId;
+    view.boxes().highlight(state.selection.node);
+
+    ViewStatus& status = state.view_status;
+    if (!state.view.raytrace || state.active.accel.empty() || width == 0 || height == 0) {
+        job_.cancel();
+        have_image_ = false;
+        status.raytrace_running = false;
+        return;
+    }
+    RenderSettings settings;
+    settings.mode = state.view.raytrace_mode;
+    settings.width = width;
+    settings.height = height;
+    settings.camera = view.camera().camera();
+    settings.traversal = default_traversal(state.active.accel.kind());
+    settings.legend = false;  // the View panel draws the colour bar
+    job_.request(scene_, state.active.accel, settings);
+    if (wait_for_image) job_.wait();
+    // Progressive passes replace each other as they finish; headless runs wait for the full one.
+    if (std::optional<RaytracePass> done = job_.take()) {
+        image_.upload(done->result.image);
+        have_image_ = true;
+        status.raytrace_scale = done->result.heatmap_scale;
+        status.raytrace_pass_scale = done->scale;
+    }
+    status.raytrace_running = job_.running();
+    status.raytrace_progress = job_.progress();
+}
+
+uint32_t Inspection::pick(ExplorerState& state, const SceneView& view, uint32_t x, uint32_t y,
+                          uint32_t width, uint32_t height) const {
+    const Accel& a = state.active.accel;
+    if (a.empty() || !state.active.nodes || x >= width || y >= height) return kInvalidId;
+    // The primary ray the CPU renderer traces through that pixel.
+    const Ray ray = view.camera().camera().primary_ray(x, y, width, height);
+    Hit hit;
+    uint32_t node = kInvalidId;
+    if (intersect_closest(a, default_traversal(a.kind()), scene_.triangles.data(), ray, hit))
+        node = state.active.nodes->pick(ray, hit);
+    state.selection.node = node;
+    state.selection.reveal = node != kInvalidId;
+    return node;
+}
+
+void Inspection::draw(const ExplorerState& state, const SceneView& view, uint32_t width,
+                      uint32_t height) const {
+    ViewSettings settings = state.view.view;
+    if (stepper_shown(state) && state.stepper.hide_structure_boxes) settings.show_boxes = false;
+    if (replay_shown(state) && state.replay.hide_structure_boxes) settings.show_boxes = false;
+    if (replay_shown(state) && state.replay.incremental())
+        settings.show_mesh = false;  // drawn by the replay
+    if (state.view.raytrace && have_image_) {
+        image_.draw(width, height);
+        view.draw_boxes_over(width, height, settings);
+    } else {
+        view.draw(width, height, settings);
+    }
+}
+
+void Inspection::report(const ExplorerState& state) const {
+    if (has_selection(state.active, state.selection))
+        std::printf("selected   %s\n",
+                    state.active.nodes->report_line(state.selection.node).c_str());
+    if (state.view.raytrace)
+        std::printf("raytraced  %s, %s\n", render_mode_name(state.view.raytrace_mode),
+                    have_image_ ? "image shown" : "no image yet");
+}
+
+}  // namespace accelscope

@@ -1,0 +1,50 @@
+#pragma once
+// The explorer's inspection of the active structure of any kind, between the panels and the 3D
+// view: follows the active structure (its shared data and node table in state.active, its boxes
+// in the overlay), shows the selected node's subtree in the overlay, selects what a click hits
+// (the node table's pick), and runs the ray-traced view over the active structure (a background
+// RaytraceJob whose image is drawn in place of the raster one).
+#include <cstdint>
+#include <string>
+
+#include "app/explorer/explorer_state.h"
+#include "core/render/raytrace_job.h"
+#include "core/scene/scene.h"
+#include "render/image_quad.h"
+#include "render/scene_view.h"
+
+namespace accelscope {
+
+class Inspection {
+  public:
+    // `initial_node` is selected in the first structure seen (kInvalidId: none).
+    Inspection(const Scene& scene, uint32_t initial_node)
+        : scene_(scene), initial_node_(initial_node) {}
+    std::string init();  // GL objects: needs a current context
+
+    // Once a frame, after the panels and the builds; width x height: the 3D view's size.
+    // `wait_for_image`: block until the ray-traced image of this frame's camera is done.
+    void update(ExplorerState& state, SceneView& view, uint32_t width, uint32_t height,
+                bool wait_for_image);
+    // Selects the node the triangle under view pixel (x, y) picks (y = 0 at the top); returns it
+    // (kInvalidId: none); a click on the background clears the selection.
+    uint32_t pick(ExplorerState& state, const SceneView& view, uint32_t x, uint32_t y,
+                  uint32_t width, uint32_t height) const;
+    // The frame's 3D view: the ray-traced image with the boxes over it, or the raster view.
+    void draw(const ExplorerState& state, const SceneView& view, uint32_t width,
+              uint32_t height) const;
+    // The summary lines of a run: the selected node and the ray-traced view.
+    void report(const ExplorerState& state) const;
+
+  private:
+    void follow_active(ExplorerState& state, SceneView& view);
+
+    const Scene& scene_;
+    uint32_t initial_node_;
+    uint32_t serial_ = 0;  // the active structure state.active shows (0: none)
+    RaytraceJob job_;
+    ImageQuad image_;
+    bool have_image_ = false;
+};
+
+}  // namespace accelscope

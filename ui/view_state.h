@@ -1,0 +1,31 @@
+#pragma once
+// The View and Boxes panels' slice: what the 3D view draws (mesh, boxes, the ray-traced image)
+// and how the camera moves; and what the app reports back about it.
+#include <cstdint>
+
+#include "core/render/render_modes.h"
+#include "render/box_overlay.h"
+#include "render/scene_view.h"
+
+namespace accelscope {
+
+struct ViewState {
+    ViewSettings view;
+    BoxSelection boxes;
+    bool fly_camera = false;  // WASD/QE + right-drag look instead of orbit/pan
+    bool raytrace = false;    // the view shows the CPU renderer's image in raytrace_mode
+    RenderMode raytrace_mode = RenderMode::Shaded;
+};
+
+struct ViewStatus {
+    uint32_t tree_depth = 0;   // deepest node of the active structure (the depth slider's range)
+    uint64_t boxes_drawn = 0;  // instances in the overlay after the last selection
+    BoxValueRange box_range;   // the overlay's SAH-cost / primitive-count range (legend)
+    bool raytrace_running = false;
+    double raytrace_progress = 0.0;
+    uint32_t raytrace_scale = 0;       // heatmaps: the count at the top of the colour bar
+    uint32_t raytrace_pass_scale = 1;  // the shown image is at 1/scale resolution (progressive)
+    double frame_ms = 0.0;             // the previous frame's wall time
+};
+
+}  // namespace accelscope
