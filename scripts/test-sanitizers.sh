@@ -42,12 +42,42 @@ build() {  # DIR SANITIZERS FLAGS [TARGET...]
     local dir=$1 san=$2 flags=$3
     shift 3
     cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DACCELSCOPE_SANITIZE="$san" \
+        ${TBB_DIR:+-DTBB_DIR="$TBB_DIR"} \
         -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="$flags -DNDEBUG" "${LAUNCHER[@]}" >/dev/null
     if [ $# -gt 0 ]; then
         cmake --build "$dir" -j "$JOBS" --target "$@"
     else
         cmake --build "$dir" -j "$JOBS"
     fi
+}
+
+# oneTBB built with ThreadSanitizer, from Debian's own source package of the installed version
+# (deb.debian.org, checksums from its Sources index), into build-tsan/onetbb/. Debian's libtbb is
+# not instrumented: TSan cannot see the synchronisation inside its scheduler, so every hand-over
+# of work between its threads read as a race (1,054 reports, BruteForceBatch's included).
+tsan_onetbb() {
+    local root=$PWD/build-tsan/onetbb ver base src
+    [ -f "$root/inst/lib/cmake/TBB/TBBConfig.cmake" ] && return 0
+    ver=$(dpkg-query -W -f='${Version}' libtbb-dev)
+    base=http://deb.debian.org/debian/pool/main/o/onetbb
+    mkdir -p "$root" && rm -rf "$root/src" && mkdir "$root/src"
+    curl -fsS http://deb.debian.org/debian/dists/bookworm/main/source/Sources.xz | xz -d |
+        awk -v v="$ver" '/^Package: /{p=($2=="onetbb")} p&&/^Version: /{ok=($2==v)}
+            p&&ok&&/^Checksums-Sha256:/{c=1;next} c&&/^ /{print $1"  "$3;next} {c=0}' |
+        grep -E 'orig|debian' >"$root/SHA256SUMS"
+    [ -s "$root/SHA256SUMS" ] || { echo "no onetbb $ver in Debian's Sources index" >&2; return 1; }
+    (cd "$root" && for f in $(awk '{print $2}' SHA256SUMS); do curl -fsSO "$base/$f"; done &&
+        sha256sum -c --quiet SHA256SUMS)
+    tar -C "$root/src" -xf "$root"/onetbb_*.orig.tar.xz
+    tar -C "$root/src" -xf "$root"/onetbb_*.debian.tar.xz
+    src=$(echo "$root"/src/oneTBB-*)
+    while read -r patch; do
+        patch -d "$src" -p1 -s <"$root/src/debian/patches/$patch"
+    done < <(grep -v '^#' "$root/src/debian/patches/series")
+    cmake -S "$src" -B "$root/build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTBB_SANITIZE=thread \
+        -DTBB_TEST=OFF -DTBB_EXAMPLES=OFF -DTBBMALLOC_BUILD=OFF -DTBB_STRICT=OFF \
+        -DCMAKE_INSTALL_PREFIX="$root/inst" >/dev/null
+    cmake --build "$root/build" -j "$JOBS" >/dev/null && cmake --install "$root/build" >/dev/null
 }
 
 status=0
@@ -74,7 +104,9 @@ for s in "${SUITES[@]}"; do
             ;;
         tsan)
             # -O1, as ThreadSanitizer's documentation advises; -g1 keeps the line tables.
-            build build-tsan thread "-O1 -g1" "${TSAN_TARGETS[@]}"
+            tsan_onetbb
+            TBB_DIR=$PWD/build-tsan/onetbb/inst/lib/cmake/TBB \
+                build build-tsan thread "-O1 -g1" "${TSAN_TARGETS[@]}"
             built=$SECONDS
             # A renamed or removed test would drop out of the run silently: every pattern must
             # still name at least one test.

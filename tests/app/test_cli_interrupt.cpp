@@ -21,6 +21,13 @@ extern char** environ;
 namespace accelscope::test {
 namespace {
 
+// ThreadSanitizer runs the child 5-15x slower (the 1.2 GiB image alone takes seconds to fill).
+#ifdef __SANITIZE_THREAD__
+constexpr double kSlowdown = 6.0;
+#else
+constexpr double kSlowdown = 1.0;
+#endif
+
 namespace fs = std::filesystem;
 
 std::string read_file(const fs::path& p) {
@@ -72,6 +79,7 @@ struct Child {
 
     // Waits until stderr (or stdout) contains `text`; false after `seconds` or if the child ended.
     bool wait_for(const std::string& text, double seconds) {
+        seconds *= kSlowdown;
         const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
         while (std::chrono::steady_clock::now() < end) {
             if (read_file(err).find(text) != std::string::npos ||
@@ -90,6 +98,7 @@ struct Child {
 
     // The exit code, or -1 when it had not ended within `seconds` (or ended by a signal).
     int wait_exit(double seconds) {
+        seconds *= kSlowdown;
         const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
         while (!reaped && std::chrono::steady_clock::now() < end) {
             int status = 0;
@@ -128,7 +137,7 @@ TEST(CliInterrupt, RenderOfABigImageSaysItsCostAndStopsOnSigint) {
               std::string::npos)
         << cost;
     // Into the render itself (the scene and its BVH take well under a second), then Ctrl-C.
-    std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+    std::this_thread::sleep_for(std::chrono::milliseconds(int(1500 * kSlowdown)));
     ASSERT_EQ(kill(c.pid, SIGINT), 0);
     const int rc = c.wait_exit(30.0);
     const std::string err = read_file(c.err);

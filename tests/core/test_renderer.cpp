@@ -299,7 +299,13 @@ TEST_F(RendererTest, StopRequestEndsRenderEarly) {
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     EXPECT_FALSE(r.complete);
     EXPECT_LT(r.rays, uint64_t(s.width) * s.height / 10);
-    EXPECT_LT(seconds, 5.0);  // loose: shared CI machines; the ray count above is the real check
+    // Loose: shared CI machines; the ray count above is the real check. ThreadSanitizer slows
+    // the render 5-15x.
+#ifdef __SANITIZE_THREAD__
+    EXPECT_LT(seconds, 60.0);
+#else
+    EXPECT_LT(seconds, 5.0);
+#endif
 }
 
 TEST(TextOverlay, DrawsInsideItsExtent) {
