@@ -27,7 +27,12 @@ struct HugePageAllocator {
         if (n > (size_t(-1) - kHugePage) / sizeof(T))
             throw std::bad_array_new_length();  // rounding
         const size_t bytes = n * sizeof(T);
-        if (bytes < kHugePage) return static_cast<T*>(::operator new(bytes));
+        if (bytes < kHugePage) {
+            // Over-aligned types (the wide BVH's 64-byte nodes) get their alignment.
+            if constexpr (alignof(T) > __STDCPP_DEFAULT_NEW_ALIGNMENT__)
+                return static_cast<T*>(::operator new(bytes, std::align_val_t(alignof(T))));
+            return static_cast<T*>(::operator new(bytes));
+        }
         const size_t rounded = (bytes + kHugePage - 1) & ~(kHugePage - 1);
         void* p = std::aligned_alloc(kHugePage, rounded);
         if (!p) throw std::bad_alloc();
@@ -35,9 +40,12 @@ struct HugePageAllocator {
         return static_cast<T*>(p);
     }
     void deallocate(T* p, size_t n) {
-        if (n * sizeof(T) < kHugePage)
-            ::operator delete(p);
-        else
+        if (n * sizeof(T) < kHugePage) {
+            if constexpr (alignof(T) > __STDCPP_DEFAULT_NEW_ALIGNMENT__)
+                ::operator delete(p, std::align_val_t(alignof(T)));
+            else
+                ::operator delete(p);
+        } else
             std::free(p);
     }
 

@@ -107,8 +107,8 @@ void BoxOverlay::upload_instances() {
             const uint32_t n = stack.back();
             stack.pop_back();
             lit[n] = 1;
-            if (!nodes_[n].is_leaf())
-                stack.insert(stack.end(), nodes_[n].child.begin(), nodes_[n].child.end());
+            for (uint32_t c : nodes_[n].child)
+                if (c != kInvalidId) stack.push_back(c);
         }
     }
     const auto drawn = [&](const OverlayNode& n) {

@@ -1,5 +1,6 @@
 #include "app/cli/cli_structure.h"
 
+#include <algorithm>
 #include <iostream>
 
 #include "app/cli/cli_params.h"
@@ -15,7 +16,9 @@ void add_structure_options(CLI::App& cmd, StructureOptions& o, bool with_travers
         ->capture_default_str();
     if (with_traversal) {
         std::vector<std::string> names;
-        for (Traversal t : all_traversals()) names.emplace_back(traversal_name(t));
+        for (Traversal t : all_traversals())
+            if (std::find(names.begin(), names.end(), traversal_name(t)) == names.end())
+                names.emplace_back(traversal_name(t));
         std::string help = "traversal (default: the structure's default):";
         for (StructureKind k : structure_kinds())
             help += std::string(" ") + structure_name(k) + ": " + traversal_names(k) +
@@ -24,7 +27,7 @@ void add_structure_options(CLI::App& cmd, StructureOptions& o, bool with_travers
     }
     // The other kinds' rows (the BVH's come from add_build_options).
     for (const StructureKindRow& k : structure_kind_rows()) {
-        if (k.id == StructureKind::Bvh) continue;
+        if (k.bvh_builder) continue;
         const StructureAdapter& a = k.adapter();
         add_param_options(cmd, a.param_sections(), a.settings(o.settings));
     }
@@ -47,7 +50,8 @@ int resolve_structure_options(const StructureOptions& o, const BuildOptions& bvh
     if (!traversal) return kExitOk;
     *traversal = default_traversal(out.kind);
     if (!o.traversal.empty()) {
-        const Traversal t = parse_any_traversal(o.traversal).value_or(*traversal);
+        const Traversal t = parse_traversal(out.kind, o.traversal)
+                                .value_or(parse_any_traversal(o.traversal).value_or(*traversal));
         if (structure_of(t) != out.kind) {
             std::cerr << "--traversal: " << o.traversal << " is a "
                       << structure_name(structure_of(t)) << " traversal; the "
@@ -86,6 +90,11 @@ std::string structure_label(const AccelBuildParams& p, const Accel& a) {
 
 nlohmann::json accel_params_to_json(const AccelBuildParams& p) {
     if (p.kind == StructureKind::Bvh) return params_to_json(p.bvh);
+    if (built_by_bvh_builder(p.kind)) {
+        nlohmann::json j = params_to_json(p.bvh);
+        j["structure"] = structure_name(p.kind);
+        return j;
+    }
     const StructureAdapter& a = adapter_of(p.kind);
     nlohmann::json j = params_json(a.param_sections(), a.settings(p));
     j["structure"] = structure_name(p.kind);

@@ -1,6 +1,6 @@
-// `accelscope bench [SCENE] [build options] [--structure bvh|kdtree|grid] [--traversal NAME]
-//  [--rays primary|diffuse] [--width W --height H] [--threads N] [--repeat R] [--reference embree]
-//  [--packets] [--json OUT]`
+// `accelscope bench [SCENE] [build options] [--structure KIND] [--traversal NAME] [--isa ISA]
+//  [--camera EYE,TARGET[,FOVY]] [--rays primary|diffuse] [--width W --height H] [--threads N]
+//  [--repeat R] [--reference embree] [--packets] [--json OUT]`
 //
 // Traces one batch of rays (the benchmark camera's primary rays, or one diffuse bounce from their
 // hits) through the chosen structure and optionally through Embree, under the same scheduling: a
@@ -17,6 +17,7 @@
 #include <memory>
 
 #include "app/cli/cli_common.h"
+#include "app/cli/cli_ray_options.h"
 #include "app/cli/cli_structure.h"
 #include "app/cli/commands.h"
 #include "app/cli/embree_reference.h"
@@ -34,6 +35,7 @@ struct BenchOptions {
     std::string scene;
     BuildOptions build;
     StructureOptions structure;
+    RayOptions ray;
     std::string rays_kind = "primary";
     uint32_t width = 1280, height = 800;
     unsigned threads = 0;
@@ -144,6 +146,11 @@ int run_bench(const BenchOptions& o) {
     if (const int rc = resolve_build_options(opts.build)) return rc;
     if (const int rc = resolve_structure_options(opts.structure, opts.build, params, &traversal))
         return rc;
+    if (const int rc = apply_isa_option(opts.ray)) return rc;
+    if (const std::string err = check_camera_option(opts.ray.camera); !err.empty()) {
+        std::cerr << err << "\n";
+        return kExitUsage;
+    }
     if (!opts.reference.empty() && !embree_available()) {
         std::cerr << "Embree reference is not available in this build\n";
         return kExitUsage;
@@ -162,8 +169,9 @@ int run_bench(const BenchOptions& o) {
     if (interrupted()) return kExitInterrupted;  // run_cli says so
     const AccelStats stats = compute_accel_stats(built.accel, cost_of(params));
 
-    std::vector<Ray> rays =
-        make_primary_rays(Camera::benchmark(scene->bounds), opts.width, opts.height);
+    const std::optional<Camera> camera = camera_or_report(opts.ray, scene->bounds);
+    if (!camera) return kExitUsage;
+    std::vector<Ray> rays = make_primary_rays(*camera, opts.width, opts.height);
     if (opts.rays_kind == "diffuse") {
         rays = make_diffuse_rays(*scene, built.accel, rays);
         if (rays.empty())
@@ -183,13 +191,16 @@ int run_bench(const BenchOptions& o) {
     std::printf("scene              %s\n", scene_display_name(opts.scene).c_str());
     std::printf("triangles          %zu\n", scene->size());
     std::printf("structure          %s\n", structure_label(params, built.accel).c_str());
-    if (params.kind == StructureKind::Bvh)
+    if (built_by_bvh_builder(params.kind))
         std::printf("builder            %s  (%s)\n", builder_name(p.builder),
                     parameter_summary(p).c_str());
     std::printf("structure cost     %.4f, %llu nodes, %.2f MiB\n", stats.cost,
                 static_cast<unsigned long long>(stats.nodes),
                 double(stats.memory_bytes) / (1024.0 * 1024.0));
-    std::printf("traversal          %s\n", traversal_name(traversal));
+    std::printf("traversal          %s, kernel %s\n", traversal_name(traversal),
+                traversal_kernel(traversal).c_str());
+    std::printf("camera             %s\n",
+                opts.ray.camera.empty() ? "benchmark" : opts.ray.camera.c_str());
     std::printf("rays               %zu %s (%ux%u)\n", n, opts.rays_kind.c_str(), opts.width,
                 opts.height);
     std::printf("threads            %u, best of %u after one warm-up\n", effective_threads(),
@@ -205,11 +216,13 @@ int run_bench(const BenchOptions& o) {
         {"scene", scene_display_name(opts.scene)},
         {"triangles", scene->size()},
         {"structure", structure_name(params.kind)},
-        {"builder", params.kind == StructureKind::Bvh ? nlohmann::json(builder_name(p.builder))
+        {"builder", built_by_bvh_builder(params.kind) ? nlohmann::json(builder_name(p.builder))
                                                       : nlohmann::json()},
         {"params", accel_params_to_json(params)},
         {"stats", accel_stats_to_json(stats)},
         {"traversal", traversal_name(traversal)},
+        {"kernel", traversal_kernel(traversal)},
+        {"camera", opts.ray.camera.empty() ? "benchmark" : opts.ray.camera},
         {"rays_kind", opts.rays_kind},
         {"rays", n},
         {"width", opts.width},
@@ -276,6 +289,7 @@ void add_bench_command(CLI::App& app, CommandResult& result) {
     add_scene_argument(*cmd, opts->scene);
     add_build_options(*cmd, opts->build);
     add_structure_options(*cmd, opts->structure, true);
+    add_ray_options(*cmd, opts->ray);
     cmd->add_option("--rays", opts->rays_kind,
                     "primary: the benchmark camera's rays; diffuse: one cosine bounce from their "
                     "hits")

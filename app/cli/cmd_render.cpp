@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "app/cli/cli_common.h"
+#include "app/cli/cli_ray_options.h"
 #include "app/cli/cli_structure.h"
 #include "app/cli/commands.h"
 #include "app/write_png.h"
@@ -28,6 +29,7 @@ struct RenderCommandOptions {
     unsigned threads = 0;
     std::string mode = render_mode_name(RenderMode::Shaded);
     StructureOptions structure;
+    RayOptions ray;
     RenderSettings settings;
     bool no_legend = false;
     std::string out;
@@ -118,6 +120,7 @@ void add_render_command(CLI::App& app, CommandResult& result) {
     cmd->add_option("--out", opts->out, "PNG file to write")->required();
     add_build_options(*cmd, opts->build);
     add_structure_options(*cmd, opts->structure, true);
+    add_ray_options(*cmd, opts->ray);
     add_threads_option(*cmd, opts->threads);
 
     cmd->callback([opts, &result] {
@@ -127,6 +130,12 @@ void add_render_command(CLI::App& app, CommandResult& result) {
         if (rc == kExitOk)
             rc = resolve_structure_options(opts->structure, opts->build, params,
                                            &settings.traversal);
+        if (rc == kExitOk) rc = apply_isa_option(opts->ray);
+        if (const std::string err = check_camera_option(opts->ray.camera);
+            rc == kExitOk && !err.empty()) {
+            std::cerr << err << "\n";
+            rc = kExitUsage;
+        }
         if (rc != kExitOk) {
             result.exit_code = rc;
             return;
@@ -164,7 +173,7 @@ void add_render_command(CLI::App& app, CommandResult& result) {
             result.exit_code = kExitFailure;
             return;
         }
-        settings.camera = Camera::benchmark(scene->bounds);
+        settings.camera = *camera_or_report(opts->ray, scene->bounds);  // checked above
         if (const int fits = check_build_memory_or_report(*scene, params)) {
             result.exit_code = fits;
             return;

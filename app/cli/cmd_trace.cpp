@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "app/cli/cli_common.h"
+#include "app/cli/cli_ray_options.h"
 #include "app/cli/cli_structure.h"
 #include "app/cli/commands.h"
 #include "app/cli/parse_list.h"
@@ -35,7 +36,8 @@ struct TraceOptions {
     std::string scene;
     BuildOptions build;
     StructureOptions structure;
-    std::string pixel;  // "X,Y"
+    RayOptions tracing;  // --isa, --camera (for --pixel)
+    std::string pixel;   // "X,Y"
     uint32_t width = RenderSettings{}.width, height = RenderSettings{}.height;
     std::string ray;  // "ox,oy,oz,dx,dy,dz"
     bool any_hit = false;
@@ -185,6 +187,11 @@ int run_trace(const TraceOptions& o) {
         return rc;
     ChosenRay chosen;
     if (!parse_ray_options(opts, chosen)) return kExitUsage;
+    if (const int rc = apply_isa_option(opts.tracing)) return rc;
+    if (const std::string err = check_camera_option(opts.tracing.camera); !err.empty()) {
+        std::cerr << err << "\n";
+        return kExitUsage;
+    }
 
     const auto scene = load_scene_or_report(opts.scene);
     if (!scene) return kExitFailure;
@@ -195,8 +202,8 @@ int run_trace(const TraceOptions& o) {
                       << ": no triangles, so no camera for --pixel\n";
             return kExitFailure;
         }
-        chosen.ray = CameraRays(Camera::benchmark(scene->bounds), opts.width, opts.height)(
-            chosen.x, chosen.y);
+        chosen.ray = CameraRays(*camera_or_report(opts.tracing, scene->bounds), opts.width,
+                                opts.height)(chosen.x, chosen.y);
     }
     const Ray& ray = chosen.ray;
     if (const int fits = check_build_memory_or_report(*scene, params)) return fits;
@@ -235,8 +242,9 @@ int run_trace(const TraceOptions& o) {
                 structure_label(params, built.accel).c_str(),
                 static_cast<unsigned long long>(stats.nodes), built.seconds);
     if (chosen.from_pixel)
-        std::printf("ray        pixel %u,%u of %u x %u (benchmark camera)\n", chosen.x, chosen.y,
-                    opts.width, opts.height);
+        std::printf("ray        pixel %u,%u of %u x %u (%s camera)\n", chosen.x, chosen.y,
+                    opts.width, opts.height,
+                    opts.tracing.camera.empty() ? "benchmark" : "--camera");
     std::printf("ray        origin (%s, %s, %s) dir (%s, %s, %s) t [%s, %s]\n",
                 t_text(ray.origin.x).c_str(), t_text(ray.origin.y).c_str(),
                 t_text(ray.origin.z).c_str(), t_text(ray.dir.x).c_str(), t_text(ray.dir.y).c_str(),
@@ -282,7 +290,7 @@ int run_trace(const TraceOptions& o) {
         {"scene", scene_display_name(opts.scene)},
         {"triangles", scene->size()},
         {"structure", structure_name(params.kind)},
-        {"builder", params.kind == StructureKind::Bvh
+        {"builder", built_by_bvh_builder(params.kind)
                         ? nlohmann::json(builder_name(params.bvh.builder))
                         : nlohmann::json()},
         {"params", accel_params_to_json(params)},
@@ -327,6 +335,7 @@ void add_trace_command(CLI::App& app, CommandResult& result) {
         ->excludes(pixel);
     add_build_options(*cmd, opts->build);
     add_structure_options(*cmd, opts->structure, true);
+    add_ray_options(*cmd, opts->tracing);
     cmd->add_flag("--any-hit", opts->any_hit,
                   "any-hit (occlusion) query: stop at the first primitive hit");
     cmd->add_option("--json", opts->json_out, "also write the events and summary as JSON here");

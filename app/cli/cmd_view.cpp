@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "app/cli/cli_common.h"
+#include "app/cli/cli_ray_options.h"
 #include "app/cli/cli_structure.h"
 #include "app/cli/commands.h"
 #include "app/cli/interrupt.h"
@@ -31,6 +32,7 @@ struct ViewCommandOptions {
     std::string scene;
     BuildOptions build;
     StructureOptions structure;       // --structure kdtree|grid and their parameters
+    RayOptions ray;                   // --isa, --camera
     std::vector<std::string> builds;  // --build: builder names, one structure each
     unsigned threads = 0;
     ExplorerOptions explorer;
@@ -103,6 +105,7 @@ void add_view_command(CLI::App& app, CommandResult& result) {
     add_scene_argument(*cmd, opts->scene);
     add_build_options(*cmd, opts->build);
     add_structure_options(*cmd, opts->structure, false);
+    add_ray_options(*cmd, opts->ray);
     add_threads_option(*cmd, opts->threads);
     cmd->add_option("--build", opts->builds,
                     "build one structure per builder named (comma-separated: " + builder_names() +
@@ -263,6 +266,18 @@ void add_view_command(CLI::App& app, CommandResult& result) {
         if (const int rc = resolve_structure_options(opts->structure, opts->build, structure)) {
             result.exit_code = rc;
             return;
+        }
+        if (const int rc = apply_isa_option(opts->ray)) {
+            result.exit_code = rc;
+            return;
+        }
+        if (!opts->ray.camera.empty()) {
+            // Eye and target are given whole: the scene's bounds play no part.
+            e.camera = camera_or_report(opts->ray, Aabb{});
+            if (!e.camera) {
+                result.exit_code = kExitUsage;
+                return;
+            }
         }
         const ThreadLimit limit(opts->threads);
         e.scene = opts->scene;

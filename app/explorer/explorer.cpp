@@ -314,6 +314,7 @@ int Explorer::start() {
     if (const int rc = create_context(); rc != kExitOk) return rc;
     gpu_.view->mesh().upload(*scene);
     gpu_.view->camera().reset(scene->bounds);
+    if (o_.camera) gpu_.view->camera().set_camera(*o_.camera);
     init_state(*scene);
     session_ = std::make_unique<Session>(std::move(scene), o_.select_node);
     if (const std::string err = session_->init(); !err.empty()) {

@@ -11,6 +11,7 @@
 #include "core/accel/traversals.h"
 #include "core/bvh/build/build_params.h"
 #include "core/bvh/replay/insertion_replay.h"
+#include "core/render/camera.h"
 #include "core/render/render_modes.h"
 #include "render/box_overlay.h"
 #include "render/scene_view.h"
@@ -78,7 +79,8 @@ struct ExplorerOptions {
     // Settings (layout, recent scenes, last scene, open panels) are read from and written to
     // the user's config folder (app/explorer/settings.h) unless this is set.
     bool no_settings = false;
-    bool hide_panels = false;  // `view --hide-panels`: start as after Tab, the window all view
+    bool hide_panels = false;      // `view --hide-panels`: start as after Tab, the window all view
+    std::optional<Camera> camera;  // `view --camera`: the first scene's camera (else benchmark)
     // A stop request (Ctrl-C in the terminal: app/cli/interrupt.h) ends the frame loop as File >
     // Quit does: settings saved, background jobs stopped, no screenshot of an unfinished run.
     std::stop_token stop;

@@ -22,11 +22,21 @@ struct OverlayNode {
     glm::vec3 bmin{0.0f}, bmax{0.0f};
     uint32_t id = 0;  // the structure's node id (grid: cell index); increasing along the table
     uint32_t depth = 0;
-    std::array<uint32_t, 2> child{kInvalidId, kInvalidId};  // table indices; kInvalidId: a leaf
+    // Table indices of up to 8 children (a wide BVH's), unused ones kInvalidId; none: a leaf.
+    std::array<uint32_t, 8> child = no_children();
     uint32_t prims = 0;  // primitives (kd: references) in the subtree; grid: the cell's references
     double sah = 0.0;    // the node's term of the structure's cost (docs/algorithms.md section 1)
 
     bool is_leaf() const { return child[0] == kInvalidId; }
+    static constexpr std::array<uint32_t, 8> no_children() {
+        std::array<uint32_t, 8> c{};
+        c.fill(kInvalidId);
+        return c;
+    }
+    void set_children(uint32_t a, uint32_t b) {
+        child[0] = a;
+        child[1] = b;
+    }
 };
 
 struct NodeChildren {

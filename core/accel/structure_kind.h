@@ -5,7 +5,7 @@
 
 namespace accelscope {
 
-enum class StructureKind : uint8_t { Bvh, Kdtree, Grid };
+enum class StructureKind : uint8_t { Bvh, Kdtree, Grid, Bvh4, Bvh8 };
 
 template <class Structure>
 struct StructureTraits;  // static constexpr StructureKind kind = ...;

@@ -6,6 +6,7 @@
 #include "core/bvh/bvh_adapter.h"
 #include "core/grid/grid_adapter.h"
 #include "core/kdtree/kd_adapter.h"
+#include "core/wide/wide_adapter.h"
 
 namespace accelscope {
 
@@ -13,10 +14,13 @@ namespace {
 
 // In enum order (kind_row indexes by value).
 constexpr StructureKindRow kRows[] = {
-    {StructureKind::Bvh, "bvh", "BVH", "nodes", "leaves", "SAH cost", true, bvh_adapter},
-    {StructureKind::Kdtree, "kdtree", "kd-tree", "nodes", "leaves", "SAH cost", true, kd_adapter},
+    {StructureKind::Bvh, "bvh", "BVH", "nodes", "leaves", "SAH cost", true, true, bvh_adapter},
+    {StructureKind::Kdtree, "kdtree", "kd-tree", "nodes", "leaves", "SAH cost", true, false,
+     kd_adapter},
     {StructureKind::Grid, "grid", "uniform grid", "cells", "non-empty cells", "expected cost",
-     false, grid_adapter},
+     false, false, grid_adapter},
+    {StructureKind::Bvh4, "bvh4", "BVH4", "nodes", "leaves", "SAH cost", true, true, bvh4_adapter},
+    {StructureKind::Bvh8, "bvh8", "BVH8", "nodes", "leaves", "SAH cost", true, true, bvh8_adapter},
 };
 
 constexpr bool in_enum_order() {
@@ -62,6 +66,8 @@ std::string structure_names() {
     }
     return s;
 }
+
+bool built_by_bvh_builder(StructureKind k) { return kind_row(k).bvh_builder; }
 
 bool Accel::empty() const { return !data_ || adapter_of(kind_).empty(*this); }
 

@@ -20,6 +20,9 @@ struct StructureKindRow {
     const char* leaf_word;  // "leaves", "non-empty cells": what AccelStats::leaves counts
     const char* cost_word;  // "SAH cost", "expected cost": what AccelStats::cost is
     bool has_depth;         // a hierarchy (AccelStats::depth_max means something)
+    // Built by a BVH builder (the builder table's): its settings are the BVH's parameters, which
+    // the CLI and the panel list once, under the BVH.
+    bool bvh_builder;
     const StructureAdapter& (*adapter)();
 };
 
@@ -31,5 +34,6 @@ std::span<const StructureKind> structure_kinds();
 const char* structure_name(StructureKind k);  // "bvh", "kdtree", "grid"
 std::optional<StructureKind> parse_structure(std::string_view name);
 std::string structure_names();  // comma-separated
+bool built_by_bvh_builder(StructureKind k);
 
 }  // namespace accelscope

@@ -13,6 +13,7 @@
 #include "core/kdtree/kd_traverse_restart.h"
 #include "core/kdtree/kd_traverse_ropes.h"
 #include "core/kdtree/kd_traverse_sequential.h"
+#include "core/wide/wide_traversals.h"
 
 namespace accelscope {
 
@@ -29,6 +30,23 @@ constexpr const char* kKdDescend =
 constexpr const char* kKdPop =
     "Popped the far child with its exit point: the near part of the segment produced no closer "
     "hit, so the far part is searched now.";
+
+constexpr const char* kWideRoot =
+    "Start at the root, a wide node: its child boxes are tested together, one SIMD slab test "
+    "for all of them (empty lanes always miss).";
+constexpr const char* kWideDescend =
+    "Descended to the nearest hit child of the parent: all its children's boxes were tested at "
+    "once, the hit ones sorted by entry distance (keys t_entry bits | lane), the others pushed "
+    "farthest first. Inner node: test its child boxes together. Leaf: test its triangle blocks, "
+    "one watertight test per block of 4 or 8 triangles, then pop.";
+constexpr const char* kWidePop =
+    "Popped from the stack: a farther hit child deferred at its parent. Its entry distance is "
+    "compared with the closest hit when popped; culled if beyond it, else visited.";
+
+template <int W>
+std::string wide_kernel_now() {
+    return wide_kernel_label(W, active_isa());
+}
 
 const char* refuses_without_ropes(const AccelBuildParams& p) {
     return p.kd.ropes ? nullptr : "ropes needs the kd-tree's ropes, which it is built without";
@@ -166,6 +184,36 @@ constexpr TraversalRow kRows[] = {
           nullptr, nullptr, nullptr},
      .no_stack = "the DDA walks cell by cell",
      .box_tests = false},
+    {.id = Traversal::Bvh4Scalar,
+     .kind = StructureKind::Bvh4,
+     .name = "scalar",
+     .summary = "the reference: 4 child boxes tested one by one, hits visited nearest first",
+     .is_default = false,
+     .run = entries_of<WideTraversal<4>>(),
+     .enter_text = {kWideRoot, kWideDescend, nullptr, nullptr, kWidePop}},
+    {.id = Traversal::Bvh4Simd,
+     .kind = StructureKind::Bvh4,
+     .name = "simd",
+     .summary = "single-ray SIMD kernel (SSE4.2 or AVX2, --isa): 4 boxes and 4 triangles a test",
+     .is_default = true,
+     .run = entries_of<WideSimdTraversal<4>>(),
+     .enter_text = {kWideRoot, kWideDescend, nullptr, nullptr, kWidePop},
+     .kernel = wide_kernel_now<4>},
+    {.id = Traversal::Bvh8Scalar,
+     .kind = StructureKind::Bvh8,
+     .name = "scalar",
+     .summary = "the reference: 8 child boxes tested one by one, hits visited nearest first",
+     .is_default = false,
+     .run = entries_of<WideTraversal<8>>(),
+     .enter_text = {kWideRoot, kWideDescend, nullptr, nullptr, kWidePop}},
+    {.id = Traversal::Bvh8Simd,
+     .kind = StructureKind::Bvh8,
+     .name = "simd",
+     .summary = "single-ray SIMD kernel (AVX2 or AVX-512, --isa): 8 boxes and 8 triangles a test",
+     .is_default = true,
+     .run = entries_of<WideSimdTraversal<8>>(),
+     .enter_text = {kWideRoot, kWideDescend, nullptr, nullptr, kWidePop},
+     .kernel = wide_kernel_now<8>},
 };
 
 constexpr bool in_enum_order() {
@@ -225,6 +273,12 @@ Traversal default_traversal(StructureKind k) {
 
 const char* traversal_name(Traversal t) { return traversal_row(t).name; }
 
+std::optional<Traversal> parse_traversal(StructureKind k, std::string_view name) {
+    for (const TraversalRow& r : kRows)
+        if (r.kind == k && name == r.name) return r.id;
+    return std::nullopt;
+}
+
 std::optional<Traversal> parse_any_traversal(std::string_view name) {
     for (const TraversalRow& r : kRows)
         if (name == r.name) return r.id;
@@ -246,9 +300,16 @@ std::string traversal_refusal(Traversal t, const AccelBuildParams& settings) {
     return why ? why : "";
 }
 
+std::string traversal_kernel(Traversal t) {
+    const TraversalRow& r = traversal_row(t);
+    return r.kernel ? r.kernel() : "scalar";
+}
+
 const TraversalRow& traversal_for(const Accel& a, Traversal t) {
     const TraversalRow& r = traversal_row(t);
-    return r.kind == a.kind() ? r : traversal_row(default_traversal(a.kind()));
+    if (r.kind == a.kind()) return r;
+    const std::optional<Traversal> same_name = parse_traversal(a.kind(), r.name);
+    return traversal_row(same_name.value_or(default_traversal(a.kind())));
 }
 
 }  // namespace accelscope

@@ -29,6 +29,10 @@ enum class Traversal : uint8_t {
     KdPushDown,
     KdRopes,  // kd-tree
     GridDda,  // uniform grid
+    Bvh4Scalar,
+    Bvh4Simd,  // 4-wide BVH
+    Bvh8Scalar,
+    Bvh8Simd,  // 8-wide BVH
 };
 
 // The entry points of one traversal over its structure (passed as the Accel's data).
@@ -90,6 +94,9 @@ struct TraversalRow {
     // Why it cannot run on a structure built with these settings (the ropes traversal on a
     // kd-tree built without ropes); null: it can.
     const char* (*refuses)(const AccelBuildParams& settings) = nullptr;
+    // The code that runs it under the active ISA ("avx512"), for bench and the explorer; null:
+    // the portable scalar code.
+    std::string (*kernel)() = nullptr;
 };
 
 // The row's explanation of entering a node in state s (null: none).
@@ -117,16 +124,20 @@ std::span<const Traversal> traversals_of(StructureKind k);
 StructureKind structure_of(Traversal t);
 Traversal default_traversal(StructureKind k);
 const char* traversal_name(Traversal t);
-std::optional<Traversal> parse_any_traversal(std::string_view name);
+// Names are unique within a kind (the wide BVHs' "scalar" and "simd" are both widths').
+std::optional<Traversal> parse_traversal(StructureKind k, std::string_view name);
+std::optional<Traversal> parse_any_traversal(std::string_view name);  // the first of that name
 std::string traversal_names(StructureKind k);  // comma-separated names of k's traversals
 std::string all_traversal_names();
 // The reason the traversal cannot run on a structure built with these settings, or empty.
 std::string traversal_refusal(Traversal t, const AccelBuildParams& settings);
+// "scalar", or the SIMD kernel the active ISA selects ("avx2", "scalar (sse4.2 has no ...)").
+std::string traversal_kernel(Traversal t);
 
 // ---- running a traversal on a structure of any kind ------------------------------------------
-// A traversal of another kind than a's is replaced by a's default traversal (callers check with
-// structure_of(t) == a.kind() to report the mismatch). Null and counting observers run the
-// compiled fast paths; any other observer goes through ObserverRef.
+// A traversal of another kind than a's is replaced by a's traversal of the same name, or else
+// by a's default traversal (callers check with structure_of(t) == a.kind() to report it). Null and
+// counting observers run the compiled fast paths; any other observer goes through ObserverRef.
 
 const TraversalRow& traversal_for(const Accel& a, Traversal t);
 

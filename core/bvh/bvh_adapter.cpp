@@ -30,10 +30,10 @@ class BvhNodeTable final : public NodeTable {
                             n.bmax,
                             i,
                             index_.depth[i],
-                            {kInvalidId, kInvalidId},
+                            OverlayNode::no_children(),
                             index_.prims[i],
                             sah_contribution(*bvh_, i, cost)};
-            if (!n.is_leaf()) o.child = {n.left(), n.right()};
+            if (!n.is_leaf()) o.set_children(n.left(), n.right());
         }
     }
 

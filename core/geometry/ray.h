@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "core/geometry/aabb.h"
+#include "core/geometry/slab_scale.h"
 
 namespace accelscope {
 
@@ -38,11 +39,6 @@ struct RayBoxPrecomp {
         }
     }
 };
-
-// Multiplying t_far by 1 + 2*gamma(3) makes the float slab test conservative (Ize 2013, sec. 3.3),
-// so a ray grazing a box the exact arithmetic would hit is never culled.
-inline constexpr float kSlabFarScale =
-    1.0f + 2.0f * (3.0f * 0.5f * 1.1920929e-7f) / (1.0f - 3.0f * 0.5f * 1.1920929e-7f);
 
 // Returns true when [tmin, tmax] overlaps the box; t_enter/t_exit receive the clipped interval.
 // NaNs (0 * inf when the origin lies on a slab plane and the direction is 0 on that axis) are

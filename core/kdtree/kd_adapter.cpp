@@ -29,7 +29,7 @@ class KdNodeTable final : public NodeTable {
             if (!n.is_leaf()) {
                 // The split plane inside the voxel: the voxel flat on the split axis.
                 box.min[int(n.axis())] = box.max[int(n.axis())] = n.split();
-                o.child = {i + 1, n.right()};
+                o.set_children(i + 1, n.right());
             }
             o.bmin = box.min;
             o.bmax = box.max;

@@ -18,6 +18,7 @@
 #include "core/kdtree/kd_stats.h"
 #include "core/observer/event_recorder.h"
 #include "core/render/renderer.h"
+#include "core/wide/wide_bvh.h"
 #include "ray_sampling.h"
 
 using namespace accelscope;
@@ -28,7 +29,7 @@ TEST(AccelDispatch, NamesRoundTripAndBelongToTheirStructure) {
         EXPECT_EQ(parse_structure(structure_name(k)), k);
         for (Traversal t : traversals_of(k)) {
             EXPECT_EQ(structure_of(t), k);
-            EXPECT_EQ(parse_any_traversal(traversal_name(t)), t);
+            EXPECT_EQ(parse_traversal(k, traversal_name(t)), t);
             ++n;
         }
         EXPECT_EQ(structure_of(default_traversal(k)), k);
@@ -40,7 +41,12 @@ TEST(AccelDispatch, NamesRoundTripAndBelongToTheirStructure) {
     for (StructureKind k : structure_kinds()) EXPECT_EQ(kind_row(k).id, k);
     EXPECT_EQ(
         all_traversal_names(),
-        "stack, stack-axis, stackless, sequential, recursive, restart, push-down, ropes, dda");
+        "stack, stack-axis, stackless, sequential, recursive, restart, push-down, ropes, dda, "
+        "scalar, simd, scalar, simd");
+    // A name of another kind resolves to the same-named traversal of the structure's kind.
+    EXPECT_EQ(parse_traversal(StructureKind::Bvh8, "simd"), Traversal::Bvh8Simd);
+    EXPECT_EQ(parse_any_traversal("simd"), Traversal::Bvh4Simd);
+    EXPECT_FALSE(parse_traversal(StructureKind::Bvh, "simd"));
 }
 
 TEST(AccelDispatch, EveryStructureAndTraversalGivesTheBruteForceHitsAndTheSameImage) {
@@ -153,8 +159,10 @@ bool inside(const S& s, const GpuArray& g) {
         return in(s.nodes) || in(s.parents) || in(s.prim_index);
     else if constexpr (std::is_same_v<S, KdTree>)
         return in(s.nodes) || in(s.prim_index) || in(s.ropes) || in(s.voxels);
-    else
+    else if constexpr (std::is_same_v<S, Grid>)
         return in(s.cell_start) || in(s.refs);
+    else
+        return in(s.nodes) || in(s.blocks);
 }
 
 TEST(AccelDispatch, GpuArraysAreTheStructuresOwnArrays) {
@@ -173,6 +181,8 @@ TEST(AccelDispatch, GpuArraysAreTheStructuresOwnArrays) {
             if (const Bvh* b = a.get<Bvh>()) ok = inside(*b, g);
             if (const KdTree* t = a.get<KdTree>()) ok = inside(*t, g);
             if (const Grid* gr = a.get<Grid>()) ok = inside(*gr, g);
+            if (const Bvh4* w = a.get<Bvh4>()) ok = inside(*w, g);
+            if (const Bvh8* w = a.get<Bvh8>()) ok = inside(*w, g);
             EXPECT_TRUE(ok) << "not one of the structure's arrays, or not all of it";
         }
         EXPECT_GT(arrays[0].bytes, 0u) << "the first array is the nodes (cells)";

@@ -1,0 +1,12 @@
+// The BVH8 kernel for AVX-512 (F, VL, DQ, BW; compiled with those flags and -ffp-contract=off:
+// core/CMakeLists.txt): 8 lanes in ymm registers with the hit children's keys compressed in one
+// instruction.
+#define ACCELSCOPE_AVX512_COMPRESS 1
+#include "core/wide/simd/lanes_avx.h"
+#include "core/wide/simd/wide_kernel_impl.h"
+
+namespace accelscope::simd {
+
+WideKernel kernel_avx512_w8() { return {"avx512", closest<Lanes8>, any<Lanes8>}; }
+
+}  // namespace accelscope::simd

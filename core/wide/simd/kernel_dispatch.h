@@ -1,0 +1,25 @@
+#pragma once
+// The SIMD kernel chosen for a width and an ISA (core/simd/isa.h), and the single-ray entry
+// points that run it on a WideBvh; without a kernel for the pair they run the reference
+// traversal (core/wide/wide_traverse.h), which gives the same hits.
+#include <string>
+
+#include "core/geometry/triangle.h"
+#include "core/simd/isa.h"
+#include "core/wide/simd/wide_kernels.h"
+#include "core/wide/wide_bvh.h"
+
+namespace accelscope {
+
+// The kernel of `width` (4 or 8) for `isa`: the widest one this ISA can run (BVH4 under
+// AVX-512 runs the AVX2 kernel; BVH8 under SSE4.2 or scalar has none: closest is null).
+const simd::WideKernel& wide_kernel(int width, Isa isa);
+// "avx2", or "scalar (sse4.2 has no 8-wide kernel)": what bench and the explorer print.
+std::string wide_kernel_label(int width, Isa isa);
+
+template <int W>
+bool intersect_closest_simd(const WideBvh<W>& b, const Triangle* tris, const Ray& ray, Hit& hit);
+template <int W>
+bool intersect_any_simd(const WideBvh<W>& b, const Triangle* tris, const Ray& ray);
+
+}  // namespace accelscope
