@@ -12,5 +12,8 @@ set_source_files_properties(wide/simd/kernel_sse42.cpp PROPERTIES
   COMPILE_OPTIONS "-msse4.2;-ffp-contract=off")
 set_source_files_properties(wide/simd/kernel_avx2.cpp PROPERTIES
   COMPILE_OPTIONS "-mavx2;-mfma;-ffp-contract=off")
+# GCC 12's avx512fintrin.h trips -Wmaybe-uninitialized on its own _mm512_undefined_ps()
+# pass-through operands (GCC bug 105593): silenced for this file only.
 set_source_files_properties(wide/simd/kernel_avx512.cpp PROPERTIES
-  COMPILE_OPTIONS "-mavx512f;-mavx512vl;-mavx512dq;-mavx512bw;-mavx2;-mfma;-ffp-contract=off")
+  COMPILE_OPTIONS
+  "-mavx512f;-mavx512vl;-mavx512dq;-mavx512bw;-mavx2;-mfma;-ffp-contract=off;-Wno-maybe-uninitialized")

@@ -2,6 +2,7 @@
 // CPU renderer and the benchmarks use).
 #include <algorithm>
 
+#include "core/accel/traversals.h"
 #include "core/render/color_map.h"
 #include "core/render/render_modes.h"
 #include "render/mesh_renderer.h"
@@ -45,10 +46,32 @@ void draw_view_panel(ViewState& v, const ViewStatus& status, bool has_selection,
                     v.raytrace_mode = m;
             ImGui::EndCombo();
         }
+        // The tracer: CPU scalar or SIMD traversals of the active kind, and the SIMD ISA.
+        const Traversal t = parse_traversal(status.raytrace_kind, v.raytrace_traversal)
+                                .value_or(default_traversal(status.raytrace_kind));
+        if (ImGui::BeginCombo("tracer", traversal_name(t))) {
+            for (Traversal c : traversals_of(status.raytrace_kind)) {
+                if (ImGui::Selectable(traversal_name(c), c == t))
+                    v.raytrace_traversal = traversal_name(c);
+                tooltip(traversal_row(c).summary);
+            }
+            ImGui::EndCombo();
+        }
+        const char* isa_label = v.raytrace_isa ? isa_name(*v.raytrace_isa) : "auto";
+        if (ImGui::BeginCombo("isa", isa_label)) {
+            if (ImGui::Selectable("auto", !v.raytrace_isa)) v.raytrace_isa.reset();
+            for (Isa i : {Isa::Scalar, Isa::Sse42, Isa::Avx2, Isa::Avx512}) {
+                if (!isa_supported(i)) continue;
+                if (ImGui::Selectable(isa_name(i), v.raytrace_isa == i)) v.raytrace_isa = i;
+            }
+            ImGui::EndCombo();
+        }
+        tooltip("instruction set of the wide BVHs' simd kernels (auto: the best this CPU has)");
         if (status.raytrace_running)
             ImGui::ProgressBar(float(status.raytrace_progress), ImVec2(-1, 0), "tracing");
         else
-            ImGui::TextDisabled("traced");
+            ImGui::TextDisabled("traced: kernel %s, %.1f Mrays/s", status.raytrace_kernel.c_str(),
+                                status.raytrace_mrays);
         if (status.raytrace_pass_scale > 1)
             ImGui::TextDisabled("showing the 1/%u resolution pass", status.raytrace_pass_scale);
         if (is_heatmap(v.raytrace_mode))

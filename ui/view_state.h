@@ -2,8 +2,12 @@
 // The View and Boxes panels' slice: what the 3D view draws (mesh, boxes, the ray-traced image)
 // and how the camera moves; and what the app reports back about it.
 #include <cstdint>
+#include <optional>
+#include <string>
 
+#include "core/accel/structure_kind.h"
 #include "core/render/render_modes.h"
+#include "core/simd/isa.h"
 #include "render/box_overlay.h"
 #include "render/scene_view.h"
 
@@ -15,6 +19,10 @@ struct ViewState {
     bool fly_camera = false;  // WASD/QE + right-drag look instead of orbit/pan
     bool raytrace = false;    // the view shows the CPU renderer's image in raytrace_mode
     RenderMode raytrace_mode = RenderMode::Shaded;
+    // The ray tracer: a traversal of the active structure's kind by name (empty: its default;
+    // the wide BVHs' "scalar" or "simd"), and the ISA of the SIMD kernels (none: auto).
+    std::string raytrace_traversal;
+    std::optional<Isa> raytrace_isa;
 };
 
 struct ViewStatus {
@@ -26,6 +34,9 @@ struct ViewStatus {
     uint32_t raytrace_scale = 0;       // heatmaps: the count at the top of the colour bar
     uint32_t raytrace_pass_scale = 1;  // the shown image is at 1/scale resolution (progressive)
     double frame_ms = 0.0;             // the previous frame's wall time
+    StructureKind raytrace_kind = StructureKind::Bvh;  // the traced structure's kind
+    std::string raytrace_kernel;  // "avx512": the code the last pass ran (traversal_kernel)
+    double raytrace_mrays = 0.0;  // the last pass's primary rays per second, in millions
 };
 
 }  // namespace accelscope

@@ -5,6 +5,7 @@
 
 #include "app/cli/parse_list.h"
 #include "core/simd/isa.h"
+#include "core/wide/simd/kernel_dispatch.h"
 
 namespace accelscope {
 
@@ -25,6 +26,10 @@ void add_ray_options(CLI::App& cmd, RayOptions& o) {
                        std::string(isa_name(best_isa())) + "), " + isa_names())
         ->check(CLI::IsMember(isas))
         ->capture_default_str();
+    cmd.add_option("--packet-size", o.packet_size,
+                   "rays per packet of the packet traversal: 8 (AVX2, AVX-512) or 16 (AVX-512)")
+        ->check(CLI::IsMember({8, 16}))
+        ->capture_default_str();
     cmd.add_option("--camera", o.camera,
                    "EX,EY,EZ,TX,TY,TZ[,FOVY]: eye, target and vertical field of view in degrees "
                    "(0..180, default 60), world up +Y; default: the benchmark camera");
@@ -36,6 +41,7 @@ int apply_isa_option(const RayOptions& o) {
         std::cerr << "--isa: " << err << "\n";
         return kExitUsage;
     }
+    set_packet_size(o.packet_size);
     return kExitOk;
 }
 

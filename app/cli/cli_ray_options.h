@@ -12,13 +12,14 @@ namespace accelscope {
 
 struct RayOptions {
     std::string isa = "auto";
-    std::string camera;  // "EX,EY,EZ,TX,TY,TZ[,FOVY]"; empty: the benchmark camera
+    std::string camera;   // "EX,EY,EZ,TX,TY,TZ[,FOVY]"; empty: the benchmark camera
+    int packet_size = 8;  // rays per packet of the packet traversals
 };
 
 void add_ray_options(CLI::App& cmd, RayOptions& o);
 
-// Forces the ISA (auto: the best this CPU has). Returns kExitOk, or prints why the CPU cannot
-// run it and returns kExitUsage.
+// Forces the ISA (auto: the best this CPU has) and sets the packet size. Returns kExitOk, or
+// prints why the CPU cannot run it and returns kExitUsage.
 int apply_isa_option(const RayOptions& o);
 
 // The camera --camera names (checked: 6 or 7 finite numbers, eye and target apart, the field

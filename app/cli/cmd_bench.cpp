@@ -82,8 +82,8 @@ void trace_ours(Traversal traversal, const Accel& accel, const Scene& scene,
     for_each_ray_chunk(
         rays.size(),
         [&](size_t begin, size_t end) {
-            for (size_t i = begin; i < end; ++i)
-                intersect_closest(accel, traversal, tris, rays[i], hits[i]);
+            intersect_closest_batch(accel, traversal, tris, rays.data() + begin,
+                                    hits.data() + begin, end - begin);
         },
         interrupt_token());
 }

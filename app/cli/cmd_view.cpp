@@ -78,9 +78,15 @@ bool resolve_stepper_options(const ViewCommandOptions& o, ExplorerOptions& e) {
     e.stepper.enabled = true;
     e.stepper.x = (*xy)[0];
     e.stepper.y = (*xy)[1];
-    // CLI11 checked the traversal names while parsing.
-    e.stepper.traversal = parse_any_traversal(o.stepper_traversal).value_or(Traversal::Stackless);
-    if (!o.stepper_compare.empty()) e.stepper.compare = parse_any_traversal(o.stepper_compare);
+    // CLI11 checked the traversal names while parsing; a name several kinds have ("simd") is
+    // the one of --structure's kind.
+    const StructureKind kind = parse_structure(o.structure.structure).value_or(StructureKind::Bvh);
+    const auto traversal = [kind](const std::string& name) {
+        return parse_traversal(kind, name)
+            .value_or(parse_any_traversal(name).value_or(Traversal::Stackless));
+    };
+    e.stepper.traversal = traversal(o.stepper_traversal);
+    if (!o.stepper_compare.empty()) e.stepper.compare = traversal(o.stepper_compare);
     if (!o.stepper_position.empty() && o.stepper_position != "end") {
         const auto n = parse_list<size_t>(o.stepper_position, 1);
         if (!n) {

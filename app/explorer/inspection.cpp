@@ -62,8 +62,17 @@ void Inspection::update(ExplorerState& state, SceneView& view, uint32_t width, u
     settings.width = width;
     settings.height = height;
     settings.camera = view.camera().camera();
-    settings.traversal = default_traversal(state.active.accel.kind());
+    const StructureKind kind = state.active.accel.kind();
+    settings.traversal =
+        parse_traversal(kind, state.view.raytrace_traversal).value_or(default_traversal(kind));
     settings.legend = false;  // the View panel draws the colour bar
+    status.raytrace_kind = kind;
+    // A new ISA traces the same image faster or slower: render again to measure it.
+    if (state.view.raytrace_isa != isa_) {
+        isa_ = state.view.raytrace_isa;
+        force_isa(isa_);  // the panel offers only what the CPU supports
+        job_.cancel();
+    }
     job_.request(scene_, state.active.accel, settings);
     if (wait_for_image) job_.wait();
     // Progressive passes replace each other as they finish; headless runs wait for the full one.
@@ -72,6 +81,10 @@ void Inspection::update(ExplorerState& state, SceneView& view, uint32_t width, u
         have_image_ = true;
         status.raytrace_scale = done->result.heatmap_scale;
         status.raytrace_pass_scale = done->scale;
+        status.raytrace_kernel = traversal_kernel(settings.traversal);
+        status.raytrace_mrays = done->result.seconds > 0.0
+                                    ? double(done->result.rays) / done->result.seconds * 1e-6
+                                    : 0.0;
     }
     status.raytrace_running = job_.running();
     status.raytrace_progress = job_.progress();

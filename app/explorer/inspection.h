@@ -45,6 +45,7 @@ class Inspection {
     RaytraceJob job_;
     ImageQuad image_;
     bool have_image_ = false;
+    std::optional<Isa> isa_;  // the ISA last forced for the ray tracer (none: auto)
 };
 
 }  // namespace accelscope

@@ -48,6 +48,16 @@ std::string wide_kernel_now() {
     return wide_kernel_label(W, active_isa());
 }
 
+template <int W>
+std::string packet_kernel_now() {
+    return packet_kernel_label(W, active_isa(), packet_size());
+}
+
+constexpr const char* kPacketRoot =
+    "Start at the root with the whole packet: each child box is tested against every ray of the "
+    "packet at once (one SIMD lane per ray). This ray's own steps are shown; its packet "
+    "mates share the node fetches.";
+
 const char* refuses_without_ropes(const AccelBuildParams& p) {
     return p.kd.ropes ? nullptr : "ropes needs the kd-tree's ropes, which it is built without";
 }
@@ -199,6 +209,14 @@ constexpr TraversalRow kRows[] = {
      .run = entries_of<WideSimdTraversal<4>>(),
      .enter_text = {kWideRoot, kWideDescend, nullptr, nullptr, kWidePop},
      .kernel = wide_kernel_now<4>},
+    {.id = Traversal::Bvh4Packet,
+     .kind = StructureKind::Bvh4,
+     .name = "packet",
+     .summary = "packets of 8 or 16 rays (--packet-size; AVX2 or AVX-512): one node fetch a packet",
+     .is_default = false,
+     .run = entries_of<WidePacketTraversal<4>>(),
+     .enter_text = {kPacketRoot, kWideDescend, nullptr, nullptr, kWidePop},
+     .kernel = packet_kernel_now<4>},
     {.id = Traversal::Bvh8Scalar,
      .kind = StructureKind::Bvh8,
      .name = "scalar",
@@ -214,6 +232,14 @@ constexpr TraversalRow kRows[] = {
      .run = entries_of<WideSimdTraversal<8>>(),
      .enter_text = {kWideRoot, kWideDescend, nullptr, nullptr, kWidePop},
      .kernel = wide_kernel_now<8>},
+    {.id = Traversal::Bvh8Packet,
+     .kind = StructureKind::Bvh8,
+     .name = "packet",
+     .summary = "packets of 8 or 16 rays (--packet-size; AVX2 or AVX-512): one node fetch a packet",
+     .is_default = false,
+     .run = entries_of<WidePacketTraversal<8>>(),
+     .enter_text = {kPacketRoot, kWideDescend, nullptr, nullptr, kWidePop},
+     .kernel = packet_kernel_now<8>},
 };
 
 constexpr bool in_enum_order() {

@@ -3,6 +3,7 @@
 // "Registries"): its structure kind, name, closest-hit, any-hit and observed entry points, and
 // what the stepper says at each node. Adding one: docs/architecture.md "Adding things".
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <span>
@@ -30,9 +31,11 @@ enum class Traversal : uint8_t {
     KdRopes,  // kd-tree
     GridDda,  // uniform grid
     Bvh4Scalar,
-    Bvh4Simd,  // 4-wide BVH
+    Bvh4Simd,
+    Bvh4Packet,  // 4-wide BVH
     Bvh8Scalar,
-    Bvh8Simd,  // 8-wide BVH
+    Bvh8Simd,
+    Bvh8Packet,  // 8-wide BVH
 };
 
 // The entry points of one traversal over its structure (passed as the Accel's data).
@@ -45,6 +48,10 @@ struct TraversalEntries {
     bool (*closest_observed)(const void* s, const Triangle* tris, const Ray& ray, Hit& hit,
                              ObserverRef& obs);
     bool (*any_observed)(const void* s, const Triangle* tris, const Ray& ray, ObserverRef& obs);
+    // Closest hits of n rays (hits may carry earlier hits): the packet traversals trace them in
+    // packets of consecutive rays; the others one by one.
+    void (*closest_batch)(const void* s, const Triangle* tris, const Ray* rays, Hit* hits,
+                          size_t n);
 };
 
 // The entries of an algorithm struct A: `using Structure = ...;` and static templates
@@ -72,6 +79,15 @@ constexpr TraversalEntries entries_of() {
         },
         [](const void* s, const Triangle* t, const Ray& r, ObserverRef& o) {
             return A::any(*static_cast<const S*>(s), t, r, o);
+        },
+        [](const void* s, const Triangle* t, const Ray* r, Hit* h, size_t n) {
+            if constexpr (requires { A::closest_batch(*static_cast<const S*>(s), t, r, h, n); }) {
+                A::closest_batch(*static_cast<const S*>(s), t, r, h, n);
+            } else {
+                NullObserver o;
+                for (size_t i = 0; i < n; ++i)
+                    A::closest(*static_cast<const S*>(s), t, r[i], h[i], o);
+            }
         },
     };
 }
@@ -147,6 +163,10 @@ inline bool intersect_closest(const Accel& a, Traversal t, const Triangle* tris,
 }
 inline bool intersect_any(const Accel& a, Traversal t, const Triangle* tris, const Ray& ray) {
     return traversal_for(a, t).run.any(a.data(), tris, ray);
+}
+inline void intersect_closest_batch(const Accel& a, Traversal t, const Triangle* tris,
+                                    const Ray* rays, Hit* hits, size_t n) {
+    traversal_for(a, t).run.closest_batch(a.data(), tris, rays, hits, n);
 }
 
 template <class Observer>

@@ -1,5 +1,6 @@
 #include "core/render/renderer.h"
 
+#include <algorithm>
 #include <chrono>
 #include <vector>
 
@@ -20,22 +21,36 @@ TileLoopResult trace_primary(const Scene& scene, const Accel& accel, const Rende
     const CameraRays pixel_ray(s.camera, s.width, s.height);
     const TraversalEntries& run = traversal_for(accel, s.traversal).run;
     const void* structure = accel.data();
-    return for_each_pixel_tiled(s.width, s.height, s.tile, job, [&](uint32_t x, uint32_t y) {
-        const Ray ray = pixel_ray(x, y);
-        Hit hit;
-        Observer obs;
-        if constexpr (Observer::kEnabled)
+    if constexpr (!Observer::kEnabled) {
+        // A tile row at a time through the batch entry: the packet traversals trace neighbouring
+        // pixels together, the others one by one.
+        return for_each_tile(s.width, s.height, s.tile, job, [&](const TileRect& r) {
+            std::vector<Ray> rays(r.x1 - r.x0);
+            std::vector<Hit> hits(rays.size());
+            for (uint32_t y = r.y0; y < r.y1; ++y) {
+                for (uint32_t x = r.x0; x < r.x1; ++x) rays[x - r.x0] = pixel_ray(x, y);
+                std::fill(hits.begin(), hits.end(), Hit{});
+                run.closest_batch(structure, tris, rays.data(), hits.data(), rays.size());
+                for (uint32_t x = r.x0; x < r.x1; ++x) {
+                    PixelSample& out = samples[size_t(y) * s.width + x];
+                    out.t = hits[x - r.x0].t;
+                    out.prim = hits[x - r.x0].prim;
+                }
+            }
+        });
+    } else {
+        return for_each_pixel_tiled(s.width, s.height, s.tile, job, [&](uint32_t x, uint32_t y) {
+            const Ray ray = pixel_ray(x, y);
+            Hit hit;
+            Observer obs;
             run.closest_counted(structure, tris, ray, hit, obs);
-        else
-            run.closest(structure, tris, ray, hit);
-        PixelSample& out = samples[size_t(y) * s.width + x];
-        out.t = hit.t;
-        out.prim = hit.prim;
-        if constexpr (Observer::kEnabled) {
+            PixelSample& out = samples[size_t(y) * s.width + x];
+            out.t = hit.t;
+            out.prim = hit.prim;
             out.box_tests = uint32_t(obs.box_tests);
             out.prim_tests = uint32_t(obs.prim_tests);
-        }
-    });
+        });
+    }
 }
 
 }  // namespace

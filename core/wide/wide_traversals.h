@@ -28,4 +28,14 @@ struct WideSimdTraversal {
     }
 };
 
+// The packet traversal: a batch goes in packets of packet_size() consecutive rays (coherent when
+// they are neighbouring pixels); single rays and observed runs as WideSimdTraversal.
+template <int W>
+struct WidePacketTraversal : WideSimdTraversal<W> {
+    static void closest_batch(const WideBvh<W>& b, const Triangle* t, const Ray* r, Hit* h,
+                              size_t n) {
+        intersect_closest_packets<W>(b, t, r, h, n);
+    }
+};
+
 }  // namespace accelscope

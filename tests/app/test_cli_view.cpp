@@ -16,6 +16,7 @@
 #include <set>
 
 #include "cli_runner.h"
+#include "xvfb_run.h"
 
 using namespace accelscope::test;
 
@@ -87,7 +88,7 @@ TEST(CliView, WindowScreenshotUnderXvfb) {
     TempDir dir;
     const auto out = dir / "out.png";
     const RunResult r = run_shell(
-        args("xvfb-run -a -s '-screen 0 1280x800x24'", exe(),
+        args(xvfb_run("-screen 0 1280x800x24"), with_preload() + exe(),
              "view --no-settings --frames 3 --width 640 --height 400 --screenshot", quoted(out)));
     expect_explorer_frame(r, out);
     EXPECT_NE(r.output.find("GLFW window"), std::string::npos) << r.output;

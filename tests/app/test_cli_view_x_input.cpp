@@ -13,6 +13,7 @@
 
 #include "cli_runner.h"
 #include "view_screenshot.h"
+#include "xvfb_run.h"
 
 using namespace accelscope::test;
 
@@ -22,7 +23,7 @@ namespace {
 // before the next step, so it does not depend on the frame rate; the explorer is killed at the end
 // (it runs until its window closes).
 constexpr const char* kScript = R"(#!/bin/bash
-"$1" view procedural:sphere:3000 --no-settings --width 1280 --height 800 > app.log 2>&1 &
+LD_PRELOAD="$PRELOAD" "$1" view procedural:sphere:3000 --no-settings --width 1280 --height 800 > app.log 2>&1 &
 app=$!
 fail() { echo "$1"; kill $app 2> /dev/null; exit 3; }
 win=$(timeout 60 xdotool search --sync --name '^accelscope') || fail "no explorer window"
@@ -61,9 +62,10 @@ TEST(CliViewXInput, KeysTypingAndMouseReachTheExplorer) {
         GTEST_SKIP() << "xdotool is not installed: real X input is not tested";
     TempDir dir;
     { std::ofstream(dir / "session.sh") << kScript; }
-    const RunResult r = run_shell(args("cd", quoted(dir.path()),
-                                       "&& timeout 180 xvfb-run -a -s '-screen 0 1280x800x24'",
-                                       "bash session.sh", quoted(accelscope_exe())));
+    const RunResult r = run_shell(
+        args("cd", quoted(dir.path()),
+             "&& PRELOAD=" + quoted(std::filesystem::path(preload_value())), "timeout 180",
+             xvfb_run("-screen 0 1280x800x24"), "bash session.sh", quoted(accelscope_exe())));
     std::string log;
     {
         std::ifstream in(dir / "app.log");

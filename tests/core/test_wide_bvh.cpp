@@ -148,6 +148,25 @@ void check_hits(const Scene& scene, const Bvh& bin, const WideBvh<W>& w,
                              << first;
         EXPECT_EQ(wrong_any, 0u);
     }
+    // The packet kernels (8 and 16 rays where this CPU has them) on the same rays in order.
+    for (Isa isa : supported_isas())
+        for (int rays_per_packet : {8, 16}) {
+            IsaScope scope(isa);
+            set_packet_size(rays_per_packet);
+            SCOPED_TRACE(what + ", packets " + packet_kernel_label(W, isa, rays_per_packet));
+            std::vector<Hit> hits(rays.size());
+            intersect_closest_packets<W>(w, tris, rays.data(), hits.data(), rays.size());
+            size_t wrong = 0, first = SIZE_MAX;
+            for (size_t i = 0; i < rays.size(); ++i) {
+                const Hit& h = hits[i];
+                const bool same =
+                    h.prim == ref[i].prim && bits(h.t) == bits(ref[i].t) &&
+                    (!h.valid() || (bits(h.u) == bits(ref[i].u) && bits(h.v) == bits(ref[i].v)));
+                if (!same && wrong++ == 0) first = i;
+            }
+            EXPECT_EQ(wrong, 0u) << "first at ray " << first;
+            set_packet_size(8);
+        }
     // The reference with an observer visits what the fast path visits: same hits again.
     size_t wrong = 0;
     for (size_t i = 0; i < rays.size(); i += 7) {

@@ -1,5 +1,8 @@
 #include "core/wide/simd/kernel_dispatch.h"
 
+#include <algorithm>
+#include <atomic>
+
 #include "core/wide/wide_traverse.h"
 
 namespace accelscope {
@@ -75,6 +78,61 @@ std::string wide_kernel_label(int width, Isa isa) {
     return s;
 }
 
+namespace {
+std::atomic<int> g_packet_size{8};
+}  // namespace
+
+void set_packet_size(int rays) { g_packet_size.store(rays == 16 ? 16 : 8); }
+int packet_size() { return g_packet_size.load(std::memory_order_relaxed); }
+
+simd::PacketKernel packet_kernel(int width, Isa isa, int rays) {
+    if (isa == Isa::Avx512) return simd::packet_avx512(width, rays);
+    if (isa == Isa::Avx2 && rays == 8) return simd::packet_avx2(width);
+    return {"none", rays, nullptr};
+}
+
+std::string packet_kernel_label(int width, Isa isa, int rays) {
+    const simd::PacketKernel k = packet_kernel(width, isa, rays);
+    if (k.closest) return k.name;
+    std::string s = "single-ray ";
+    s += wide_kernel_label(width, isa);
+    s += " (";
+    s += isa_name(isa);
+    s += " has no ";
+    s += std::to_string(rays);
+    s += "-ray packet kernel)";
+    return s;
+}
+
+template <int W>
+void intersect_closest_packets(const WideBvh<W>& b, const Triangle* tris, const Ray* rays,
+                               Hit* hits, size_t n) {
+    const simd::PacketKernel k = packet_kernel(W, active_isa(), packet_size());
+    if (!k.closest || b.empty()) {
+        for (size_t i = 0; i < n; ++i) intersect_closest_simd<W>(b, tris, rays[i], hits[i]);
+        return;
+    }
+    const simd::WideView view = view_of(b, tris);
+    simd::KRay r[16];
+    simd::KHit h[16];
+    for (size_t i = 0; i < n; i += size_t(k.rays)) {
+        const int count = int(std::min(n - i, size_t(k.rays)));
+        for (int j = 0; j < count; ++j) {
+            r[j] = to_kernel(rays[i + size_t(j)]);
+            const Hit& in = hits[i + size_t(j)];
+            h[j] = {in.t, in.u, in.v, in.prim};
+        }
+        k.closest(view, r, h, count);
+        for (int j = 0; j < count; ++j) {
+            Hit& out = hits[i + size_t(j)];
+            out.t = h[j].t;
+            out.u = h[j].u;
+            out.v = h[j].v;
+            out.prim = h[j].prim;
+        }
+    }
+}
+
 template <int W>
 bool intersect_closest_simd(const WideBvh<W>& b, const Triangle* tris, const Ray& ray, Hit& hit) {
     const simd::WideKernel& k = wide_kernel(W, active_isa());
@@ -105,5 +163,7 @@ template bool intersect_closest_simd<4>(const Bvh4&, const Triangle*, const Ray&
 template bool intersect_closest_simd<8>(const Bvh8&, const Triangle*, const Ray&, Hit&);
 template bool intersect_any_simd<4>(const Bvh4&, const Triangle*, const Ray&);
 template bool intersect_any_simd<8>(const Bvh8&, const Triangle*, const Ray&);
+template void intersect_closest_packets<4>(const Bvh4&, const Triangle*, const Ray*, Hit*, size_t);
+template void intersect_closest_packets<8>(const Bvh8&, const Triangle*, const Ray*, Hit*, size_t);
 
 }  // namespace accelscope

@@ -17,6 +17,19 @@ const simd::WideKernel& wide_kernel(int width, Isa isa);
 // "avx2", or "scalar (sse4.2 has no 8-wide kernel)": what bench and the explorer print.
 std::string wide_kernel_label(int width, Isa isa);
 
+// The packet size of the packet traversal (--packet-size 8 or 16), process-wide as the ISA is.
+void set_packet_size(int rays);
+int packet_size();
+// The packet kernel of `width` for `isa` and `rays` (8: AVX2 or AVX-512; 16: AVX-512), or one
+// with null closest: the rays are then traced one by one by the single-ray kernel.
+simd::PacketKernel packet_kernel(int width, Isa isa, int rays);
+std::string packet_kernel_label(int width, Isa isa, int rays);
+
+// Closest hits of n rays in packets of packet_size() consecutive rays.
+template <int W>
+void intersect_closest_packets(const WideBvh<W>& b, const Triangle* tris, const Ray* rays,
+                               Hit* hits, size_t n);
+
 template <int W>
 bool intersect_closest_simd(const WideBvh<W>& b, const Triangle* tris, const Ray& ray, Hit& hit);
 template <int W>

@@ -30,6 +30,15 @@ struct Lanes8 {
     static F or_(F a, F b) { return _mm256_or_ps(a, b); }
     static F xor_(F a, F b) { return _mm256_xor_ps(a, b); }
     static int mask(F m) { return _mm256_movemask_ps(m); }
+    static F blend(F a, F b, F m) { return _mm256_blendv_ps(a, b, m); }  // m ? b : a
+    // s < p[i], unsigned, per lane.
+    static F lt_u32(uint32_t s, const uint32_t* p) {
+        const __m256i bias = _mm256_set1_epi32(int(0x80000000u));
+        const __m256i a = _mm256_xor_si256(_mm256_set1_epi32(int(s)), bias);
+        const __m256i b =
+            _mm256_xor_si256(_mm256_load_si256(reinterpret_cast<const __m256i*>(p)), bias);
+        return _mm256_castsi256_ps(_mm256_cmpgt_epi32(b, a));
+    }
     static int mask_eq_u32(const uint32_t* p, uint32_t v) {
         const __m256i x = _mm256_load_si256(reinterpret_cast<const __m256i*>(p));
         return _mm256_movemask_ps(

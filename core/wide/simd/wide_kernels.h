@@ -38,6 +38,17 @@ struct WideKernel {
     bool (*any)(const WideView& v, const KRay& ray);
 };
 
+// The packet kernel (wide_packet_impl.h) of a node width and a packet size: the closest hits
+// of `count` <= rays consecutive rays, traced together.
+struct PacketKernel {
+    const char* name;  // "avx512, 16 rays"
+    int rays;
+    void (*closest)(const WideView& v, const KRay* rays, KHit* hits, int count);
+};
+
+PacketKernel packet_avx2(int width);              // 8 rays
+PacketKernel packet_avx512(int width, int rays);  // 8 or 16 rays
+
 // The kernels each ISA file defines (null closest: that file has none for the width).
 WideKernel kernel_sse42_w4();
 WideKernel kernel_avx2_w4();
