@@ -53,6 +53,11 @@ std::string packet_kernel_now() {
     return packet_kernel_label(W, active_isa(), packet_size());
 }
 
+template <int W>
+std::string stream_kernel_now() {
+    return stream_kernel_label(W, active_isa());
+}
+
 constexpr const char* kPacketRoot =
     "Start at the root with the whole packet: each child box is tested against every ray of the "
     "packet at once (one SIMD lane per ray). This ray's own steps are shown; its packet "
@@ -217,6 +222,15 @@ constexpr TraversalRow kRows[] = {
      .run = entries_of<WidePacketTraversal<4>>(),
      .enter_text = {kPacketRoot, kWideDescend, nullptr, nullptr, kWidePop},
      .kernel = packet_kernel_now<4>},
+    {.id = Traversal::Bvh4Stream,
+     .kind = StructureKind::Bvh4,
+     .name = "stream",
+     .summary =
+         "ray streams: 4 independent rays interleaved per thread, one node step each in turn",
+     .is_default = false,
+     .run = entries_of<WideStreamTraversal<4>>(),
+     .enter_text = {kWideRoot, kWideDescend, nullptr, nullptr, kWidePop},
+     .kernel = stream_kernel_now<4>},
     {.id = Traversal::Bvh8Scalar,
      .kind = StructureKind::Bvh8,
      .name = "scalar",
@@ -240,6 +254,15 @@ constexpr TraversalRow kRows[] = {
      .run = entries_of<WidePacketTraversal<8>>(),
      .enter_text = {kPacketRoot, kWideDescend, nullptr, nullptr, kWidePop},
      .kernel = packet_kernel_now<8>},
+    {.id = Traversal::Bvh8Stream,
+     .kind = StructureKind::Bvh8,
+     .name = "stream",
+     .summary =
+         "ray streams: 4 independent rays interleaved per thread, one node step each in turn",
+     .is_default = false,
+     .run = entries_of<WideStreamTraversal<8>>(),
+     .enter_text = {kWideRoot, kWideDescend, nullptr, nullptr, kWidePop},
+     .kernel = stream_kernel_now<8>},
 };
 
 constexpr bool in_enum_order() {

@@ -32,10 +32,12 @@ enum class Traversal : uint8_t {
     GridDda,  // uniform grid
     Bvh4Scalar,
     Bvh4Simd,
-    Bvh4Packet,  // 4-wide BVH
+    Bvh4Packet,
+    Bvh4Stream,  // 4-wide BVH
     Bvh8Scalar,
     Bvh8Simd,
-    Bvh8Packet,  // 8-wide BVH
+    Bvh8Packet,
+    Bvh8Stream,  // 8-wide BVH
 };
 
 // The entry points of one traversal over its structure (passed as the Accel's data).

@@ -38,4 +38,14 @@ struct WidePacketTraversal : WideSimdTraversal<W> {
     }
 };
 
+// The stream traversal: a batch goes through the stream kernel (rays interleaved per thread);
+// single rays and observed runs as WideSimdTraversal.
+template <int W>
+struct WideStreamTraversal : WideSimdTraversal<W> {
+    static void closest_batch(const WideBvh<W>& b, const Triangle* t, const Ray* r, Hit* h,
+                              size_t n) {
+        intersect_closest_stream<W>(b, t, r, h, n);
+    }
+};
+
 }  // namespace accelscope

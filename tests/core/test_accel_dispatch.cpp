@@ -42,7 +42,7 @@ TEST(AccelDispatch, NamesRoundTripAndBelongToTheirStructure) {
     EXPECT_EQ(
         all_traversal_names(),
         "stack, stack-axis, stackless, sequential, recursive, restart, push-down, ropes, dda, "
-        "scalar, simd, packet, scalar, simd, packet");
+        "scalar, simd, packet, stream, scalar, simd, packet, stream");
     // A name of another kind resolves to the same-named traversal of the structure's kind.
     EXPECT_EQ(parse_traversal(StructureKind::Bvh8, "simd"), Traversal::Bvh8Simd);
     EXPECT_EQ(parse_any_traversal("simd"), Traversal::Bvh4Simd);

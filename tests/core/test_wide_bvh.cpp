@@ -1,7 +1,8 @@
 // The wide BVHs (docs/algorithms.md section 7): the collapse keeps every triangle exactly once
 // and every box encloses what lies below it, for every binary builder; every SIMD kernel this
 // machine runs (and the scalar reference) returns the binary stack traversal's nearest hit
-// (same triangle, same t, same barycentrics) and the same any-hit answers on 100k random rays,
+// (same triangle, same t, same barycentrics) and the same any-hit answers on 100k random rays
+// (single rays, streams and packets of 8 and 16),
 // on rays with zero direction components and on rays through shared edges and vertices; on the
 // bunny and Sponza (../shared) on primary and diffuse rays.
 #include <gtest/gtest.h>
@@ -147,6 +148,19 @@ void check_hits(const Scene& scene, const Bvh& bin, const WideBvh<W>& w,
         EXPECT_EQ(wrong, 0u) << "of " << rays.size() << " rays (" << hits << " hit); first at ray "
                              << first;
         EXPECT_EQ(wrong_any, 0u);
+    }
+    // The stream kernels (rays interleaved per thread) on the same rays.
+    for (Isa isa : supported_isas()) {
+        IsaScope scope(isa);
+        SCOPED_TRACE(what + ", stream " + stream_kernel_label(W, isa));
+        std::vector<Hit> hits(rays.size());
+        intersect_closest_stream<W>(w, tris, rays.data(), hits.data(), rays.size());
+        size_t wrong = 0;
+        for (size_t i = 0; i < rays.size(); ++i)
+            wrong += hits[i].prim != ref[i].prim || bits(hits[i].t) != bits(ref[i].t) ||
+                     (hits[i].valid() &&
+                      (bits(hits[i].u) != bits(ref[i].u) || bits(hits[i].v) != bits(ref[i].v)));
+        EXPECT_EQ(wrong, 0u);
     }
     // The packet kernels (8 and 16 rays where this CPU has them) on the same rays in order.
     for (Isa isa : supported_isas())

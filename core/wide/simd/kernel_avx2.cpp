@@ -7,8 +7,12 @@
 
 namespace accelscope::simd {
 
-WideKernel kernel_avx2_w4() { return {"avx2", closest<Lanes4>, any<Lanes4>}; }
-WideKernel kernel_avx2_w8() { return {"avx2", closest<Lanes8>, any<Lanes8>}; }
+WideKernel kernel_avx2_w4() {
+    return {"avx2", closest<Lanes4>, any<Lanes4>, closest_stream<Lanes4>};
+}
+WideKernel kernel_avx2_w8() {
+    return {"avx2", closest<Lanes8>, any<Lanes8>, closest_stream<Lanes8>};
+}
 
 PacketKernel packet_avx2(int width) {
     return {"avx2, 8 rays", 8, width == 8 ? closest_packet<8, Lanes8> : closest_packet<4, Lanes8>};

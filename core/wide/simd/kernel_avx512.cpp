@@ -9,7 +9,9 @@
 
 namespace accelscope::simd {
 
-WideKernel kernel_avx512_w8() { return {"avx512", closest<Lanes8>, any<Lanes8>}; }
+WideKernel kernel_avx512_w8() {
+    return {"avx512", closest<Lanes8>, any<Lanes8>, closest_stream<Lanes8>};
+}
 
 PacketKernel packet_avx512(int width, int rays) {
     if (rays == 16)

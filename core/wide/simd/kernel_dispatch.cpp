@@ -31,7 +31,7 @@ bool triangle_fallback(const void* tris, uint32_t prim, const simd::KRay& r, flo
 }
 
 struct Table {
-    simd::WideKernel scalar{"scalar", nullptr, nullptr};
+    simd::WideKernel scalar{"scalar", nullptr, nullptr, nullptr};
     simd::WideKernel k[2][4];  // [width 4, 8][Isa]
     Table() {
         const simd::WideKernel sse4 = simd::kernel_sse42_w4(), avx4 = simd::kernel_avx2_w4(),
@@ -134,6 +134,43 @@ void intersect_closest_packets(const WideBvh<W>& b, const Triangle* tris, const 
 }
 
 template <int W>
+void intersect_closest_stream(const WideBvh<W>& b, const Triangle* tris, const Ray* rays, Hit* hits,
+                              size_t n) {
+    const simd::WideKernel& k = wide_kernel(W, active_isa());
+    if (!k.closest_stream || b.empty()) {
+        for (size_t i = 0; i < n; ++i) intersect_closest_simd<W>(b, tris, rays[i], hits[i]);
+        return;
+    }
+    const simd::WideView view = view_of(b, tris);
+    constexpr size_t kBatch = 64;
+    simd::KRay r[kBatch];
+    simd::KHit h[kBatch];
+    for (size_t i = 0; i < n; i += kBatch) {
+        const size_t count = std::min(n - i, kBatch);
+        for (size_t j = 0; j < count; ++j) {
+            r[j] = to_kernel(rays[i + j]);
+            const Hit& in = hits[i + j];
+            h[j] = {in.t, in.u, in.v, in.prim};
+        }
+        k.closest_stream(view, r, h, count);
+        for (size_t j = 0; j < count; ++j) {
+            Hit& out = hits[i + j];
+            out.t = h[j].t;
+            out.u = h[j].u;
+            out.v = h[j].v;
+            out.prim = h[j].prim;
+        }
+    }
+}
+
+std::string stream_kernel_label(int width, Isa isa) {
+    const simd::WideKernel& k = wide_kernel(width, isa);
+    if (!k.closest_stream) return wide_kernel_label(width, isa);
+    return wide_kernel_label(width, isa) + ", " + std::to_string(simd::kStreamRaysInFlight) +
+           " rays in flight";
+}
+
+template <int W>
 bool intersect_closest_simd(const WideBvh<W>& b, const Triangle* tris, const Ray& ray, Hit& hit) {
     const simd::WideKernel& k = wide_kernel(W, active_isa());
     if (!k.closest || b.empty()) {
@@ -163,6 +200,8 @@ template bool intersect_closest_simd<4>(const Bvh4&, const Triangle*, const Ray&
 template bool intersect_closest_simd<8>(const Bvh8&, const Triangle*, const Ray&, Hit&);
 template bool intersect_any_simd<4>(const Bvh4&, const Triangle*, const Ray&);
 template bool intersect_any_simd<8>(const Bvh8&, const Triangle*, const Ray&);
+template void intersect_closest_stream<4>(const Bvh4&, const Triangle*, const Ray*, Hit*, size_t);
+template void intersect_closest_stream<8>(const Bvh8&, const Triangle*, const Ray*, Hit*, size_t);
 template void intersect_closest_packets<4>(const Bvh4&, const Triangle*, const Ray*, Hit*, size_t);
 template void intersect_closest_packets<8>(const Bvh8&, const Triangle*, const Ray*, Hit*, size_t);
 

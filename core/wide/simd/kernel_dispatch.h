@@ -30,6 +30,12 @@ template <int W>
 void intersect_closest_packets(const WideBvh<W>& b, const Triangle* tris, const Ray* rays,
                                Hit* hits, size_t n);
 
+// Closest hits of n rays as streams (simd::kStreamRaysInFlight rays interleaved per thread).
+template <int W>
+void intersect_closest_stream(const WideBvh<W>& b, const Triangle* tris, const Ray* rays, Hit* hits,
+                              size_t n);
+std::string stream_kernel_label(int width, Isa isa);
+
 template <int W>
 bool intersect_closest_simd(const WideBvh<W>& b, const Triangle* tris, const Ray& ray, Hit& hit);
 template <int W>

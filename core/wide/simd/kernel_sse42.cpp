@@ -4,6 +4,8 @@
 
 namespace accelscope::simd {
 
-WideKernel kernel_sse42_w4() { return {"sse4.2", closest<Lanes4>, any<Lanes4>}; }
+WideKernel kernel_sse42_w4() {
+    return {"sse4.2", closest<Lanes4>, any<Lanes4>, closest_stream<Lanes4>};
+}
 
 }  // namespace accelscope::simd

@@ -138,28 +138,45 @@ inline BlockResult<V> test_block(const TriBlock<V::W>& blk, const RaySetup& s, c
     return res;
 }
 
+// One ray's closest-hit traversal as a state that advances one node or leaf per step(), so the
+// single-ray kernel runs it to the end and the stream kernel interleaves several.
 template <class V>
-bool closest(const WideView& view, const KRay& ray, KHit& hit) {
-    constexpr int W = V::W;
+struct ClosestRay {
+    static constexpr int W = V::W;
     using F = typename V::F;
-    const auto* nodes = static_cast<const WideNode<W>*>(view.nodes);
-    const auto* blocks = static_cast<const TriBlock<W>*>(view.blocks);
-    const RaySetup s = setup_ray<W>(ray);
-    const F o[3] = {V::set1(ray.o[0]), V::set1(ray.o[1]), V::set1(ray.o[2])};
-    const F inv[3] = {V::set1(s.inv[0]), V::set1(s.inv[1]), V::set1(s.inv[2])};
-    if (ray.tmax < hit.t) hit.t = ray.tmax;
-    const float hit_t_in = hit.t;
-    const uint32_t prim_in = hit.prim;
     struct Entry {
         uint32_t ref;
         float t;
     };
-    Entry stack[wide_order::kStackSize<W>];
+    RaySetup s;
+    F o[3], inv[3];
+    KRay ray;
+    KHit hit;
+    float hit_t_in;
+    uint32_t prim_in, ref = 0;
     int sp = 0;
-    uint32_t ref = 0;
-    for (;;) {
+    Entry stack[wide_order::kStackSize<W>];
+
+    void start(const KRay& r, const KHit& h) {
+        ray = r;
+        hit = h;
+        s = setup_ray<W>(r);
+        for (int a = 0; a < 3; ++a) {
+            o[a] = V::set1(r.o[a]);
+            inv[a] = V::set1(s.inv[a]);
+        }
+        if (r.tmax < hit.t) hit.t = r.tmax;
+        hit_t_in = hit.t;
+        prim_in = hit.prim;
+        ref = 0;
+        sp = 0;
+    }
+    bool found() const { return hit.t != hit_t_in || hit.prim != prim_in; }
+
+    // Tests the node or leaf `ref` and moves to the next; false when the traversal is over.
+    bool step(const WideView& view) {
         if (!(ref & kWideLeafBit)) {
-            const WideNode<W>& n = nodes[ref];
+            const WideNode<W>& n = static_cast<const WideNode<W>*>(view.nodes)[ref];
             F t_entry;
             const int m =
                 test_lanes<V>(&n.bmin[0][0], s, o, inv, ray.tmin, hit.t * kSlabFarScale, t_entry) &
@@ -175,45 +192,94 @@ bool closest(const WideView& view, const KRay& ray, KHit& hit) {
                     stack[sp++] = {n.child[l], te[l]};
                 }
                 ref = n.child[keys[0] & (W - 1)];
-                continue;
+                return true;
             }
         } else {
-            const uint32_t first = ref & kWideFirstMask;
-            const uint32_t last = first + ((ref & ~kWideLeafBit) >> kWideCountShift) + 1;
-            for (uint32_t k = first; k < last; ++k) {
-                const TriBlock<W>& blk = blocks[k];
-                const BlockResult<V> r = test_block<V>(blk, s, ray, ray.tmin, hit.t);
-                if (r.hit) {
-                    alignas(32) float t[W], u[W], v[W];
-                    V::store(t, r.t);
-                    V::store(u, r.u);
-                    V::store(v, r.v);
-                    for (int m = r.hit; m; m &= m - 1) {
-                        const int l = __builtin_ctz(unsigned(m));
-                        if (closer(t[l], blk.prim[l], hit)) hit = {t[l], u[l], v[l], blk.prim[l]};
-                    }
-                }
-                for (int m = r.redo; m; m &= m - 1) {
-                    const int l = __builtin_ctz(unsigned(m));
-                    float tuv[3];
-                    if (view.fallback(view.tris, blk.prim[l], ray, ray.tmin, hit.t, tuv) &&
-                        closer(tuv[0], blk.prim[l], hit))
-                        hit = {tuv[0], tuv[1], tuv[2], blk.prim[l]};
-                }
-            }
+            test_leaf(view);
         }
-        bool found = false;
         while (sp > 0) {
             const Entry e = stack[--sp];
             if (e.t <= hit.t * kSlabFarScale) {
                 ref = e.ref;
-                found = true;
-                break;
+                return true;
             }
         }
-        if (!found) break;
+        return false;
     }
-    return hit.t != hit_t_in || hit.prim != prim_in;
+
+    void test_leaf(const WideView& view) {
+        const auto* blocks = static_cast<const TriBlock<W>*>(view.blocks);
+        const uint32_t first = ref & kWideFirstMask;
+        const uint32_t last = first + ((ref & ~kWideLeafBit) >> kWideCountShift) + 1;
+        for (uint32_t k = first; k < last; ++k) {
+            const TriBlock<W>& blk = blocks[k];
+            const BlockResult<V> r = test_block<V>(blk, s, ray, ray.tmin, hit.t);
+            if (r.hit) {
+                alignas(32) float t[W], u[W], v[W];
+                V::store(t, r.t);
+                V::store(u, r.u);
+                V::store(v, r.v);
+                for (int m = r.hit; m; m &= m - 1) {
+                    const int l = __builtin_ctz(unsigned(m));
+                    if (closer(t[l], blk.prim[l], hit)) hit = {t[l], u[l], v[l], blk.prim[l]};
+                }
+            }
+            for (int m = r.redo; m; m &= m - 1) {
+                const int l = __builtin_ctz(unsigned(m));
+                float tuv[3];
+                if (view.fallback(view.tris, blk.prim[l], ray, ray.tmin, hit.t, tuv) &&
+                    closer(tuv[0], blk.prim[l], hit))
+                    hit = {tuv[0], tuv[1], tuv[2], blk.prim[l]};
+            }
+        }
+    }
+};
+
+template <class V>
+bool closest(const WideView& view, const KRay& ray, KHit& hit) {
+    ClosestRay<V> r;
+    r.start(ray, hit);
+    while (r.step(view)) {
+    }
+    hit = r.hit;
+    return r.found();
+}
+
+// Ray streams for incoherent rays: kInFlight independent rays advance in turn, one step each, so
+// the node and triangle fetches of one overlap the arithmetic of the others (the out-of-order
+// core keeps several misses outstanding); a finished ray's slot takes the next ray of the batch.
+constexpr int kInFlight = kStreamRaysInFlight;
+
+template <class V>
+void closest_stream(const WideView& view, const KRay* rays, KHit* hits, size_t n) {
+    ClosestRay<V> slot[kInFlight];
+    size_t ray_of[kInFlight];
+    size_t next = 0;
+    int live = 0;
+    for (int k = 0; k < kInFlight && next < n; ++k, ++next, ++live) {
+        slot[k].start(rays[next], hits[next]);
+        ray_of[k] = next;
+    }
+    while (live > 0) {
+        for (int k = 0; k < live;) {
+            if (slot[k].step(view)) {
+                ++k;
+                continue;
+            }
+            hits[ray_of[k]] = slot[k].hit;
+            if (next < n) {
+                slot[k].start(rays[next], hits[next]);
+                ray_of[k] = next++;
+                ++k;
+            } else {  // move the last live slot here
+                --live;
+                if (k != live) {
+                    slot[k] = slot[live];
+                    ray_of[k] = ray_of[live];
+                }
+            }
+        }
+    }
 }
 
 template <class V>

@@ -3,6 +3,7 @@
 // file with that file's flags (kernel_sse42.cpp, kernel_avx2.cpp, kernel_avx512.cpp) and chosen
 // at run time (kernel_dispatch.cpp). Plain data only, so the ISA files include nothing that
 // other files compile differently.
+#include <cstddef>
 #include <cstdint>
 
 namespace accelscope::simd {
@@ -32,10 +33,15 @@ struct WideView {
     TriangleFallback fallback;
 };
 
+// Rays a stream kernel keeps in flight per thread (wide_kernel_impl.h).
+inline constexpr int kStreamRaysInFlight = 4;
+
 struct WideKernel {
     const char* name;  // "avx2", as bench and the explorer print it
     bool (*closest)(const WideView& v, const KRay& ray, KHit& hit);
     bool (*any)(const WideView& v, const KRay& ray);
+    // n rays as a stream: a few in flight at once, interleaved step by step.
+    void (*closest_stream)(const WideView& v, const KRay* rays, KHit* hits, size_t n);
 };
 
 // The packet kernel (wide_packet_impl.h) of a node width and a packet size: the closest hits
