@@ -26,6 +26,10 @@ struct WideSimdTraversal {
         else
             return intersect_any_wide<W>(b, t, r, o);
     }
+    static void closest_batch(const Structure& b, const Triangle* t, const Ray* r, Hit* h,
+                              size_t n) {
+        intersect_closest_simd_batch<W>(b, t, r, h, n);
+    }
 };
 
 // The packet traversal: a batch goes in packets of packet_size() consecutive rays (coherent when

@@ -8,10 +8,10 @@
 namespace accelscope::simd {
 
 WideKernel kernel_avx2_w4() {
-    return {"avx2", closest<Lanes4>, any<Lanes4>, closest_stream<Lanes4>};
+    return {"avx2", closest<Lanes4>, any<Lanes4>, closest_n<Lanes4>, closest_stream<Lanes4>};
 }
 WideKernel kernel_avx2_w8() {
-    return {"avx2", closest<Lanes8>, any<Lanes8>, closest_stream<Lanes8>};
+    return {"avx2", closest<Lanes8>, any<Lanes8>, closest_n<Lanes8>, closest_stream<Lanes8>};
 }
 
 PacketKernel packet_avx2(int width) {

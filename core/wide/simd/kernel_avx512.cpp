@@ -10,7 +10,7 @@
 namespace accelscope::simd {
 
 WideKernel kernel_avx512_w8() {
-    return {"avx512", closest<Lanes8>, any<Lanes8>, closest_stream<Lanes8>};
+    return {"avx512", closest<Lanes8>, any<Lanes8>, closest_n<Lanes8>, closest_stream<Lanes8>};
 }
 
 PacketKernel packet_avx512(int width, int rays) {

@@ -31,7 +31,7 @@ bool triangle_fallback(const void* tris, uint32_t prim, const simd::KRay& r, flo
 }
 
 struct Table {
-    simd::WideKernel scalar{"scalar", nullptr, nullptr, nullptr};
+    simd::WideKernel scalar{"scalar", nullptr, nullptr, nullptr, nullptr};
     simd::WideKernel k[2][4];  // [width 4, 8][Isa]
     Table() {
         const simd::WideKernel sse4 = simd::kernel_sse42_w4(), avx4 = simd::kernel_avx2_w4(),
@@ -133,11 +133,11 @@ void intersect_closest_packets(const WideBvh<W>& b, const Triangle* tris, const 
     }
 }
 
+// A batch through one of the kernel's batch entries, converted 64 rays at a time.
 template <int W>
-void intersect_closest_stream(const WideBvh<W>& b, const Triangle* tris, const Ray* rays, Hit* hits,
-                              size_t n) {
-    const simd::WideKernel& k = wide_kernel(W, active_isa());
-    if (!k.closest_stream || b.empty()) {
+void run_batch(const WideBvh<W>& b, const Triangle* tris, const Ray* rays, Hit* hits, size_t n,
+               void (*kernel)(const simd::WideView&, const simd::KRay*, simd::KHit*, size_t)) {
+    if (!kernel || b.empty()) {
         for (size_t i = 0; i < n; ++i) intersect_closest_simd<W>(b, tris, rays[i], hits[i]);
         return;
     }
@@ -152,7 +152,7 @@ void intersect_closest_stream(const WideBvh<W>& b, const Triangle* tris, const R
             const Hit& in = hits[i + j];
             h[j] = {in.t, in.u, in.v, in.prim};
         }
-        k.closest_stream(view, r, h, count);
+        kernel(view, r, h, count);
         for (size_t j = 0; j < count; ++j) {
             Hit& out = hits[i + j];
             out.t = h[j].t;
@@ -161,6 +161,18 @@ void intersect_closest_stream(const WideBvh<W>& b, const Triangle* tris, const R
             out.prim = h[j].prim;
         }
     }
+}
+
+template <int W>
+void intersect_closest_stream(const WideBvh<W>& b, const Triangle* tris, const Ray* rays, Hit* hits,
+                              size_t n) {
+    run_batch(b, tris, rays, hits, n, wide_kernel(W, active_isa()).closest_stream);
+}
+
+template <int W>
+void intersect_closest_simd_batch(const WideBvh<W>& b, const Triangle* tris, const Ray* rays,
+                                  Hit* hits, size_t n) {
+    run_batch(b, tris, rays, hits, n, wide_kernel(W, active_isa()).closest_n);
 }
 
 std::string stream_kernel_label(int width, Isa isa) {
@@ -200,6 +212,10 @@ template bool intersect_closest_simd<4>(const Bvh4&, const Triangle*, const Ray&
 template bool intersect_closest_simd<8>(const Bvh8&, const Triangle*, const Ray&, Hit&);
 template bool intersect_any_simd<4>(const Bvh4&, const Triangle*, const Ray&);
 template bool intersect_any_simd<8>(const Bvh8&, const Triangle*, const Ray&);
+template void intersect_closest_simd_batch<4>(const Bvh4&, const Triangle*, const Ray*, Hit*,
+                                              size_t);
+template void intersect_closest_simd_batch<8>(const Bvh8&, const Triangle*, const Ray*, Hit*,
+                                              size_t);
 template void intersect_closest_stream<4>(const Bvh4&, const Triangle*, const Ray*, Hit*, size_t);
 template void intersect_closest_stream<8>(const Bvh8&, const Triangle*, const Ray*, Hit*, size_t);
 template void intersect_closest_packets<4>(const Bvh4&, const Triangle*, const Ray*, Hit*, size_t);

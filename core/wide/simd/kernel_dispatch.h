@@ -30,6 +30,10 @@ template <int W>
 void intersect_closest_packets(const WideBvh<W>& b, const Triangle* tris, const Ray* rays,
                                Hit* hits, size_t n);
 
+// Closest hits of n rays by the single-ray kernel, resolved once for the batch.
+template <int W>
+void intersect_closest_simd_batch(const WideBvh<W>& b, const Triangle* tris, const Ray* rays,
+                                  Hit* hits, size_t n);
 // Closest hits of n rays as streams (simd::kStreamRaysInFlight rays interleaved per thread).
 template <int W>
 void intersect_closest_stream(const WideBvh<W>& b, const Triangle* tris, const Ray* rays, Hit* hits,

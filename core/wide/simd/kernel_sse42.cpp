@@ -5,7 +5,7 @@
 namespace accelscope::simd {
 
 WideKernel kernel_sse42_w4() {
-    return {"sse4.2", closest<Lanes4>, any<Lanes4>, closest_stream<Lanes4>};
+    return {"sse4.2", closest<Lanes4>, any<Lanes4>, closest_n<Lanes4>, closest_stream<Lanes4>};
 }
 
 }  // namespace accelscope::simd

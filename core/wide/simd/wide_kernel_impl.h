@@ -245,6 +245,11 @@ bool closest(const WideView& view, const KRay& ray, KHit& hit) {
     return r.found();
 }
 
+template <class V>
+void closest_n(const WideView& view, const KRay* rays, KHit* hits, size_t n) {
+    for (size_t i = 0; i < n; ++i) closest<V>(view, rays[i], hits[i]);
+}
+
 // Ray streams for incoherent rays: kInFlight independent rays advance in turn, one step each, so
 // the node and triangle fetches of one overlap the arithmetic of the others (the out-of-order
 // core keeps several misses outstanding); a finished ray's slot takes the next ray of the batch.

@@ -40,6 +40,8 @@ struct WideKernel {
     const char* name;  // "avx2", as bench and the explorer print it
     bool (*closest)(const WideView& v, const KRay& ray, KHit& hit);
     bool (*any)(const WideView& v, const KRay& ray);
+    // n rays one after another (the kernel resolved once for the batch).
+    void (*closest_n)(const WideView& v, const KRay* rays, KHit* hits, size_t n);
     // n rays as a stream: a few in flight at once, interleaved step by step.
     void (*closest_stream)(const WideView& v, const KRay* rays, KHit* hits, size_t n);
 };
