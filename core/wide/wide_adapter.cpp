@@ -29,11 +29,8 @@ class WideNodeTable final : public NodeTable {
         if (n == 0) return;
         boxes_[0] = b_ref.bounds;
         for (uint32_t i = 0; i < b_ref.leaves.size(); ++i) {
-            const uint32_t ref = b_ref.leaves[i];
             uint32_t count = 0;
-            for (uint32_t k = 0; k < wide_block_count(ref); ++k)
-                for (int l = 0; l < W; ++l)
-                    count += b_ref.blocks[wide_first_block(ref) + k].prim[l] != kWideEmpty;
+            for_each_leaf_prim(b_ref, b_ref.leaves[i], [&](uint32_t) { return ++count, false; });
             prims_[b_ref.nodes.size() + i] = count;
         }
         // Parents precede their children among inner nodes; leaves come after every inner node.
@@ -91,13 +88,9 @@ class WideNodeTable final : public NodeTable {
                            sah_term(n, boxes_[0].area()));
     }
     uint32_t pick(const Ray&, const Hit& hit) const override {
-        for (uint32_t i = 0; i < b_->leaves.size(); ++i) {
-            const uint32_t ref = b_->leaves[i];
-            for (uint32_t k = 0; k < wide_block_count(ref); ++k)
-                for (int l = 0; l < W; ++l)
-                    if (b_->blocks[wide_first_block(ref) + k].prim[l] == hit.prim)
-                        return uint32_t(b_->nodes.size() + i);
-        }
+        for (uint32_t i = 0; i < b_->leaves.size(); ++i)
+            if (for_each_leaf_prim(*b_, b_->leaves[i], [&](uint32_t p) { return p == hit.prim; }))
+                return uint32_t(b_->nodes.size() + i);
         return kInvalidId;
     }
     NodeDetails details(uint32_t n, const AccelBuildParams&, size_t max_prims) const override;
@@ -170,11 +163,11 @@ NodeDetails WideNodeTable<W>::details(uint32_t n, const AccelBuildParams&, size_
         const uint32_t ref = b.leaves[n - b.nodes.size()];
         d.has_prims = true;
         d.prim_count = prims_[n];
-        for (uint32_t k = 0; k < wide_block_count(ref); ++k)
-            for (int l = 0; l < W; ++l) {
-                const uint32_t p = b.blocks[wide_first_block(ref) + k].prim[l];
-                if (p != kWideEmpty && d.prims.size() < max_prims) d.prims.push_back(p);
-            }
+        for_each_leaf_prim(b, ref, [&](uint32_t p) {
+            if (d.prims.size() >= max_prims) return true;
+            d.prims.push_back(p);
+            return false;
+        });
         d.lines.push_back({format_text("%u triangles in %u blocks of %d lanes", prims_[n],
                                        wide_block_count(ref), W),
                            {}});

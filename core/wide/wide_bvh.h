@@ -43,6 +43,17 @@ inline uint32_t wide_leaf_ref(uint32_t first_block, uint32_t blocks) {
     return kWideLeafBit | ((blocks - 1) << kWideCountShift) | first_block;
 }
 
+// Calls fn(prim) for the triangles of a leaf reference in block and lane order, until fn returns
+// true; returns whether it did.
+template <int W, class Fn>
+bool for_each_leaf_prim(const WideBvh<W>& b, uint32_t leaf_ref, Fn&& fn) {
+    const uint32_t first = wide_first_block(leaf_ref), last = first + wide_block_count(leaf_ref);
+    for (uint32_t k = first; k < last; ++k)
+        for (int l = 0; l < W; ++l)
+            if (b.blocks[k].prim[l] != kWideEmpty && fn(b.blocks[k].prim[l])) return true;
+    return false;
+}
+
 // The node id (explorer, observers) of a child reference: inner nodes are 0..nodes-1, leaf i is
 // nodes + i (found by its first block, the leaves being in block order).
 template <int W>

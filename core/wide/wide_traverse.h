@@ -78,20 +78,17 @@ bool intersect_closest_wide(const WideBvh<W>& b, const Triangle* tris, const Ray
             }
         } else {
             obs.leaf_visit(detail::observed_id<W, Observer>(b, ref));
-            const uint32_t first = wide_first_block(ref), last = first + wide_block_count(ref);
-            for (uint32_t k = first; k < last; ++k)
-                for (int l = 0; l < W; ++l) {
-                    const uint32_t prim = b.blocks[k].prim[l];
-                    if (prim == kWideEmpty) continue;
-                    TriangleHit th;
-                    const bool h = intersect_triangle(wr, tris[prim], ray.tmin, hit.t, th) &&
-                                   closer(th.t, prim, hit);
-                    obs.prim_test(prim, h, h ? th.t : 0.0f);
-                    if (h) {
-                        hit = Hit{th.t, th.u, th.v, prim};
-                        if constexpr (Observer::kEnabled) obs.interval_change(ray.tmin, hit.t);
-                    }
+            for_each_leaf_prim(b, ref, [&](uint32_t prim) {
+                TriangleHit th;
+                const bool h = intersect_triangle(wr, tris[prim], ray.tmin, hit.t, th) &&
+                               closer(th.t, prim, hit);
+                obs.prim_test(prim, h, h ? th.t : 0.0f);
+                if (h) {
+                    hit = Hit{th.t, th.u, th.v, prim};
+                    if constexpr (Observer::kEnabled) obs.interval_change(ray.tmin, hit.t);
                 }
+                return false;
+            });
         }
         bool found = false;
         while (sp > 0) {
@@ -143,16 +140,13 @@ bool intersect_any_wide(const WideBvh<W>& b, const Triangle* tris, const Ray& ra
             }
         } else {
             obs.leaf_visit(detail::observed_id<W, Observer>(b, ref));
-            const uint32_t first = wide_first_block(ref), last = first + wide_block_count(ref);
-            for (uint32_t k = first; k < last; ++k)
-                for (int l = 0; l < W; ++l) {
-                    const uint32_t prim = b.blocks[k].prim[l];
-                    if (prim == kWideEmpty) continue;
-                    TriangleHit th;
-                    const bool h = intersect_triangle(wr, tris[prim], ray.tmin, ray.tmax, th);
-                    obs.prim_test(prim, h, h ? th.t : 0.0f);
-                    if (h) return true;
-                }
+            const bool hit = for_each_leaf_prim(b, ref, [&](uint32_t prim) {
+                TriangleHit th;
+                const bool h = intersect_triangle(wr, tris[prim], ray.tmin, ray.tmax, th);
+                obs.prim_test(prim, h, h ? th.t : 0.0f);
+                return h;
+            });
+            if (hit) return true;
         }
         if (sp == 0) return false;
         ref = stack[--sp];
