@@ -38,16 +38,53 @@ struct WatertightRay {
         sx = r.dir[kx] / r.dir[kz];
         sy = r.dir[ky] / r.dir[kz];
         sz = 1.0f / r.dir[kz];
+        // A shear or scale constant below the normal float range has lost its precision (a
+        // direction component 1e-45 times the dominant one, fuzz_trace): the test is then done in
+        // double, which all structures and the SIMD kernels' fallback share.
+        precise = subnormal(sx) || subnormal(sy) || subnormal(sz);
+        if (precise) {
+            dsx = double(r.dir[kx]) / double(r.dir[kz]);
+            dsy = double(r.dir[ky]) / double(r.dir[kz]);
+            dsz = 1.0 / double(r.dir[kz]);
+        }
     }
+    static bool subnormal(float x) {
+        return x != 0.0f && std::abs(x) < std::numeric_limits<float>::min();
+    }
+    bool precise = false;
+    double dsx = 0.0, dsy = 0.0, dsz = 0.0;
 };
 
 struct TriangleHit {
     float t, u, v;  // u, v: barycentric weights of v1 and v2
 };
 
+// The test in double, for rays whose float shear constants are subnormal (WatertightRay).
+inline bool intersect_triangle_double(const WatertightRay& r, const Triangle& tri, float tmin,
+                                      float tmax, TriangleHit& out) {
+    const glm::dvec3 a = glm::dvec3(tri.v0) - glm::dvec3(r.origin);
+    const glm::dvec3 b = glm::dvec3(tri.v1) - glm::dvec3(r.origin);
+    const glm::dvec3 c = glm::dvec3(tri.v2) - glm::dvec3(r.origin);
+    const double ax = a[r.kx] - r.dsx * a[r.kz], ay = a[r.ky] - r.dsy * a[r.kz];
+    const double bx = b[r.kx] - r.dsx * b[r.kz], by = b[r.ky] - r.dsy * b[r.kz];
+    const double cx = c[r.kx] - r.dsx * c[r.kz], cy = c[r.ky] - r.dsy * c[r.kz];
+    const double u = cx * by - cy * bx, v = ax * cy - ay * cx, w = bx * ay - by * ax;
+    if ((u < 0.0 || v < 0.0 || w < 0.0) && (u > 0.0 || v > 0.0 || w > 0.0)) return false;
+    const double det = u + v + w;
+    if (det == 0.0) return false;
+    const double t_scaled = r.dsz * (u * a[r.kz] + v * b[r.kz] + w * c[r.kz]);
+    const float t = static_cast<float>(t_scaled / det);
+    if (!(t >= tmin) || !(t <= tmax)) return false;
+    out.t = t;
+    out.u = static_cast<float>(v / det);
+    out.v = static_cast<float>(w / det);
+    return true;
+}
+
 // Hit when t lies in [tmin, tmax] (inclusive; the caller breaks ties at equal t).
 inline bool intersect_triangle(const WatertightRay& r, const Triangle& tri, float tmin, float tmax,
                                TriangleHit& out) {
+    if (r.precise) return intersect_triangle_double(r, tri, tmin, tmax, out);
     const glm::vec3 a = tri.v0 - r.origin;
     const glm::vec3 b = tri.v1 - r.origin;
     const glm::vec3 c = tri.v2 - r.origin;

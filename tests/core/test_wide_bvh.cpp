@@ -7,6 +7,7 @@
 // bunny and Sponza (../shared) on primary and diffuse rays.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstring>
 #include <random>
 #include <string>
@@ -28,6 +29,7 @@
 #include "core/wide/wide_traverse.h"
 #include "ray_sampling.h"
 #include "shared_scenes.h"
+#include "trace_check.h"
 
 using namespace accelscope;
 
@@ -348,6 +350,28 @@ TEST(WideBvh, TheKindsBuildThroughTheirAdapters) {
             }
         EXPECT_EQ(wrong, 0u) << structure_name(k);
     }
+}
+
+// fuzz_trace's finding of a scene 1e38 deep and 1e-9 wide: rays whose watertight shear
+// constants are subnormal, tested in double by the scalar test, go to the kernels' fallback.
+TEST(WideBvh, RaysWithSubnormalShearTakeTheScalarTest) {
+    const LoadResult loaded = load_scene(std::string(ACCELSCOPE_SOURCE_DIR) +
+                                         "/tests/assets/regressions/fuzz/trace/"
+                                         "crash-3001aeee6b024e49783265ab21b9eb1dd2604685.off");
+    ASSERT_TRUE(loaded.scene) << loaded.error;
+    const Scene& scene = *loaded.scene;
+    const Bvh bin = build_bvh(scene, BvhBuildParams{});
+    std::vector<Ray> rays;
+    uint32_t state = 500;
+    for (int k = 0; k < 4000; ++k) rays.push_back(test::trace_check_ray(scene.bounds, state));
+    std::erase_if(rays, [](const Ray& r) {
+        return !std::isfinite(r.dir.x + r.dir.y + r.dir.z + r.origin.x + r.origin.y + r.origin.z);
+    });
+    size_t precise = 0;
+    for (const Ray& r : rays) precise += WatertightRay(r).precise;
+    EXPECT_GT(precise, 0u);
+    check_hits(scene, bin, collapse_bvh<4>(bin, scene.triangles.data()), rays, "subnormal bvh4");
+    check_hits(scene, bin, collapse_bvh<8>(bin, scene.triangles.data()), rays, "subnormal bvh8");
 }
 
 template <int W>

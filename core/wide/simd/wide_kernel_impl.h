@@ -29,7 +29,10 @@ struct RaySetup {
     uint32_t near_row[3], far_row[3];  // float offsets of the near/far slab rows in a node
     int kx, ky, kz;
     float sx, sy, sz;
+    bool precise;  // WatertightRay::precise: every triangle goes to the scalar (double) test
 };
+
+inline bool subnormal(float x) { return x != 0.0f && __builtin_fabsf(x) < 1.17549435e-38f; }
 
 template <int W>
 inline RaySetup setup_ray(const KRay& r) {
@@ -53,6 +56,7 @@ inline RaySetup setup_ray(const KRay& r) {
     s.sx = r.d[s.kx] / r.d[s.kz];
     s.sy = r.d[s.ky] / r.d[s.kz];
     s.sz = 1.0f / r.d[s.kz];
+    s.precise = subnormal(s.sx) || subnormal(s.sy) || subnormal(s.sz);
     return s;
 }
 
@@ -135,6 +139,10 @@ inline BlockResult<V> test_block(const TriBlock<V::W>& blk, const RaySetup& s, c
     res.v = V::mul(V::xor_(w, flip), inv_det);
     res.hit = V::mask(pass) & valid & ~rejected & ~redo;
     res.redo = redo;
+    if (s.precise) {  // the scalar test redoes every lane in double
+        res.hit = 0;
+        res.redo = valid;
+    }
     return res;
 }
 

@@ -29,6 +29,7 @@ struct PacketRays {
     alignas(64) uint32_t prim[P];
     KRay ray[P];
     int valid;
+    int precise;  // rays whose every triangle test is the scalar (double) one
 };
 
 template <class R>
@@ -47,6 +48,7 @@ void setup_packet(PacketRays<R>& p, const KRay* rays, const KHit* hits, int coun
     alignas(64) float o[3][P], inv[3][P], tmin[P], sx[P], sy[P], sz[P];
     int negm[3] = {0, 0, 0}, k1[3] = {0, 0, 0}, k2[3] = {0, 0, 0};
     p.valid = count >= P ? (1 << P) - 1 : (1 << count) - 1;
+    p.precise = 0;
     for (int i = 0; i < P; ++i) {
         const bool used = i < count;
         const KRay r = used ? rays[i] : KRay{{0, 0, 0}, 1.0f, {1, 0, 0}, 0.0f};
@@ -65,6 +67,7 @@ void setup_packet(PacketRays<R>& p, const KRay* rays, const KHit* hits, int coun
         sx[i] = s.sx;
         sy[i] = s.sy;
         sz[i] = s.sz;
+        p.precise |= int(used && s.precise) << i;
         tmin[i] = r.tmin;
         const KHit h = used ? hits[i] : KHit{0.0f, 0.0f, 0.0f, kWideEmpty};
         p.t[i] = r.tmax < h.t ? r.tmax : h.t;
@@ -137,7 +140,8 @@ inline void packet_triangle(const TriBlock<W>& blk, int j, PacketRays<R>& p, int
     const F w = R::sub(R::mul(bx, ay), R::mul(by, ax));
     const F zero = R::set1(0.0f);
     const int redo =
-        R::mask(R::or_(R::or_(R::eq(u, zero), R::eq(v, zero)), R::eq(w, zero))) & active;
+        (R::mask(R::or_(R::or_(R::eq(u, zero), R::eq(v, zero)), R::eq(w, zero))) | p.precise) &
+        active;
     const F neg = R::or_(R::or_(R::lt(u, zero), R::lt(v, zero)), R::lt(w, zero));
     const F pos = R::or_(R::or_(R::gt(u, zero), R::gt(v, zero)), R::gt(w, zero));
     const F det = R::add(R::add(u, v), w);
