@@ -25,6 +25,7 @@
 #include "assets/procedural.h"
 #include "core/accel/structure_kinds.h"
 #include "core/bvh/build/builders.h"
+#include "core/simd/isa.h"
 #include "render/gl.h"
 #include "render/gl_context.h"
 #include "render/gl_debug.h"
@@ -226,6 +227,7 @@ void Explorer::init_state(const Scene& scene) {
     if (l.right_folded) s.layout.right_folded = *l.right_folded;
     s.layout.bottom_folded = l.bottom_folded;
     s.layout.hidden = o_.hide_panels;
+    s.view.raytrace_isa = forced_isa();  // `view --isa`: the View panel shows what was forced
     if (!restore_error_.empty()) s.log.error(restore_error_);
     s.log.info("loaded " + s.scene.name + ", " + std::to_string(scene.size()) + " triangles");
     s.build.next.bvh = o_.params;

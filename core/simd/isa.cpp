@@ -59,6 +59,11 @@ Isa active_isa() {
     return f < 0 ? best_isa() : Isa(f);
 }
 
+std::optional<Isa> forced_isa() {
+    const int f = g_forced.load(std::memory_order_relaxed);
+    return f < 0 ? std::nullopt : std::optional<Isa>(Isa(f));
+}
+
 std::string force_isa(std::optional<Isa> isa) {
     if (isa && !isa_supported(*isa)) {
         std::string have;

@@ -20,5 +20,6 @@ Isa best_isa();               // the widest supported
 // with a message naming what the CPU has.
 Isa active_isa();
 std::string force_isa(std::optional<Isa> isa);  // empty: done; nullopt: back to auto
+std::optional<Isa> forced_isa();                // nullopt: auto
 
 }  // namespace accelscope
