@@ -25,7 +25,6 @@ class WideNodeTable final : public NodeTable {
         boxes_.assign(n, Aabb{});
         depth_.assign(n, 0);
         prims_.assign(n, 0);
-        lanes_.assign(n, kInvalidId);
         if (n == 0) return;
         boxes_[0] = b_ref.bounds;
         for (uint32_t i = 0; i < b_ref.leaves.size(); ++i) {
@@ -39,10 +38,8 @@ class WideNodeTable final : public NodeTable {
             for (int l = 0; l < W; ++l) {
                 if (node.child[l] == kWideEmpty) continue;
                 const uint32_t c = wide_node_id(b_ref, node.child[l]);
-                boxes_[c] = Aabb{{node.bmin[0][l], node.bmin[1][l], node.bmin[2][l]},
-                                 {node.bmax[0][l], node.bmax[1][l], node.bmax[2][l]}};
+                boxes_[c] = wide_lane_box(node, l);
                 depth_[c] = depth_[i] + 1;
-                lanes_[c] = uint32_t(l);
             }
         }
         for (size_t i = b_ref.nodes.size(); i-- > 0;) {
@@ -109,7 +106,7 @@ class WideNodeTable final : public NodeTable {
     std::shared_ptr<const WideBvh<W>> b_;
     SahCost cost_;
     std::vector<Aabb> boxes_;
-    std::vector<uint32_t> depth_, prims_, lanes_;
+    std::vector<uint32_t> depth_, prims_;
 };
 
 template <int W>
@@ -210,11 +207,10 @@ class WideAdapter final : public StructureAdapter {
         uint64_t per = builder_row(p.bvh.builder).peak_bytes_per_triangle;
         if (p.bvh.builder == BvhBuilder::InsertionOpt)
             per += builder_row(p.bvh.insertion_from).peak_bytes_per_triangle;
-        // The binary tree stays alive while its wide copy is made: nodes and triangle blocks
-        // (at most 4 lanes per triangle when every leaf is one triangle) and the collapse's
-        // per-node counts.
-        return uint64_t(triangles) *
-               (per + 2 * sizeof(BvhNode) + W * sizeof(TriBlock<W>) / W + sizeof(TriBlock<W>) + 16);
+        // The binary tree stays alive while its wide copy is made: its nodes (about 2 per
+        // triangle), the triangle blocks (at worst one per triangle, a tree of one-triangle
+        // leaves; twice that while the array grows) and the collapse's per-node counts.
+        return uint64_t(triangles) * (per + 2 * sizeof(BvhNode) + 2 * sizeof(TriBlock<W>) + 16);
     }
     bool empty(const Accel& a) const override {
         const WideBvh<W>* b = a.get<WideBvh<W>>();

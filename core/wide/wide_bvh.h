@@ -43,6 +43,13 @@ inline uint32_t wide_leaf_ref(uint32_t first_block, uint32_t blocks) {
     return kWideLeafBit | ((blocks - 1) << kWideCountShift) | first_block;
 }
 
+// The box of lane l of a node (the empty box for an unused lane).
+template <int W>
+Aabb wide_lane_box(const WideNode<W>& n, int l) {
+    return Aabb{{n.bmin[0][l], n.bmin[1][l], n.bmin[2][l]},
+                {n.bmax[0][l], n.bmax[1][l], n.bmax[2][l]}};
+}
+
 // Calls fn(prim) for the triangles of a leaf reference in block and lane order, until fn returns
 // true; returns whether it did.
 template <int W, class Fn>

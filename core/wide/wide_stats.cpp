@@ -4,12 +4,6 @@
 
 namespace accelscope {
 
-namespace {
-
-float lane_area(float dx, float dy, float dz) { return 2.0f * (dx * dy + dy * dz + dz * dx); }
-
-}  // namespace
-
 template <int W>
 WideStats compute_wide_stats(const WideBvh<W>& b, const SahCost& cost) {
     WideStats s;
@@ -28,8 +22,7 @@ WideStats compute_wide_stats(const WideBvh<W>& b, const SahCost& cost) {
         lanes += uint64_t(std::popcount(n.pad[0]));
         for (int l = 0; l < W; ++l) {
             if (n.child[l] == kWideEmpty) continue;
-            const double a = lane_area(n.bmax[0][l] - n.bmin[0][l], n.bmax[1][l] - n.bmin[1][l],
-                                       n.bmax[2][l] - n.bmin[2][l]);
+            const double a = wide_lane_box(n, l).area();
             if (wide_is_leaf(n.child[l]))
                 leaf_area += a * wide_block_count(n.child[l]);
             else

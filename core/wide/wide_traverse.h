@@ -23,9 +23,8 @@ uint32_t observed_id(const WideBvh<W>& b, uint32_t ref) {
 template <int W>
 inline bool lane_box(const WideNode<W>& n, int l, const RayBoxPrecomp& rb, float tmin, float tmax,
                      float& t0, float& t1) {
-    const glm::vec3 bmin(n.bmin[0][l], n.bmin[1][l], n.bmin[2][l]);
-    const glm::vec3 bmax(n.bmax[0][l], n.bmax[1][l], n.bmax[2][l]);
-    return intersect_box(rb, bmin, bmax, tmin, tmax, t0, t1);
+    const Aabb box = wide_lane_box(n, l);
+    return intersect_box(rb, box.min, box.max, tmin, tmax, t0, t1);
 }
 
 }  // namespace detail

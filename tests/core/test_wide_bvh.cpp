@@ -81,10 +81,7 @@ void check_collapse(const Scene& scene, const Bvh& bin, const WideBvh<W>& w,
             if (inner.min[a] < outer.min[a] || inner.max[a] > outer.max[a]) return false;
         return true;
     };
-    const auto lane_box = [](const WideNode<W>& n, int l) {
-        return Aabb{{n.bmin[0][l], n.bmin[1][l], n.bmin[2][l]},
-                    {n.bmax[0][l], n.bmax[1][l], n.bmax[2][l]}};
-    };
+    const auto lane_box = [](const WideNode<W>& n, int l) { return wide_lane_box(n, l); };
     size_t outside = 0, bad_mask = 0;
     for (const WideNode<W>& n : w.nodes) {
         uint32_t mask = 0;
