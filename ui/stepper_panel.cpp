@@ -3,6 +3,7 @@
 // step forward and back, run to the next leaf, hit or the end, scrub, or auto-play. Shows the state
 // of each step: the current node and how it was reached, the stack with entry distances, the
 // interval still searched, the closest hit, the running counts and what the algorithm does next.
+#include <bit>
 #include <cmath>
 #include <cstdio>
 
@@ -130,6 +131,39 @@ void ray_section(StepperState& s, Commands& out) {
     }
 }
 
+// A wide node's lanes in one row (docs/algorithms.md section 7.1): green cells hit, red missed,
+// grey empty; the number in a hit cell is its visit rank (1: entered next). Below, per hit lane
+// in visit order: the child and its entry distance.
+void wide_lanes_section(const WideStep& w) {
+    using namespace stepper_colors;
+    const WideLanes& l = w.lanes;
+    ImGui::Text("wide node %u: %d lanes tested at once, %d hit%s", w.node,
+                std::popcount(unsigned(l.used)), l.hit_count(),
+                l.by_distance ? ", nearest first" : ", lane order");
+    constexpr float kCell = 26.0f;
+    const ImVec2 origin = ImGui::GetCursorScreenPos();
+    ImDrawList* dl = ImGui::GetWindowDrawList();
+    for (int i = 0; i < l.width; ++i) {
+        const bool used = (l.used >> i) & 1u, hit = (l.hit >> i) & 1u;
+        const Rgba8 c = !used ? Rgba8{90, 90, 90, 255} : hit ? kVisited : kCulled;
+        const ImVec2 a(origin.x + float(i) * (kCell + 3.0f), origin.y);
+        const ImVec2 b(a.x + kCell, a.y + kCell);
+        dl->AddRectFilled(a, b, IM_COL32(c.r, c.g, c.b, 255));
+        char label[8];
+        const int rank = l.rank_of(i);
+        std::snprintf(label, sizeof label, "%d", rank + 1);
+        if (rank >= 0) dl->AddText(ImVec2(a.x + 8.0f, a.y + 5.0f), IM_COL32(0, 0, 0, 255), label);
+        std::snprintf(label, sizeof label, "%d", i);
+        dl->AddText(ImVec2(a.x + 8.0f, b.y + 1.0f), IM_COL32(200, 200, 200, 255), label);
+    }
+    ImGui::Dummy(ImVec2(float(l.width) * (kCell + 3.0f), kCell + 16.0f));
+    for (int i = 0; i < l.hit_count(); ++i) {
+        const BoxSeen& b = w.lane[l.order[i]];
+        ImGui::BulletText("%d. lane %u: node %u, entry t %s", i + 1, unsigned(l.order[i]), b.node,
+                          t_text(b.t_enter).c_str());
+    }
+}
+
 void state_section(const char* title, const StepperState& s, const TraceRecording& rec,
                    const TraceState& st, size_t applied) {
     ImGui::Text("%s: event %zu / %zu", title, applied, rec.events.size());
@@ -164,6 +198,7 @@ void state_section(const char* title, const StepperState& s, const TraceRecordin
         if (st.stack.size() > size_t(kShownStack))
             ImGui::TextDisabled("  ... %zu more", st.stack.size() - size_t(kShownStack));
     }
+    if (st.wide) wide_lanes_section(st.wide_step);
     if (applied > 0) {
         const Event& e = rec.events[applied - 1];
         ImGui::Separator();

@@ -7,6 +7,7 @@
 // and the statistics are seen to agree. --pixel takes the ray of the benchmark camera through that
 // pixel (the ray `render` and `bench` trace there); --ray takes origin and direction as given
 // (not normalised: t is measured in units of the direction's length), t in [0, inf).
+#include <bit>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -140,6 +141,16 @@ nlohmann::json event_to_json(const Event& e, size_t index, uint64_t step) {
             j["node"] = e.node;
             j["case"] = kd_case_name(static_cast<KdCase>(e.state));
             break;
+        case EventType::WideLanes: {
+            const WideLanes w = wide_lanes_of(e);
+            j["node"] = e.node;
+            j["width"] = w.width;
+            j["lanes_used"] = w.used;
+            j["lanes_hit"] = w.hit;
+            j["order"] = std::vector<int>(w.order, w.order + w.hit_count());
+            j["by_distance"] = w.by_distance;
+            break;
+        }
         default:
             j["node"] = e.node;
             break;  // not emitted by traversals
@@ -170,6 +181,13 @@ void print_event(const Event& e, size_t index, uint64_t step) {
         case EventType::KdCaseTaken:
             details = std::string("case ") + kd_case_name(static_cast<KdCase>(e.state));
             break;
+        case EventType::WideLanes: {
+            const WideLanes w = wide_lanes_of(e);
+            details = "hit " + std::to_string(w.hit_count()) + " of " +
+                      std::to_string(std::popcount(unsigned(w.used))) + " lanes, order";
+            for (int i = 0; i < w.hit_count(); ++i) details += " " + std::to_string(w.order[i]);
+            break;
+        }
         default:
             break;
     }

@@ -16,6 +16,7 @@ struct DynamicObserver {
     virtual void leaf_visit(uint32_t) {}
     virtual void interval_change(float, float) {}
     virtual void kd_case(uint32_t, KdCase) {}
+    virtual void wide_lanes(uint32_t, const WideLanes&) {}
 };
 
 // The traversal events of observer O, forwarded.
@@ -31,6 +32,7 @@ struct DynamicObserverOf final : DynamicObserver {
     void leaf_visit(uint32_t n) override { o.leaf_visit(n); }
     void interval_change(float a, float b) override { o.interval_change(a, b); }
     void kd_case(uint32_t n, KdCase c) override { o.kd_case(n, c); }
+    void wide_lanes(uint32_t n, const WideLanes& w) override { o.wide_lanes(n, w); }
 };
 
 // What the traversal templates see: an enabled observer that forwards to a DynamicObserver.
@@ -45,6 +47,7 @@ struct ObserverRef : NullObserver {
     void leaf_visit(uint32_t n) { to->leaf_visit(n); }
     void interval_change(float a, float b) { to->interval_change(a, b); }
     void kd_case(uint32_t n, KdCase c) { to->kd_case(n, c); }
+    void wide_lanes(uint32_t n, const WideLanes& w) { to->wide_lanes(n, w); }
 };
 
 }  // namespace accelscope

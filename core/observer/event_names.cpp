@@ -32,6 +32,8 @@ const char* event_type_name(EventType t) {
             return "tree_cost";
         case EventType::LeafAdded:
             return "leaf_added";
+        case EventType::WideLanes:
+            return "wide_lanes";
     }
     return "unknown";
 }

@@ -7,7 +7,7 @@ namespace accelscope {
 
 // "node_enter", "box_test", "prim_test", "stack_push", "stack_pop", "leaf_visit",
 // "interval_change", "kd_case", "node_removed", "candidate_popped", "node_inserted", "refit",
-// "tree_cost".
+// "tree_cost", "leaf_added", "wide_lanes".
 const char* event_type_name(EventType t);
 
 // The HDW11 state names of docs/algorithms.md section 7: "fromParent", "fromSibling", "fromChild",

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "core/observer/events.h"
+#include "core/observer/wide_lanes.h"
 
 namespace accelscope {
 
@@ -45,6 +46,9 @@ struct EventRecorder : NullObserver {
     void tree_cost(float c) { push(EventType::TreeCost, 0, c); }
     void leaf_added(uint32_t leaf, uint32_t prim) {
         push(EventType::LeafAdded, leaf, std::bit_cast<float>(prim));
+    }
+    void wide_lanes(uint32_t node, const WideLanes& w) {
+        events.push_back(wide_lanes_event(node, w));
     }
 };
 

@@ -29,6 +29,7 @@ enum class EventType : uint8_t {
     Refit,            // node
     TreeCost,         // a = whole-tree SAH cost
     LeafAdded,        // node = new leaf, a = bit_cast<float>(primitive) (BHH15 insertion begins)
+    WideLanes,        // node = wide node, flag = lanes hit, state and a: core/observer/wide_lanes.h
 };
 
 // One recorded event: 16 bytes, so a recorder can hold millions.
@@ -40,6 +41,8 @@ struct Event {
     float a = 0.0f, b = 0.0f;
 };
 static_assert(sizeof(Event) == 16);
+
+struct WideLanes;  // core/observer/wide_lanes.h
 
 // Base with every hook empty: observers derive from it and override (hide) only what they need.
 // Hooks are non-virtual; algorithms are templates on the concrete observer type.
@@ -59,6 +62,8 @@ struct NullObserver {
     void refit(uint32_t /*node*/) {}
     void tree_cost(float /*cost*/) {}
     void leaf_added(uint32_t /*leaf*/, uint32_t /*prim*/) {}
+    // A wide BVH node's W child boxes tested in one step (core/observer/wide_lanes.h).
+    void wide_lanes(uint32_t /*node*/, const WideLanes& /*lanes*/) {}
 };
 
 // Counts what the heatmaps and per-ray statistics show. "Steps" are node visits (NodeEnter).

@@ -1,9 +1,11 @@
 #include "core/stepper/step_explanation.h"
 
+#include <bit>
 #include <cstdio>
 
 #include "core/accel/traversals.h"
 #include "core/observer/event_names.h"
+#include "core/observer/wide_lanes.h"
 
 namespace accelscope {
 
@@ -13,6 +15,31 @@ std::string num(float v) {
     char buf[32];
     std::snprintf(buf, sizeof buf, "%.6g", double(v));
     return buf;
+}
+
+std::string lane_list(const uint8_t* lanes, int n) {
+    std::string out;
+    for (int i = 0; i < n; ++i) out += (i ? ", " : "") + std::to_string(lanes[i]);
+    return out;
+}
+
+// docs/algorithms.md section 7.1: one SIMD test covers every child box of a wide node.
+std::string explain_wide_lanes(const Event& e) {
+    const WideLanes w = wide_lanes_of(e);
+    const int used = std::popcount(unsigned(w.used)), hits = w.hit_count();
+    std::string text = "Wide node " + std::to_string(e.node) + ": its " + std::to_string(used) +
+                       " child boxes were tested at once, one SIMD lane each. ";
+    if (hits == 0)
+        return text +
+               "No lane hit: nothing below this node can be hit closer, so the next "
+               "node comes from the stack.";
+    text += "Lanes hit: " + std::to_string(hits) + " of " + std::to_string(used) + ". ";
+    text += w.by_distance ? "Ordered by entry distance, nearest first: "
+                          : "In lane order (an any-hit traversal needs no sorting): ";
+    text += "lane " + lane_list(w.order, hits) + ". Lane " + std::to_string(w.order[0]) +
+            "'s child is entered next";
+    if (hits > 1) text += "; the others are pushed last-visited first, so they pop in this order";
+    return text + ".";
 }
 
 }  // namespace
@@ -103,6 +130,8 @@ std::string explain_event(Traversal traversal, const Event& e) {
             return "The interval still searched is now t in [" + num(e.a) + ", " + num(e.b) + "].";
         case EventType::KdCaseTaken:
             return explain_kd_case(static_cast<KdCase>(e.state));
+        case EventType::WideLanes:
+            return explain_wide_lanes(e);
         default:
             return std::string(event_type_name(e.type));
     }

@@ -10,6 +10,17 @@ void add_once(std::vector<uint32_t>& list, uint32_t node) {
     if (std::find(list.begin(), list.end(), node) == list.end()) list.push_back(node);
 }
 
+// The wide traversals test the used lanes in lane order, one box_test each (wide_traverse.h).
+WideStep wide_step_of(const Event& e, const std::vector<BoxSeen>& boxes) {
+    WideStep w;
+    w.node = e.node;
+    w.lanes = wide_lanes_of(e);
+    size_t next = 0;
+    for (int l = 0; l < w.lanes.width && l < WideLanes::kMaxWidth; ++l)
+        if ((w.lanes.used >> l & 1u) && next < boxes.size()) w.lane[l] = boxes[next++];
+    return w;
+}
+
 void apply(TraceState& s, const Event& e) {
     switch (e.type) {
         case EventType::NodeEnter:
@@ -17,10 +28,17 @@ void apply(TraceState& s, const Event& e) {
             s.state = static_cast<VisitState>(e.state);
             s.has_case = false;
             ++s.steps;
+            s.node_boxes.clear();
+            s.wide = false;
             break;
         case EventType::BoxTest:
             ++s.box_tests;
             add_once(e.flag ? s.visited : s.culled, e.node);
+            s.node_boxes.push_back({e.node, e.a, e.b, e.flag != 0});
+            break;
+        case EventType::WideLanes:
+            s.wide = true;
+            s.wide_step = wide_step_of(e, s.node_boxes);
             break;
         case EventType::PrimTest:
             ++s.prim_tests;

@@ -9,6 +9,7 @@
 
 #include "core/geometry/ray.h"
 #include "core/observer/events.h"
+#include "core/observer/wide_lanes.h"
 
 namespace accelscope {
 
@@ -16,6 +17,23 @@ struct StackEntry {
     uint32_t node = kInvalidId;
     float t = 0.0f;  // the entry distance the traversal pushed with it
     friend bool operator==(const StackEntry&, const StackEntry&) = default;
+};
+
+// A box test of the node being visited: its child, entry and exit distance, hit or missed.
+struct BoxSeen {
+    uint32_t node = kInvalidId;
+    float t_enter = 0.0f, t_exit = 0.0f;
+    bool hit = false;
+    friend bool operator==(const BoxSeen&, const BoxSeen&) = default;
+};
+
+// A wide BVH node's lanes, tested at once (docs/algorithms.md section 7.1): which lanes hit, the
+// visit order chosen, and per lane the child and its box test.
+struct WideStep {
+    uint32_t node = kInvalidId;
+    WideLanes lanes;
+    BoxSeen lane[WideLanes::kMaxWidth];  // lanes not in lanes.used stay empty
+    friend bool operator==(const WideStep&, const WideStep&) = default;
 };
 
 // Where the traversal stands after `applied` events.
@@ -33,6 +51,11 @@ struct TraceState {
     // Nodes whose box test hit (visited) and missed (culled), in first-seen order, without repeats.
     std::vector<uint32_t> visited, culled;
     uint32_t last_leaf = kInvalidId;  // the leaf (or cell) whose primitives were tested last
+    std::vector<BoxSeen> node_boxes;  // the box tests since the current node was entered
+    // Wide BVHs: the current node's lanes once its wide_lanes event is applied, until the next
+    // node is entered (wide == false: none).
+    bool wide = false;
+    WideStep wide_step;
     friend bool operator==(const TraceState&, const TraceState&) = default;
 };
 

@@ -7,6 +7,7 @@
 #include "core/bvh/traverse/traverse_stack.h"
 #include "core/geometry/triangle.h"
 #include "core/observer/events.h"
+#include "core/observer/wide_lanes.h"
 #include "core/wide/wide_bvh.h"
 #include "core/wide/wide_order.h"
 
@@ -25,6 +26,16 @@ inline bool lane_box(const WideNode<W>& n, int l, const RayBoxPrecomp& rb, float
                      float& t0, float& t1) {
     const Aabb box = wide_lane_box(n, l);
     return intersect_box(rb, box.min, box.max, tmin, tmax, t0, t1);
+}
+
+// The lanes of node n holding a child, for the observers' wide_lanes event.
+template <int W>
+WideLanes lanes_tested(const WideNode<W>& n) {
+    WideLanes w;
+    w.width = uint8_t(W);
+    for (int l = 0; l < W; ++l)
+        if (n.child[l] != kWideEmpty) w.used |= uint8_t(1u << l);
+    return w;
 }
 
 }  // namespace detail
@@ -63,8 +74,17 @@ bool intersect_closest_wide(const WideBvh<W>& b, const Triangle* tris, const Ray
                 t_entry[l] = t0;
                 if (h) keys[count++] = wide_order::key(t0, uint32_t(l), W - 1);
             }
+            if (count > 1) wide_order::sort(keys, count);
+            if constexpr (Observer::kEnabled) {
+                WideLanes w = detail::lanes_tested(n);
+                w.by_distance = true;
+                for (int i = 0; i < count; ++i) {
+                    w.order[i] = uint8_t(keys[i] & (W - 1));
+                    w.hit |= uint8_t(1u << w.order[i]);
+                }
+                obs.wide_lanes(wide_node_id(b, ref), w);
+            }
             if (count > 0) {
-                wide_order::sort(keys, count);
                 for (int i = count - 1; i > 0; --i) {
                     const uint32_t l = keys[i] & (W - 1);
                     stack[sp++] = {n.child[l], t_entry[l]};
@@ -119,21 +139,31 @@ bool intersect_any_wide(const WideBvh<W>& b, const Triangle* tris, const Ray& ra
         obs.node_enter(detail::observed_id<W, Observer>(b, ref), state);
         if (!wide_is_leaf(ref)) {
             const WideNode<W>& n = b.nodes[ref];
-            uint32_t next = kWideEmpty;
-            for (int l = W - 1; l >= 0; --l) {
+            int lanes[W];
+            int count = 0;
+            for (int l = 0; l < W; ++l) {
                 if (n.child[l] == kWideEmpty) continue;
                 float t0, t1;
                 const bool h = detail::lane_box(n, l, rb, ray.tmin, ray.tmax, t0, t1);
                 obs.box_test(detail::observed_id<W, Observer>(b, n.child[l]), t0, t1, h);
-                if (!h) continue;
-                if (next != kWideEmpty) {
-                    stack[sp++] = next;
-                    obs.stack_push(detail::observed_id<W, Observer>(b, next), 0.0f, uint32_t(sp));
-                }
-                next = n.child[l];
+                if (h) lanes[count++] = l;
             }
-            if (next != kWideEmpty) {
-                ref = next;
+            if constexpr (Observer::kEnabled) {
+                WideLanes w = detail::lanes_tested(n);
+                for (int i = 0; i < count; ++i) {
+                    w.order[i] = uint8_t(lanes[i]);
+                    w.hit |= uint8_t(1u << lanes[i]);
+                }
+                obs.wide_lanes(wide_node_id(b, ref), w);
+            }
+            if (count > 0) {
+                // The lowest hit lane is visited first, the others pushed so they pop in order.
+                for (int i = count - 1; i > 0; --i) {
+                    stack[sp++] = n.child[lanes[i]];
+                    obs.stack_push(detail::observed_id<W, Observer>(b, n.child[lanes[i]]), 0.0f,
+                                   uint32_t(sp));
+                }
+                ref = n.child[lanes[0]];
                 state = VisitState::FromParent;
                 continue;
             }

@@ -100,3 +100,25 @@ TEST(CliWide, BadCameraAndPacketSizeAreUsageErrors) {
 }
 
 }  // namespace
+
+// trace on a wide BVH reports each wide node's lanes after its box tests (wide_lanes events).
+TEST(CliWide, TraceReportsTheLanesOfEachWideNode) {
+    const TempDir dir;
+    const auto out = dir / "t.json";
+    const RunResult r =
+        run_accelscope("trace --pixel 640,400 --structure bvh8 --json " + quoted(out));
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_NE(r.output.find("wide_lanes"), std::string::npos) << r.output;
+    const nlohmann::json j = read_json(out);
+    size_t lanes_events = 0;
+    for (const nlohmann::json& e : j["events"]) {
+        if (e["type"] != "wide_lanes") continue;
+        ++lanes_events;
+        EXPECT_EQ(e["width"], 8);
+        EXPECT_TRUE(e["by_distance"].get<bool>());
+        const int hit = e["lanes_hit"], used = e["lanes_used"];
+        EXPECT_EQ(hit & ~used, 0) << "a hit lane holds a child";
+        EXPECT_EQ(e["order"].size(), size_t(__builtin_popcount(unsigned(hit))));
+    }
+    EXPECT_GT(lanes_events, 1u);
+}
