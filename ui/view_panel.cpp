@@ -46,17 +46,28 @@ void draw_view_panel(ViewState& v, const ViewStatus& status, bool has_selection,
                     v.raytrace_mode = m;
             ImGui::EndCombo();
         }
-        // The tracer: CPU scalar or SIMD traversals of the active kind, and the SIMD ISA.
+        // The tracer: CPU scalar or SIMD traversals of the active kind, or Embree's; the ISA.
+        const bool external =
+            std::find(status.external_tracers.begin(), status.external_tracers.end(),
+                      v.raytrace_traversal) != status.external_tracers.end();
         const Traversal t = parse_traversal(status.raytrace_kind, v.raytrace_traversal)
                                 .value_or(default_traversal(status.raytrace_kind));
-        if (ImGui::BeginCombo("tracer", traversal_name(t))) {
+        if (ImGui::BeginCombo("tracer",
+                              external ? v.raytrace_traversal.c_str() : traversal_name(t))) {
             for (Traversal c : traversals_of(status.raytrace_kind)) {
-                if (ImGui::Selectable(traversal_name(c), c == t))
+                if (ImGui::Selectable(traversal_name(c), !external && c == t))
                     v.raytrace_traversal = traversal_name(c);
                 tooltip(traversal_row(c).summary);
             }
+            for (const std::string& name : status.external_tracers) {
+                if (ImGui::Selectable(name.c_str(), v.raytrace_traversal == name))
+                    v.raytrace_traversal = name;
+                tooltip(name == "embree8" ? "Embree 3, rtcIntersect8 on 8 pixels of a tile row"
+                                          : "Embree 3, rtcIntersect1 per pixel");
+            }
             ImGui::EndCombo();
         }
+        ImGui::BeginDisabled(external);  // Embree chooses its own kernels
         const char* isa_label = v.raytrace_isa ? isa_name(*v.raytrace_isa) : "auto";
         if (ImGui::BeginCombo("isa", isa_label)) {
             if (ImGui::Selectable("auto", !v.raytrace_isa)) v.raytrace_isa.reset();
@@ -67,11 +78,18 @@ void draw_view_panel(ViewState& v, const ViewStatus& status, bool has_selection,
             ImGui::EndCombo();
         }
         tooltip("instruction set of the wide BVHs' simd kernels (auto: the best this CPU has)");
+        ImGui::EndDisabled();
         if (status.raytrace_running)
             ImGui::ProgressBar(float(status.raytrace_progress), ImVec2(-1, 0), "tracing");
-        else
-            ImGui::TextDisabled("traced: kernel %s, %.1f Mrays/s", status.raytrace_kernel.c_str(),
-                                status.raytrace_mrays);
+        else {
+            ImGui::TextDisabled("kernel: %s", status.raytrace_kernel.c_str());
+            ImGui::TextDisabled("traced %.1f Mrays/s", status.raytrace_mrays);
+        }
+        if (!status.raytrace_note.empty()) {
+            ImGui::PushTextWrapPos(0.0f);
+            ImGui::TextColored(ImVec4(1, 0.85f, 0.2f, 1), "%s", status.raytrace_note.c_str());
+            ImGui::PopTextWrapPos();
+        }
         if (status.raytrace_pass_scale > 1)
             ImGui::TextDisabled("showing the 1/%u resolution pass", status.raytrace_pass_scale);
         if (is_heatmap(v.raytrace_mode))

@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "core/accel/structure_kind.h"
 #include "core/render/render_modes.h"
@@ -20,7 +21,8 @@ struct ViewState {
     bool raytrace = false;    // the view shows the CPU renderer's image in raytrace_mode
     RenderMode raytrace_mode = RenderMode::Shaded;
     // The ray tracer: a traversal of the active structure's kind by name (empty: its default;
-    // the wide BVHs' "scalar" or "simd"), and the ISA of the SIMD kernels (none: auto).
+    // the wide BVHs' "scalar" or "simd") or one of ViewStatus::external_tracers ("embree"), and
+    // the ISA of the SIMD kernels (none: auto).
     std::string raytrace_traversal;
     std::optional<Isa> raytrace_isa;
 };
@@ -37,6 +39,10 @@ struct ViewStatus {
     StructureKind raytrace_kind = StructureKind::Bvh;  // the traced structure's kind
     std::string raytrace_kernel;  // "avx512": the code the last pass ran (traversal_kernel)
     double raytrace_mrays = 0.0;  // the last pass's primary rays per second, in millions
+    // Tracers besides the kind's traversals that the app offers (Embree's, when built with it),
+    // and a line on why the chosen one is not the one tracing ("" when it is).
+    std::vector<std::string> external_tracers;
+    std::string raytrace_note;
 };
 
 }  // namespace accelscope

@@ -19,6 +19,7 @@
 #include "app/cli/commands.h"
 #include "app/cli/interrupt.h"
 #include "app/cli/parse_list.h"
+#include "app/explorer/embree_tracers.h"
 #include "app/explorer/explorer.h"
 #include "core/accel/structure_kinds.h"
 #include "ui/hybrid_state.h"
@@ -37,6 +38,7 @@ struct ViewCommandOptions {
     unsigned threads = 0;
     ExplorerOptions explorer;
     std::string raytrace;  // --raytrace MODE
+    std::string tracer;    // --tracer NAME
     std::string stepper_pixel, stepper_traversal = traversal_name(Traversal::Stackless),
                                stepper_compare;
     std::string stepper_position;  // a number or "end"
@@ -141,6 +143,10 @@ void add_view_command(CLI::App& app, CommandResult& result) {
         "select this node of the active structure (tree view, inspector, highlighted boxes)");
     cmd->add_option("--raytrace", opts->raytrace,
                     "show the CPU ray tracer's image in this mode (" + render_mode_names() + ")");
+    cmd->add_option("--tracer", opts->tracer,
+                    "the ray-traced view's tracer: a traversal of --structure's kind (default: "
+                    "the kind's default) or embree / embree8 (Embree 3's rtcIntersect1 / "
+                    "rtcIntersect8, in a build with Embree)");
     CLI::Option* stepper_pixel =
         cmd->add_option("--stepper-pixel", opts->stepper_pixel,
                         "X,Y: open the traversal stepper on the primary ray through this pixel of "
@@ -284,6 +290,21 @@ void add_view_command(CLI::App& app, CommandResult& result) {
                 result.exit_code = kExitUsage;
                 return;
             }
+        }
+        if (!opts->tracer.empty()) {
+            std::string err;
+            if (EmbreeTracers::is_name(opts->tracer))
+                err = EmbreeTracers::unavailable(opts->tracer);
+            else if (!parse_traversal(structure.kind, opts->tracer))
+                err = "'" + opts->tracer + "' is not a tracer of --structure " +
+                      structure_name(structure.kind) +
+                      " (valid: " + traversal_names(structure.kind) + ", embree, embree8)";
+            if (!err.empty()) {
+                std::cerr << "--tracer: " << err << "\n";
+                result.exit_code = kExitUsage;
+                return;
+            }
+            e.tracer = opts->tracer;
         }
         const ThreadLimit limit(opts->threads);
         e.scene = opts->scene;

@@ -115,64 +115,62 @@ std::unique_ptr<EmbreeReference> EmbreeReference::create(const Scene& scene, std
 EmbreeReference::EmbreeReference(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 EmbreeReference::~EmbreeReference() = default;
 
+void EmbreeReference::closest_batch(const Ray* rays, Hit* hits, size_t n) const {
+    RTCIntersectContext ctx;
+    rtcInitIntersectContext(&ctx);
+    for (size_t i = 0; i < n; ++i) {
+        RTCRayHit rh;
+        to_embree(rays[i], rh);
+        rtcIntersect1(impl_->scene, &ctx, &rh);
+        if (rh.hit.geomID != RTC_INVALID_GEOMETRY_ID)
+            hits[i] = Hit{rh.ray.tfar, rh.hit.u, rh.hit.v, rh.hit.primID};
+    }
+}
+
+void EmbreeReference::closest_batch8(const Ray* rays, Hit* hits, size_t n) const {
+    RTCIntersectContext ctx;
+    rtcInitIntersectContext(&ctx);
+    for (size_t p = 0; p < n; p += 8) {
+        alignas(32) int valid[8];
+        RTCRayHit8 rh;  // RTCRay8/RTCHit8 are declared 32-byte aligned
+        for (int k = 0; k < 8; ++k) {
+            const size_t i = p + size_t(k);
+            valid[k] = i < n ? -1 : 0;
+            const Ray& r = i < n ? rays[i] : rays[0];  // masked lanes: any finite ray
+            rh.ray.org_x[k] = r.origin.x;
+            rh.ray.org_y[k] = r.origin.y;
+            rh.ray.org_z[k] = r.origin.z;
+            rh.ray.tnear[k] = r.tmin;
+            rh.ray.dir_x[k] = r.dir.x;
+            rh.ray.dir_y[k] = r.dir.y;
+            rh.ray.dir_z[k] = r.dir.z;
+            rh.ray.time[k] = 0.0f;
+            rh.ray.tfar[k] = std::numeric_limits<float>::infinity();
+            rh.ray.mask[k] = 0xffffffffu;
+            rh.ray.id[k] = 0;
+            rh.ray.flags[k] = 0;
+            rh.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
+            rh.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
+        }
+        rtcIntersect8(valid, impl_->scene, &ctx, &rh);
+        for (int k = 0; k < 8 && p + size_t(k) < n; ++k)
+            if (rh.hit.geomID[k] != RTC_INVALID_GEOMETRY_ID)
+                hits[p + size_t(k)] =
+                    Hit{rh.ray.tfar[k], rh.hit.u[k], rh.hit.v[k], rh.hit.primID[k]};
+    }
+}
+
 void EmbreeReference::trace(const std::vector<Ray>& rays, std::vector<Hit>& hits) const {
     hits.assign(rays.size(), Hit{});
-    RTCScene sc = impl_->scene;
     for_each_ray_chunk(rays.size(), [&](size_t begin, size_t end) {
-        RTCIntersectContext ctx;
-        rtcInitIntersectContext(&ctx);
-        for (size_t i = begin; i < end; ++i) {
-            RTCRayHit rh;
-            to_embree(rays[i], rh);
-            rtcIntersect1(sc, &ctx, &rh);
-            if (rh.hit.geomID != RTC_INVALID_GEOMETRY_ID) {
-                hits[i].t = rh.ray.tfar;
-                hits[i].u = rh.hit.u;
-                hits[i].v = rh.hit.v;
-                hits[i].prim = rh.hit.primID;
-            }
-        }
+        closest_batch(rays.data() + begin, hits.data() + begin, end - begin);
     });
 }
 
 void EmbreeReference::trace_packets8(const std::vector<Ray>& rays, std::vector<Hit>& hits) const {
     hits.assign(rays.size(), Hit{});
-    RTCScene sc = impl_->scene;
     for_each_ray_chunk(rays.size(), [&](size_t begin, size_t end) {
-        RTCIntersectContext ctx;
-        rtcInitIntersectContext(&ctx);
-        for (size_t p = begin; p < end; p += 8) {
-            alignas(32) int valid[8];
-            RTCRayHit8 rh;  // RTCRay8/RTCHit8 are declared 32-byte aligned
-            for (int k = 0; k < 8; ++k) {
-                const size_t i = p + size_t(k);
-                valid[k] = i < end ? -1 : 0;
-                const Ray& r = i < end ? rays[i] : rays[begin];  // masked lanes: any finite ray
-                rh.ray.org_x[k] = r.origin.x;
-                rh.ray.org_y[k] = r.origin.y;
-                rh.ray.org_z[k] = r.origin.z;
-                rh.ray.tnear[k] = r.tmin;
-                rh.ray.dir_x[k] = r.dir.x;
-                rh.ray.dir_y[k] = r.dir.y;
-                rh.ray.dir_z[k] = r.dir.z;
-                rh.ray.time[k] = 0.0f;
-                rh.ray.tfar[k] = std::numeric_limits<float>::infinity();
-                rh.ray.mask[k] = 0xffffffffu;
-                rh.ray.id[k] = 0;
-                rh.ray.flags[k] = 0;
-                rh.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
-                rh.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
-            }
-            rtcIntersect8(valid, sc, &ctx, &rh);
-            for (int k = 0; k < 8 && p + size_t(k) < end; ++k) {
-                if (rh.hit.geomID[k] == RTC_INVALID_GEOMETRY_ID) continue;
-                Hit& h = hits[p + size_t(k)];
-                h.t = rh.ray.tfar[k];
-                h.u = rh.hit.u[k];
-                h.v = rh.hit.v[k];
-                h.prim = rh.hit.primID[k];
-            }
-        }
+        closest_batch8(rays.data() + begin, hits.data() + begin, end - begin);
     });
 }
 
@@ -196,6 +194,8 @@ std::unique_ptr<EmbreeReference> EmbreeReference::create(const Scene&, std::stri
 EmbreeReference::EmbreeReference(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 EmbreeReference::~EmbreeReference() = default;
 void EmbreeReference::trace(const std::vector<Ray>&, std::vector<Hit>& hits) const { hits.clear(); }
+void EmbreeReference::closest_batch(const Ray*, Hit*, size_t) const {}
+void EmbreeReference::closest_batch8(const Ray*, Hit*, size_t) const {}
 void EmbreeReference::trace_packets8(const std::vector<Ray>&, std::vector<Hit>& hits) const {
     hits.clear();
 }

@@ -35,6 +35,12 @@ class EmbreeReference {
     // Only call when packets8_supported().
     void trace_packets8(const std::vector<Ray>& rays, std::vector<Hit>& hits) const;
 
+    // The same on the calling thread for rays [0, n) (the explorer's tile rows): rtcIntersect1
+    // per ray, or rtcIntersect8 on consecutive groups of 8 (packets8_supported() only). hits
+    // must hold Hit{} on entry; a miss leaves it.
+    void closest_batch(const Ray* rays, Hit* hits, size_t n) const;
+    void closest_batch8(const Ray* rays, Hit* hits, size_t n) const;
+
     // rtcIntersect8 is timed only where the CPU has AVX2, where Embree runs it natively.
     static bool packets8_supported();
 

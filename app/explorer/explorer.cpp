@@ -228,6 +228,7 @@ void Explorer::init_state(const Scene& scene) {
     s.layout.bottom_folded = l.bottom_folded;
     s.layout.hidden = o_.hide_panels;
     s.view.raytrace_isa = forced_isa();  // `view --isa`: the View panel shows what was forced
+    s.view.raytrace_traversal = o_.tracer;
     if (!restore_error_.empty()) s.log.error(restore_error_);
     s.log.info("loaded " + s.scene.name + ", " + std::to_string(scene.size()) + " triangles");
     s.build.next.bvh = o_.params;

@@ -63,17 +63,43 @@ void Inspection::update(ExplorerState& state, SceneView& view, uint32_t width, u
     settings.height = height;
     settings.camera = view.camera().camera();
     const StructureKind kind = state.active.accel.kind();
-    settings.traversal =
-        parse_traversal(kind, state.view.raytrace_traversal).value_or(default_traversal(kind));
+    const std::string& tracer = state.view.raytrace_traversal;
+    settings.traversal = parse_traversal(kind, tracer).value_or(default_traversal(kind));
     settings.legend = false;  // the View panel draws the colour bar
     status.raytrace_kind = kind;
+    status.external_tracers = EmbreeTracers::names();
+    // An Embree tracer traces the picture modes; heatmaps count our traversals' tests, so they
+    // are traced with the kind's default traversal and the panel says so.
+    std::shared_ptr<const ExternalTracer> external;
+    status.raytrace_note.clear();
+    if (EmbreeTracers::is_name(tracer)) {
+        if (is_heatmap(settings.mode)) {
+            status.raytrace_note = "Embree reports no test counts: this heatmap is traced with " +
+                                   std::string(traversal_name(settings.traversal));
+        } else {
+            const bool was_built = embree_.built();
+            std::string error;
+            external = embree_.get(tracer, error);
+            if (!external) {
+                status.raytrace_note = error;
+                if (error != last_embree_error_) state.log.error(error);
+                last_embree_error_ = error;
+            } else if (!was_built) {
+                char line[96];
+                std::snprintf(line, sizeof line, "built the Embree scene in %.3f s",
+                              embree_.build_seconds());
+                state.log.info(line);
+            }
+        }
+    }
     // A new ISA traces the same image faster or slower: render again to measure it.
     if (state.view.raytrace_isa != isa_) {
         isa_ = state.view.raytrace_isa;
         force_isa(isa_);  // the panel offers only what the CPU supports
         job_.cancel();
     }
-    job_.request(scene_, state.active.accel, settings);
+    if (job_.request(scene_, state.active.accel, settings, external))
+        kernel_ = external ? external->kernel() : traversal_kernel(settings.traversal);
     if (wait_for_image) job_.wait();
     // Progressive passes replace each other as they finish; headless runs wait for the full one.
     if (std::optional<RaytracePass> done = job_.take()) {
@@ -81,7 +107,7 @@ void Inspection::update(ExplorerState& state, SceneView& view, uint32_t width, u
         have_image_ = true;
         status.raytrace_scale = done->result.heatmap_scale;
         status.raytrace_pass_scale = done->scale;
-        status.raytrace_kernel = traversal_kernel(settings.traversal);
+        status.raytrace_kernel = kernel_;
         status.raytrace_mrays = done->result.seconds > 0.0
                                     ? double(done->result.rays) / done->result.seconds * 1e-6
                                     : 0.0;
@@ -124,9 +150,15 @@ void Inspection::report(const ExplorerState& state) const {
     if (has_selection(state.active, state.selection))
         std::printf("selected   %s\n",
                     state.active.nodes->report_line(state.selection.node).c_str());
-    if (state.view.raytrace)
-        std::printf("raytraced  %s, %s\n", render_mode_name(state.view.raytrace_mode),
-                    have_image_ ? "image shown" : "no image yet");
+    if (!state.view.raytrace) return;
+    const ViewStatus& st = state.view_status;
+    if (have_image_)
+        std::printf("raytraced  %s, image shown, kernel %s, %.2f Mrays/s\n",
+                    render_mode_name(state.view.raytrace_mode), st.raytrace_kernel.c_str(),
+                    st.raytrace_mrays);
+    else
+        std::printf("raytraced  %s, no image yet\n", render_mode_name(state.view.raytrace_mode));
+    if (!st.raytrace_note.empty()) std::printf("tracer     %s\n", st.raytrace_note.c_str());
 }
 
 }  // namespace accelscope

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <string>
 
+#include "app/explorer/embree_tracers.h"
 #include "app/explorer/explorer_state.h"
 #include "core/render/raytrace_job.h"
 #include "core/scene/scene.h"
@@ -17,7 +18,7 @@ class Inspection {
   public:
     // `initial_node` is selected in the first structure seen (kInvalidId: none).
     Inspection(const Scene& scene, uint32_t initial_node)
-        : scene_(scene), initial_node_(initial_node) {}
+        : scene_(scene), initial_node_(initial_node), embree_(scene) {}
     std::string init();  // GL objects: needs a current context
 
     // Once a frame, after the panels and the builds; width x height: the 3D view's size.
@@ -41,8 +42,11 @@ class Inspection {
 
     const Scene& scene_;
     uint32_t initial_node_;
-    uint32_t serial_ = 0;  // the active structure state.active shows (0: none)
+    uint32_t serial_ = 0;   // the active structure state.active shows (0: none)
+    EmbreeTracers embree_;  // the View panel's "embree" tracers, built when first chosen
     RaytraceJob job_;
+    std::string last_embree_error_;  // logged once, not every frame
+    std::string kernel_;  // what traces the running / last request (the View panel's "kernel")
     ImageQuad image_;
     bool have_image_ = false;
     std::optional<Isa> isa_;  // the ISA last forced for the ray tracer (none: auto)

@@ -12,6 +12,7 @@
 #include "core/accel/accel.h"
 #include "core/bvh/bvh.h"
 #include "core/render/render_settings.h"
+#include "core/render/renderer.h"
 #include "core/scene/scene.h"
 
 namespace accelscope {
@@ -37,8 +38,10 @@ class RaytraceJob {
                  const RenderSettings& settings) {
         return request(scene, Accel::of(std::move(bvh)), settings);
     }
-    // The same over a structure of any kind (shared: the job holds it while rendering).
-    bool request(const Scene& scene, Accel accel, const RenderSettings& settings);
+    // The same over a structure of any kind (shared: the job holds it while rendering), or, with
+    // `tracer`, traced by it instead (renderer.h: picture modes only; the structure is unused).
+    bool request(const Scene& scene, Accel accel, const RenderSettings& settings,
+                 std::shared_ptr<const ExternalTracer> tracer = nullptr);
     // Stops the running render (waits for its current tiles) and forgets the last request.
     void cancel();
     // Blocks until the running render has finished (headless screenshots and tests).
@@ -75,7 +78,7 @@ class RaytraceJob {
     std::atomic<bool> running_{false};
     std::atomic<double> progress_{0.0};
     std::optional<RenderSettings> last_;    // what the running / last render was asked
-    const void* last_structure_ = nullptr;  // the running / last request's structure
+    const void* last_structure_ = nullptr;  // the running / last request's structure or tracer
 };
 
 }  // namespace accelscope

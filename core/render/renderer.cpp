@@ -12,6 +12,28 @@ namespace accelscope {
 
 namespace {
 
+// The picture modes: a tile row at a time through a batch tracer (the packet traversals trace
+// neighbouring pixels together, the others one by one), free of counting.
+template <class BatchFn>
+TileLoopResult trace_rows(const RenderSettings& s, const JobControl& job,
+                          std::vector<PixelSample>& samples, BatchFn&& closest_batch) {
+    const CameraRays pixel_ray(s.camera, s.width, s.height);
+    return for_each_tile(s.width, s.height, s.tile, job, [&](const TileRect& r) {
+        std::vector<Ray> rays(r.x1 - r.x0);
+        std::vector<Hit> hits(rays.size());
+        for (uint32_t y = r.y0; y < r.y1; ++y) {
+            for (uint32_t x = r.x0; x < r.x1; ++x) rays[x - r.x0] = pixel_ray(x, y);
+            std::fill(hits.begin(), hits.end(), Hit{});
+            closest_batch(rays.data(), hits.data(), rays.size());
+            for (uint32_t x = r.x0; x < r.x1; ++x) {
+                PixelSample& out = samples[size_t(y) * s.width + x];
+                out.t = hits[x - r.x0].t;
+                out.prim = hits[x - r.x0].prim;
+            }
+        }
+    });
+}
+
 // The null observer for the picture modes keeps their hot loop free of counting; the heatmap
 // modes count per pixel with a fresh CountingObserver each.
 template <class Observer>
@@ -22,21 +44,8 @@ TileLoopResult trace_primary(const Scene& scene, const Accel& accel, const Rende
     const TraversalEntries& run = traversal_for(accel, s.traversal).run;
     const void* structure = accel.data();
     if constexpr (!Observer::kEnabled) {
-        // A tile row at a time through the batch entry: the packet traversals trace neighbouring
-        // pixels together, the others one by one.
-        return for_each_tile(s.width, s.height, s.tile, job, [&](const TileRect& r) {
-            std::vector<Ray> rays(r.x1 - r.x0);
-            std::vector<Hit> hits(rays.size());
-            for (uint32_t y = r.y0; y < r.y1; ++y) {
-                for (uint32_t x = r.x0; x < r.x1; ++x) rays[x - r.x0] = pixel_ray(x, y);
-                std::fill(hits.begin(), hits.end(), Hit{});
-                run.closest_batch(structure, tris, rays.data(), hits.data(), rays.size());
-                for (uint32_t x = r.x0; x < r.x1; ++x) {
-                    PixelSample& out = samples[size_t(y) * s.width + x];
-                    out.t = hits[x - r.x0].t;
-                    out.prim = hits[x - r.x0].prim;
-                }
-            }
+        return trace_rows(s, job, samples, [&](const Ray* rays, Hit* hits, size_t n) {
+            run.closest_batch(structure, tris, rays, hits, n);
         });
     } else {
         return for_each_pixel_tiled(s.width, s.height, s.tile, job, [&](uint32_t x, uint32_t y) {
@@ -53,6 +62,19 @@ TileLoopResult trace_primary(const Scene& scene, const Accel& accel, const Rende
     }
 }
 
+// Shades the traced samples into the result (shared by both render()s).
+RenderResult finish(const Scene& scene, const RenderSettings& settings,
+                    const std::vector<PixelSample>& samples, const TileLoopResult& traced,
+                    std::chrono::steady_clock::time_point start) {
+    RenderResult result;
+    resolve_image(scene, settings, samples, result);
+    result.rays = traced.pixels_done;
+    result.complete = traced.complete();
+    result.seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return result;
+}
+
 }  // namespace
 
 RenderResult render(const Scene& scene, const Accel& accel, const RenderSettings& settings,
@@ -63,13 +85,18 @@ RenderResult render(const Scene& scene, const Accel& accel, const RenderSettings
         is_heatmap(settings.mode)
             ? trace_primary<CountingObserver>(scene, accel, settings, job, samples)
             : trace_primary<NullObserver>(scene, accel, settings, job, samples);
-    RenderResult result;
-    resolve_image(scene, settings, samples, result);
-    result.rays = traced.pixels_done;
-    result.complete = traced.complete();
-    result.seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    return result;
+    return finish(scene, settings, samples, traced, start);
+}
+
+RenderResult render(const Scene& scene, const ExternalTracer& tracer,
+                    const RenderSettings& settings, const JobControl& job) {
+    if (is_heatmap(settings.mode)) return RenderResult{};  // no counts to show
+    const auto start = std::chrono::steady_clock::now();
+    std::vector<PixelSample> samples(size_t(settings.width) * settings.height);
+    const TileLoopResult traced = trace_rows(
+        settings, job, samples,
+        [&](const Ray* rays, Hit* hits, size_t n) { tracer.closest_batch(rays, hits, n); });
+    return finish(scene, settings, samples, traced, start);
 }
 
 }  // namespace accelscope

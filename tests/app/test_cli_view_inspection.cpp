@@ -84,3 +84,39 @@ TEST(CliViewInspection, OutOfRangeNodeSelectsNothingAndSaysSo) {
 }
 
 }  // namespace
+
+// `view --tracer`: the tracer of the ray-traced view, a traversal of the structure's kind or
+// Embree's; the screenshot is the same picture whichever traces it, the kernel is reported, and
+// a heatmap with Embree says it is traced by our default traversal.
+TEST(CliViewInspection, TracerSwitchKeepsThePictureAndNamesTheKernel) {
+    TempDir dir;
+    const std::string common =
+        "view --headless --width 320 --height 200 --structure bvh8 "
+        "--raytrace prim-id --hide-panels --screenshot ";
+    const auto scalar = dir / "scalar.png", simd = dir / "simd.png";
+    const RunResult rs = run_accelscope(common + quoted(scalar) + " --tracer scalar");
+    if (no_egl(rs)) GTEST_SKIP() << "no EGL surfaceless context here: " << rs.output;
+    ASSERT_EQ(rs.exit_code, 0) << rs.output;
+    EXPECT_NE(rs.output.find("image shown, kernel scalar"), std::string::npos) << rs.output;
+    const RunResult rv = run_accelscope(common + quoted(simd) + " --tracer simd --isa scalar");
+    ASSERT_EQ(rv.exit_code, 0) << rv.output;
+    EXPECT_EQ(pixels(scalar), pixels(simd));
+    const RunResult bad = run_accelscope("view --headless --structure kdtree --tracer simd");
+    EXPECT_EQ(bad.exit_code, 2) << bad.output;
+    EXPECT_NE(bad.output.find("'simd' is not a tracer of --structure kdtree"), std::string::npos)
+        << bad.output;
+    const RunResult embree = run_accelscope(common + quoted(dir / "e.png") + " --tracer embree");
+    if (embree.output.find("this build has no Embree") != std::string::npos) {
+        EXPECT_EQ(embree.exit_code, 2);
+        return;
+    }
+    ASSERT_EQ(embree.exit_code, 0) << embree.output;
+    EXPECT_NE(embree.output.find("kernel embree rtcIntersect1"), std::string::npos)
+        << embree.output;
+    const RunResult heat = run_accelscope(
+        "view --headless --width 320 --height 200 --raytrace box-tests --tracer embree");
+    ASSERT_EQ(heat.exit_code, 0) << heat.output;
+    EXPECT_NE(heat.output.find("Embree reports no test counts: this heatmap is traced with stack"),
+              std::string::npos)
+        << heat.output;
+}

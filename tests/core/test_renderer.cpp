@@ -154,6 +154,37 @@ TEST_F(RendererTest, PrimIdMatchesBruteForce) {
     EXPECT_LT(hits, uint64_t(kW * kH));
 }
 
+// An external tracer (the explorer's Embree view goes this way) draws through the same tile rows
+// and shading: brute force behind it gives the image of the BVH; a heatmap traces nothing.
+TEST_F(RendererTest, AnExternalTracerDrawsTheSamePicture) {
+    struct BruteForce final : ExternalTracer {
+        const Scene* scene;
+        mutable std::atomic<uint64_t> rays{0};
+        void closest_batch(const Ray* r, Hit* h, size_t n) const override {
+            for (size_t i = 0; i < n; ++i) {
+                EXPECT_FALSE(h[i].valid()) << "hits arrive as Hit{}";
+                brute_force_closest(*scene, r[i], h[i]);
+            }
+            rays += n;
+        }
+        std::string kernel() const override { return "brute force"; }
+    } tracer;
+    tracer.scene = &scene_;
+    for (RenderMode mode : {RenderMode::PrimId, RenderMode::Shaded, RenderMode::Depth}) {
+        const RenderResult ours = render(scene_, bvh_, settings(mode));
+        const RenderResult ext = render(scene_, tracer, settings(mode));
+        ASSERT_TRUE(ext.complete);
+        EXPECT_EQ(ext.rays, uint64_t(kW) * kH);
+        EXPECT_EQ(ext.hits, ours.hits);
+        EXPECT_TRUE(ext.image.pixels == ours.image.pixels) << render_mode_name(mode);
+    }
+    EXPECT_EQ(tracer.rays.load(), 3u * kW * kH);
+    const RenderResult heat = render(scene_, tracer, settings(RenderMode::BoxTests));
+    EXPECT_FALSE(heat.complete);
+    EXPECT_EQ(heat.rays, 0u);
+    EXPECT_EQ(tracer.rays.load(), 3u * kW * kH);
+}
+
 TEST_F(RendererTest, ShadedIsBackgroundOnMissesAndLambertOnHits) {
     const RenderResult r = render(scene_, bvh_, settings(RenderMode::Shaded));
     // One mesh, one tint: brightness must grow with |cos(normal, view)| (a headlight).
