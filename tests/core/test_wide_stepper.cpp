@@ -81,17 +81,18 @@ size_t check_recording(const WideBvh<W>& b, const std::vector<Event>& ev, bool c
             EXPECT_EQ(bool((w.hit >> lanes[k]) & 1u), boxes[k].flag != 0);
             if (boxes[k].flag) hit_lanes.push_back(lanes[k]);
         }
-        // The order: nearest entry first for closest hit (a stable sort keeps lane order on
-        // ties, as the (t bits | lane) keys do), lane order for any hit.
+        // The order: nearest entry first for closest hit, by the keys of wide_order.h (the
+        // entry distance's bits with the low lane bits cleared, then the lane), lane order for
+        // any hit.
         std::vector<int> expect = hit_lanes;
         if (closest)
-            std::stable_sort(expect.begin(), expect.end(), [&](int x, int y) {
-                const auto t_of = [&](int l) {
+            std::sort(expect.begin(), expect.end(), [&](int x, int y) {
+                const auto key_of = [&](int l) {
                     const size_t k =
                         size_t(std::find(lanes.begin(), lanes.end(), l) - lanes.begin());
-                    return boxes[k].a;
+                    return (std::bit_cast<uint32_t>(boxes[k].a) & ~uint32_t(W - 1)) | uint32_t(l);
                 };
-                return t_of(x) < t_of(y);
+                return key_of(x) < key_of(y);
             });
         const std::vector<int> got(w.order, w.order + w.hit_count());
         EXPECT_EQ(got, expect);

@@ -51,7 +51,10 @@ struct Lanes8 {
     // The keys (wide_order.h) of the lanes in `m`, lowest lane first; returns their number.
     static int compact_keys(F t_entry, int m, uint32_t* out) {
 #ifdef ACCELSCOPE_AVX512_COMPRESS
-        _mm256_mask_compressstoreu_epi32(out, __mmask8(m), keys(t_entry));
+        // Compressed in a register, then stored: the compress-to-memory form is microcoded and
+        // slow on AMD Zen 4 (the profile had it as the kernel's costliest instruction).
+        _mm256_storeu_si256(reinterpret_cast<__m256i*>(out),
+                            _mm256_maskz_compress_epi32(__mmask8(m), keys(t_entry)));
         return __builtin_popcount(unsigned(m));
 #else
         alignas(32) uint32_t k[8];

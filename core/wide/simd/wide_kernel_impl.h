@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <cstring>
+#include <utility>
 
 #include "core/geometry/slab_scale.h"
 #include "core/wide/simd/wide_kernels.h"
@@ -163,7 +164,9 @@ struct ClosestRay {
     float hit_t_in;
     uint32_t prim_in, ref = 0;
     int sp = 0;
-    Entry stack[wide_order::kStackSize<W>];
+    // kStackSize<W> entries of the caller's: kept out of the struct so that the compiler can hold
+    // the ray's constants in registers rather than in the memory of a 7 KiB object.
+    Entry* stack = nullptr;
 
     void start(const KRay& r, const KHit& h) {
         ray = r;
@@ -245,7 +248,9 @@ struct ClosestRay {
 
 template <class V>
 bool closest(const WideView& view, const KRay& ray, KHit& hit) {
+    typename ClosestRay<V>::Entry stack[wide_order::kStackSize<V::W>];
     ClosestRay<V> r;
+    r.stack = stack;
     r.start(ray, hit);
     while (r.step(view)) {
     }
@@ -265,7 +270,9 @@ constexpr int kInFlight = kStreamRaysInFlight;
 
 template <class V>
 void closest_stream(const WideView& view, const KRay* rays, KHit* hits, size_t n) {
+    typename ClosestRay<V>::Entry stacks[kInFlight][wide_order::kStackSize<V::W>];
     ClosestRay<V> slot[kInFlight];
+    for (int k = 0; k < kInFlight; ++k) slot[k].stack = stacks[k];
     size_t ray_of[kInFlight];
     size_t next = 0;
     int live = 0;
@@ -284,10 +291,10 @@ void closest_stream(const WideView& view, const KRay* rays, KHit* hits, size_t n
                 slot[k].start(rays[next], hits[next]);
                 ray_of[k] = next++;
                 ++k;
-            } else {  // move the last live slot here
+            } else {  // move the last live slot here (its stack goes with it)
                 --live;
                 if (k != live) {
-                    slot[k] = slot[live];
+                    std::swap(slot[k], slot[live]);
                     ray_of[k] = ray_of[live];
                 }
             }
