@@ -1,0 +1,278 @@
+#include "render/gpu_tracer.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstring>
+#include <regex>
+
+#include "core/accel/structure_kinds.h"
+#include "core/geometry/slab_scale.h"
+#include "core/geometry/triangle.h"
+#include "render/gl.h"
+#include "render/shaders/trace_bvh.glsl.h"
+#include "render/shaders/trace_common.glsl.h"
+
+namespace accelscope {
+
+namespace {
+
+constexpr const char* kCommonFile = "render/shaders/trace_common.glsl";
+constexpr const char* kBvhFile = "render/shaders/trace_bvh.glsl";
+
+constexpr Traversal kKernels[] = {Traversal::Stack, Traversal::Stackless};
+
+enum Buffer { kRays, kTris, kNodes, kParents, kPrimIndex, kHits, kCounts, kBufferCount };
+
+// A ray as the kernels read it (trace_common.glsl's GpuRay): the CPU's per-ray constants.
+struct GpuRay {
+    float org_tmin[4], dir_tmax[4], inv_flags[4], shear[4];
+};
+static_assert(sizeof(GpuRay) == 64);
+
+GpuRay pack(const Ray& r) {
+    const RayBoxPrecomp rb(r);
+    const WatertightRay wr(r);
+    GpuRay g{};
+    for (int a = 0; a < 3; ++a) {
+        g.org_tmin[a] = r.origin[a];
+        g.dir_tmax[a] = r.dir[a];
+        g.inv_flags[a] = rb.inv_dir[a];
+    }
+    g.org_tmin[3] = r.tmin;
+    g.dir_tmax[3] = r.tmax;
+    const uint32_t flags = uint32_t(wr.kx) | uint32_t(wr.ky) << 2 | uint32_t(wr.kz) << 4 |
+                           uint32_t(rb.dir_neg[0]) << 6 | uint32_t(rb.dir_neg[1]) << 7 |
+                           uint32_t(rb.dir_neg[2]) << 8 | uint32_t(wr.precise) << 9;
+    std::memcpy(&g.inv_flags[3], &flags, sizeof flags);
+    g.shear[0] = wr.sx;
+    g.shear[1] = wr.sy;
+    g.shear[2] = wr.sz;
+    return g;
+}
+
+// The kernel's lines are numbered from kKernelLine on (#line below) and the common part's from 1,
+// so a log's "0:12(5): error" (Mesa) or "0(12) : error" (NVIDIA) names the file and its line.
+constexpr int kKernelLine = 100001;
+
+std::string with_file_names(const std::string& log) {
+    static const std::regex where(R"((^|\n)[0-9]+[:(]([0-9]+)\)?)");
+    std::string out;
+    size_t last = 0;
+    for (std::sregex_iterator it(log.begin(), log.end(), where), end; it != end; ++it) {
+        const std::smatch& m = *it;
+        out += log.substr(last, size_t(m.position(0)) - last);
+        const int line = std::stoi(m[2].str());
+        out += m[1].str() + (line >= kKernelLine ? std::string(kBvhFile) + ":" +
+                                                       std::to_string(line - kKernelLine + 1)
+                                                 : std::string(kCommonFile) + ":" + m[2].str());
+        last = size_t(m.position(0) + m.length(0));
+    }
+    return out + log.substr(last);
+}
+
+}  // namespace
+
+struct GpuTracer::Program {
+    GLuint id = 0;
+    GLint count = -1, any = -1, far_scale = -1;
+    ~Program() {
+        if (id) glDeleteProgram(id);
+    }
+};
+
+namespace {
+
+std::unique_ptr<GpuTracer::Program> build(const std::string& defines, const std::string& common,
+                                          const std::string& kernel, std::string& error);
+
+}  // namespace
+
+std::unique_ptr<GpuTracer> GpuTracer::create(std::string& error) {
+    return create_from(shaders::k_trace_common, shaders::k_trace_bvh, error);
+}
+
+std::unique_ptr<GpuTracer> GpuTracer::create_from(const std::string& common,
+                                                  const std::string& kernel, std::string& error) {
+    GLint major = 0, minor = 0;
+    glGetIntegerv(GL_MAJOR_VERSION, &major);
+    glGetIntegerv(GL_MINOR_VERSION, &minor);
+    if (major * 10 + minor < 43) {
+        error = "the GPU tracer needs OpenGL 4.3 compute shaders; this context is " +
+                std::to_string(major) + "." + std::to_string(minor);
+        return nullptr;
+    }
+    std::unique_ptr<GpuTracer> t(new GpuTracer());
+    for (Traversal k : kKernels) {
+        const std::string defines =
+            k == Traversal::Stackless ? "#define TRAVERSAL_STACKLESS 1\n" : "";
+        std::unique_ptr<Program> p = build(defines, common, kernel, error);
+        if (!p) {
+            error = std::string("GPU kernel '") + traversal_name(k) + "': " + error;
+            return nullptr;
+        }
+        t->programs_.push_back(std::move(p));
+    }
+    glCreateBuffers(kBufferCount, t->buffers_);
+    glCreateQueries(GL_TIME_ELAPSED, 1, &t->query_);
+    return t;
+}
+
+namespace {
+
+std::unique_ptr<GpuTracer::Program> build(const std::string& defines, const std::string& common,
+                                          const std::string& kernel, std::string& error) {
+    const std::string source = "#version 450\n" + defines + "#line 1\n" + common + "\n#line " +
+                               std::to_string(kKernelLine) + "\n" + kernel;
+    const GLuint shader = glCreateShader(GL_COMPUTE_SHADER);
+    const char* text = source.c_str();
+    glShaderSource(shader, 1, &text, nullptr);
+    glCompileShader(shader);
+    GLint ok = GL_FALSE;
+    glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
+    const auto log_of = [](GLuint obj, bool program) {
+        GLint len = 0;
+        program ? glGetProgramiv(obj, GL_INFO_LOG_LENGTH, &len)
+                : glGetShaderiv(obj, GL_INFO_LOG_LENGTH, &len);
+        std::string log(size_t(std::max(len, 0)), '\0');
+        if (len > 0)
+            program ? glGetProgramInfoLog(obj, len, nullptr, log.data())
+                    : glGetShaderInfoLog(obj, len, nullptr, log.data());
+        while (!log.empty() && (log.back() == '\0' || log.back() == '\n')) log.pop_back();
+        return log;
+    };
+    if (!ok) {
+        error = "compile error:\n" + with_file_names(log_of(shader, false));
+        glDeleteShader(shader);
+        return nullptr;
+    }
+    auto p = std::make_unique<GpuTracer::Program>();
+    p->id = glCreateProgram();
+    glAttachShader(p->id, shader);
+    glLinkProgram(p->id);
+    glDeleteShader(shader);
+    glGetProgramiv(p->id, GL_LINK_STATUS, &ok);
+    if (!ok) {
+        error = "link error:\n" + with_file_names(log_of(p->id, true));
+        return nullptr;
+    }
+    p->count = glGetUniformLocation(p->id, "u_count");
+    p->any = glGetUniformLocation(p->id, "u_any");
+    p->far_scale = glGetUniformLocation(p->id, "u_far_scale");
+    return p;
+}
+
+}  // namespace
+
+GpuTracer::~GpuTracer() {
+    glDeleteBuffers(kBufferCount, buffers_);
+    if (query_) glDeleteQueries(1, &query_);
+}
+
+std::span<const Traversal> GpuTracer::traversals() { return kKernels; }
+
+bool GpuTracer::has_kernel(Traversal t) {
+    return std::find(std::begin(kKernels), std::end(kKernels), t) != std::end(kKernels);
+}
+
+std::string GpuTracer::upload(const Scene& scene, const Accel& accel, double* seconds) {
+    const auto start = std::chrono::steady_clock::now();
+    structure_ = Accel{};
+    if (accel.kind() != StructureKind::Bvh)
+        return std::string("the GPU tracer has kernels for bvh only (stack, stackless); ") +
+               structure_name(accel.kind()) + " has none yet";
+    GLint64 limit = 0;
+    glGetInteger64v(GL_MAX_SHADER_STORAGE_BLOCK_SIZE, &limit);
+    struct Upload {
+        const char* name;
+        const void* data;
+        size_t bytes;
+        Buffer to;
+    };
+    std::vector<Upload> uploads = {
+        {"triangles", scene.triangles.data(), scene.triangles.size() * sizeof(Triangle), kTris}};
+    if (!accel.empty())
+        for (const GpuArray& a : adapter_of(accel.kind()).gpu_arrays(accel)) {
+            const std::string n = a.name;
+            const Buffer to = n == "nodes" ? kNodes : n == "parents" ? kParents : kPrimIndex;
+            uploads.push_back({a.name, a.data, a.bytes, to});
+        }
+    for (const Upload& u : uploads)
+        if (GLint64(u.bytes) > limit)
+            return std::string("the ") + u.name + " array (" + std::to_string(u.bytes) +
+                   " bytes) exceeds this GPU's GL_MAX_SHADER_STORAGE_BLOCK_SIZE (" +
+                   std::to_string(limit) + " bytes)";
+    for (const Upload& u : uploads)  // a zero-sized store is not allowed: keep 16 bytes
+        glNamedBufferData(buffers_[u.to], GLsizeiptr(std::max<size_t>(u.bytes, 16)),
+                          u.bytes ? u.data : nullptr, GL_STATIC_DRAW);
+    glFinish();
+    structure_ = accel;
+    if (seconds)
+        *seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return {};
+}
+
+std::string GpuTracer::trace(std::span<const Ray> rays, const GpuTraceRequest& request,
+                             GpuTraceResult& out) {
+    const auto start = std::chrono::steady_clock::now();
+    if (!structure_.has_data()) return "nothing uploaded to the GPU tracer";
+    const auto k = std::find(std::begin(kKernels), std::end(kKernels), request.traversal);
+    if (k == std::end(kKernels))
+        return std::string("traversal '") + traversal_name(request.traversal) +
+               "' has no GPU kernel (GPU kernels: stack, stackless)";
+    const Program& p = *programs_[size_t(k - std::begin(kKernels))];
+    out.hits.assign(rays.size(), Hit{});
+    out.box_tests.assign(rays.size(), 0);
+    out.prim_tests.assign(rays.size(), 0);
+    out.gpu_seconds = 0.0;
+    if (!structure_.empty()) {
+        glUseProgram(p.id);
+        glUniform1i(p.any, request.any_hit ? 1 : 0);
+        glUniform1f(p.far_scale, kSlabFarScale);
+        for (int b = 0; b < kBufferCount; ++b)
+            glBindBufferBase(GL_SHADER_STORAGE_BUFFER, GLuint(b), buffers_[b]);
+        std::vector<GpuRay> packed;
+        std::vector<uint32_t> hits, counts;
+        for (size_t first = 0; first < rays.size(); first += kChunk) {
+            const size_t n = std::min(kChunk, rays.size() - first);
+            packed.resize(n);
+            for (size_t i = 0; i < n; ++i) packed[i] = pack(rays[first + i]);
+            glNamedBufferData(buffers_[kRays], GLsizeiptr(n * sizeof(GpuRay)), packed.data(),
+                              GL_STREAM_DRAW);
+            glNamedBufferData(buffers_[kHits], GLsizeiptr(n * 16), nullptr, GL_STREAM_READ);
+            glNamedBufferData(buffers_[kCounts], GLsizeiptr(n * 8), nullptr, GL_STREAM_READ);
+            glUniform1ui(p.count, GLuint(n));
+            glBeginQuery(GL_TIME_ELAPSED, query_);
+            glDispatchCompute(GLuint((n + 63) / 64), 1, 1);
+            glEndQuery(GL_TIME_ELAPSED);
+            glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
+            hits.resize(n * 4);
+            counts.resize(n * 2);
+            glGetNamedBufferSubData(buffers_[kHits], 0, GLsizeiptr(n * 16), hits.data());
+            glGetNamedBufferSubData(buffers_[kCounts], 0, GLsizeiptr(n * 8), counts.data());
+            GLuint64 ns = 0;
+            glGetQueryObjectui64v(query_, GL_QUERY_RESULT, &ns);
+            out.gpu_seconds += double(ns) * 1e-9;
+            for (size_t i = 0; i < n; ++i) {
+                const uint32_t* h = &hits[4 * i];
+                if (h[3] == 0xfffffffeu)
+                    return "ray " + std::to_string(first + i) +
+                           ": the GPU traversal ran out of its step budget (a cut loop)";
+                Hit& o = out.hits[first + i];
+                if (h[3] != kInvalidId) {
+                    std::memcpy(&o.t, &h[0], 4);
+                    std::memcpy(&o.u, &h[1], 4);
+                    std::memcpy(&o.v, &h[2], 4);
+                    o.prim = h[3];
+                }
+                out.box_tests[first + i] = counts[2 * i];
+                out.prim_tests[first + i] = counts[2 * i + 1];
+            }
+        }
+        glUseProgram(0);
+    }
+    out.wall_seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return {};
+}
+
+}  // namespace accelscope

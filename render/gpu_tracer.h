@@ -1,0 +1,75 @@
+#pragma once
+// The GPU ray tracer (issue 16): GLSL compute kernels (render/shaders/trace_*.glsl) over the
+// active structure's own flat arrays (its adapter's gpu_arrays(), uploaded as they are) and the
+// scene's triangles, one invocation per ray. The kernels follow the CPU traversals test for test
+// with the CPU's watertight triangle test and tie rule, so hits and per-ray counts are the CPU's
+// (t within the GPU's division precision where it is not IEEE). Needs a current GL 4.5 context
+// (EGL surfaceless for the CLI and tests, the window's in the explorer).
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "core/accel/accel.h"
+#include "core/accel/traversals.h"
+#include "core/geometry/ray.h"
+#include "core/scene/scene.h"
+
+namespace accelscope {
+
+struct GpuTraceRequest {
+    Traversal traversal = Traversal::Stack;
+    bool any_hit = false;  // any hit: hits[i].prim is the first primitive found, or none
+};
+
+struct GpuTraceResult {
+    std::vector<Hit> hits;
+    std::vector<uint32_t> box_tests, prim_tests;  // per ray, counted as CountingObserver counts
+    double gpu_seconds = 0.0;                     // the dispatches, from GL timer queries
+    double wall_seconds = 0.0;                    // rays up, dispatches, results down
+};
+
+class GpuTracer {
+  public:
+    // Compiles the kernels in the current context. nullptr and error (with the shader log, its
+    // file and line) when a kernel does not compile or the context lacks compute shaders.
+    static std::unique_ptr<GpuTracer> create(std::string& error);
+    // The same for explicit sources of the common part and the BVH kernel (the tests of the
+    // error path); messages name them as render/shaders/trace_common.glsl and trace_bvh.glsl.
+    static std::unique_ptr<GpuTracer> create_from(const std::string& common,
+                                                  const std::string& kernel, std::string& error);
+    ~GpuTracer();
+    GpuTracer(const GpuTracer&) = delete;
+    GpuTracer& operator=(const GpuTracer&) = delete;
+
+    // The traversals with a GPU kernel: BVH stack and stackless.
+    static std::span<const Traversal> traversals();
+    static bool has_kernel(Traversal t);
+
+    // Uploads the scene's triangles and the structure's arrays. An error (and nothing kept) when
+    // the kind has no GPU kernel yet or an array exceeds GL_MAX_SHADER_STORAGE_BLOCK_SIZE (the
+    // message names the array, its size and the limit). Returns the seconds the upload took.
+    std::string upload(const Scene& scene, const Accel& accel, double* seconds = nullptr);
+    bool uploaded() const { return !structure_.empty(); }
+    const void* uploaded_structure() const { return structure_.data(); }
+
+    // Traces the rays (in dispatches of kChunk) with the requested kernel. An error when nothing
+    // is uploaded, the traversal has no kernel or is not of the uploaded kind, or a ray's loop
+    // ran out of steps (the shader marks it; never a silently missing hit).
+    std::string trace(std::span<const Ray> rays, const GpuTraceRequest& request,
+                      GpuTraceResult& out);
+
+    static constexpr size_t kChunk = size_t(1) << 20;  // rays per dispatch (64 MiB of rays)
+
+    struct Program;  // one compiled kernel (gpu_tracer.cpp)
+
+  private:
+    GpuTracer() = default;
+    std::vector<std::unique_ptr<Program>> programs_;  // one per traversals() entry
+    unsigned buffers_[7] = {};  // rays, tris, nodes, parents, prim_index, hits, counts
+    unsigned query_ = 0;
+    Accel structure_;
+};
+
+}  // namespace accelscope

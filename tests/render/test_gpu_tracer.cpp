@@ -1,0 +1,163 @@
+// The GPU tracer's compute kernels (render/gpu_tracer.h) on EGL surfaceless (llvmpipe here, skipped
+// where EGL is unavailable), against the CPU traversals on the same rays:
+//  - stack and stackless, closest and any hit: every ray's nearest primitive is the CPU's, t the
+//    CPU's within a relative 1e-6 (bit for bit where the GPU divides in IEEE, as llvmpipe does),
+//    and the per-ray box and primitive test counts are CountingObserver's for that traversal;
+//  - random rays, camera rays, diffuse bounces, rays with zero direction components and rays aimed
+//    at vertices and edges, on the default scene and on a scan from ../shared when it is there;
+//  - a broken kernel source is reported with its file and line; a kind without a kernel, and
+//    tracing before an upload, are refused with a message; an empty scene gives misses.
+#include <cmath>
+#include <random>
+
+#include "assets/load_scene.h"
+#include "assets/procedural.h"
+#include "core/accel/accel_build.h"
+#include "core/bvh/build/build.h"
+#include "core/render/ray_gen.h"
+#include "gl_test_context.h"
+#include "ray_sampling.h"
+#include "render/gpu_tracer.h"
+#include "shared_scenes.h"
+
+using namespace accelscope;
+
+namespace {
+
+// Zero direction components, and rays at vertices and edge midpoints (the watertight test's cases).
+std::vector<Ray> edge_rays(const Scene& scene, size_t n, uint32_t seed) {
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<float> u01(0.0f, 1.0f);
+    const Aabb b = scene.bounds;
+    std::vector<Ray> rays;
+    for (size_t i = 0; i < n; ++i) {
+        Ray r;
+        r.origin = b.min + (b.max - b.min) * glm::vec3(u01(rng), u01(rng), u01(rng)) * 1.4f -
+                   (b.max - b.min) * 0.2f;
+        if (i % 2 == 0) {
+            glm::vec3 d(0.0f);
+            d[i / 2 % 3] = (i / 6) % 2 ? 1.0f : -1.0f;
+            if (i % 4 == 0) d[(i / 2 + 1) % 3] = 0.5f;
+            r.dir = d;
+        } else {
+            const Triangle& t = scene.triangles[rng() % scene.size()];
+            r.dir = (i % 3 == 0 ? t.v1 : (t.v0 + t.v2) * 0.5f) - r.origin;
+        }
+        rays.push_back(r);
+    }
+    return rays;
+}
+
+class GpuTracerTest : public test::GlTest {
+  protected:
+    // Traces `rays` on the GPU and the CPU with every GPU kernel, closest and any hit.
+    void check(const Scene& scene, const std::vector<Ray>& rays, const std::string& what) {
+        const Bvh bvh = build_bvh(scene, BvhBuildParams{});
+        const Accel accel = Accel::borrow(bvh);
+        std::string error;
+        const auto gpu = GpuTracer::create(error);
+        ASSERT_NE(gpu, nullptr) << error;
+        ASSERT_EQ(gpu->upload(scene, accel), "");
+        const Triangle* tris = scene.triangles.data();
+        for (Traversal t : GpuTracer::traversals())
+            for (bool any : {false, true}) {
+                SCOPED_TRACE(what + ", " + traversal_name(t) + (any ? ", any hit" : ", closest"));
+                GpuTraceResult out;
+                ASSERT_EQ(gpu->trace(rays, {t, any}, out), "");
+                ASSERT_EQ(out.hits.size(), rays.size());
+                size_t wrong_prim = 0, wrong_t = 0, exact_t = 0, wrong_counts = 0, hits = 0;
+                for (size_t i = 0; i < rays.size(); ++i) {
+                    CountingObserver c;
+                    Hit ref;
+                    bool ref_hit;
+                    if (any) {
+                        ref_hit = intersect_any(accel, t, tris, rays[i], c);
+                    } else {
+                        ref_hit = intersect_closest(accel, t, tris, rays[i], ref, c);
+                    }
+                    const Hit& g = out.hits[i];
+                    hits += ref_hit;
+                    if (any) {
+                        wrong_prim += g.valid() != ref_hit;
+                    } else {
+                        wrong_prim += g.prim != ref.prim;
+                        if (ref.valid() && g.prim == ref.prim) {
+                            exact_t += g.t == ref.t;
+                            wrong_t += std::abs(g.t - ref.t) > 1e-6f * std::abs(ref.t);
+                        }
+                    }
+                    wrong_counts +=
+                        out.box_tests[i] != c.box_tests || out.prim_tests[i] != c.prim_tests;
+                }
+                EXPECT_EQ(wrong_prim, 0u);
+                EXPECT_EQ(wrong_t, 0u);
+                EXPECT_EQ(wrong_counts, 0u);
+                EXPECT_GT(hits, rays.size() / 20);
+                if (!any) {
+                    EXPECT_EQ(exact_t, hits) << "llvmpipe divides in IEEE: t bit for bit";
+                }
+            }
+    }
+};
+
+}  // namespace
+
+TEST_F(GpuTracerTest, KernelsGiveTheCpuHitsAndCountsOnTheDefaultScene) {
+    const Scene scene = make_default_scene();
+    std::vector<Ray> rays = test::random_rays(scene.bounds, 3000, 5);
+    const std::vector<Ray> cam = test::camera_rays(scene.bounds, 64, 40);
+    rays.insert(rays.end(), cam.begin(), cam.end());
+    check(scene, rays, "random and camera rays");
+    check(scene, edge_rays(scene, 1500, 3), "edge rays");
+    // Diffuse bounces from the camera rays' hits.
+    const Bvh bvh = build_bvh(scene, BvhBuildParams{});
+    std::vector<Ray> diffuse;
+    for (size_t i = 0; i < cam.size(); ++i) {
+        Hit h;
+        if (intersect_closest(Accel::borrow(bvh), Traversal::Stack, scene.triangles.data(), cam[i],
+                              h))
+            diffuse.push_back(bounce_ray(scene, cam[i], h, Bounce::Diffuse, 1, uint32_t(i)));
+    }
+    check(scene, diffuse, "diffuse rays");
+}
+
+TEST_F(GpuTracerTest, KernelsGiveTheCpuHitsOnAScan) {
+    const auto path = test::shared_scene("scanned/stanford-bunny.obj");
+    ACCELSCOPE_REQUIRE_SHARED_SCENE(path);
+    const LoadResult r = load_scene(path.string());
+    ASSERT_TRUE(r) << r.error;
+    check(*r.scene, test::random_rays(r.scene->bounds, 2000, 9), "bunny random rays");
+}
+
+TEST_F(GpuTracerTest, ErrorsAreMessagesNotCrashes) {
+    std::string error;
+    // A kernel with an undeclared name on its line 3.
+    const auto broken = GpuTracer::create_from("void helper() {}\n",
+                                               "void main() {\n  int x = 1;\n  y = x;\n}\n", error);
+    EXPECT_EQ(broken, nullptr);
+    EXPECT_NE(error.find("render/shaders/trace_bvh.glsl:3"), std::string::npos) << error;
+    EXPECT_NE(error.find("compile error"), std::string::npos) << error;
+    debug().reset();  // the driver reports the failed compile through KHR_debug too
+
+    const auto gpu = GpuTracer::create(error);
+    ASSERT_NE(gpu, nullptr) << error;
+    GpuTraceResult out;
+    const std::vector<Ray> rays(4, Ray{});
+    EXPECT_EQ(gpu->trace(rays, {}, out), "nothing uploaded to the GPU tracer");
+    const Scene scene = make_default_scene();
+    AccelBuildParams grid;
+    grid.kind = StructureKind::Grid;
+    const Accel g = build_accel(scene, grid);
+    EXPECT_NE(gpu->upload(scene, g).find("grid has none yet"), std::string::npos);
+    const Bvh bvh = build_bvh(scene, BvhBuildParams{});
+    ASSERT_EQ(gpu->upload(scene, Accel::borrow(bvh)), "");
+    EXPECT_NE(gpu->trace(rays, {Traversal::StackAxis, false}, out).find("has no GPU kernel"),
+              std::string::npos);
+    // An empty scene: every ray misses, nothing dispatched.
+    const Scene empty;
+    const Bvh none = build_bvh(empty, BvhBuildParams{});
+    ASSERT_EQ(gpu->upload(empty, Accel::borrow(none)), "");
+    ASSERT_EQ(gpu->trace(rays, {}, out), "");
+    for (const Hit& h : out.hits) EXPECT_FALSE(h.valid());
+    EXPECT_EQ(debug().errors(), 0u);
+}
