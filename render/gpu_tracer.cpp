@@ -223,7 +223,7 @@ std::string GpuTracer::trace(std::span<const Ray> rays, const GpuTraceRequest& r
     out.hits.assign(rays.size(), Hit{});
     out.box_tests.assign(rays.size(), 0);
     out.prim_tests.assign(rays.size(), 0);
-    out.gpu_seconds = 0.0;
+    out.timer_seconds = out.dispatch_seconds = 0.0;
     if (!structure_.empty()) {
         glUseProgram(p.id);
         glUniform1i(p.any, request.any_hit ? 1 : 0);
@@ -241,17 +241,23 @@ std::string GpuTracer::trace(std::span<const Ray> rays, const GpuTraceRequest& r
             glNamedBufferData(buffers_[kHits], GLsizeiptr(n * 16), nullptr, GL_STREAM_READ);
             glNamedBufferData(buffers_[kCounts], GLsizeiptr(n * 8), nullptr, GL_STREAM_READ);
             glUniform1ui(p.count, GLuint(n));
+            glFinish();  // the uploads are not timed
+            const auto dispatched = std::chrono::steady_clock::now();
             glBeginQuery(GL_TIME_ELAPSED, query_);
             glDispatchCompute(GLuint((n + 63) / 64), 1, 1);
             glEndQuery(GL_TIME_ELAPSED);
             glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
+            glFinish();
+            out.dispatch_seconds +=
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - dispatched)
+                    .count();
             hits.resize(n * 4);
             counts.resize(n * 2);
             glGetNamedBufferSubData(buffers_[kHits], 0, GLsizeiptr(n * 16), hits.data());
             glGetNamedBufferSubData(buffers_[kCounts], 0, GLsizeiptr(n * 8), counts.data());
             GLuint64 ns = 0;
             glGetQueryObjectui64v(query_, GL_QUERY_RESULT, &ns);
-            out.gpu_seconds += double(ns) * 1e-9;
+            out.timer_seconds += double(ns) * 1e-9;
             for (size_t i = 0; i < n; ++i) {
                 const uint32_t* h = &hits[4 * i];
                 if (h[3] == 0xfffffffeu)
@@ -270,6 +276,7 @@ std::string GpuTracer::trace(std::span<const Ray> rays, const GpuTraceRequest& r
         }
         glUseProgram(0);
     }
+    out.timer_used = out.timer_seconds > 0.1 * out.dispatch_seconds;
     out.wall_seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return {};

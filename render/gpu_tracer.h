@@ -26,8 +26,13 @@ struct GpuTraceRequest {
 struct GpuTraceResult {
     std::vector<Hit> hits;
     std::vector<uint32_t> box_tests, prim_tests;  // per ray, counted as CountingObserver counts
-    double gpu_seconds = 0.0;                     // the dispatches, from GL timer queries
-    double wall_seconds = 0.0;                    // rays up, dispatches, results down
+    double timer_seconds = 0.0;                   // the dispatches, from GL timer queries
+    double dispatch_seconds = 0.0;  // the dispatches up to glFinish, by the CPU's clock
+    double wall_seconds = 0.0;      // rays up, dispatches, results down
+    // The tracing time: the timer queries', unless they measured under a tenth of the dispatch
+    // (llvmpipe's time-elapsed queries do not cover its compute threads), then the dispatch's.
+    bool timer_used = false;
+    double gpu_seconds() const { return timer_used ? timer_seconds : dispatch_seconds; }
 };
 
 class GpuTracer {

@@ -62,12 +62,14 @@ void draw_view_panel(ViewState& v, const ViewStatus& status, bool has_selection,
             for (const std::string& name : status.external_tracers) {
                 if (ImGui::Selectable(name.c_str(), v.raytrace_traversal == name))
                     v.raytrace_traversal = name;
-                tooltip(name == "embree8" ? "Embree 3, rtcIntersect8 on 8 pixels of a tile row"
-                                          : "Embree 3, rtcIntersect1 per pixel");
+                tooltip(name.rfind("gpu-", 0) == 0
+                            ? "GLSL compute kernel on this window's GPU, one invocation per pixel"
+                        : name == "embree8" ? "Embree 3, rtcIntersect8 on 8 pixels of a tile row"
+                                            : "Embree 3, rtcIntersect1 per pixel");
             }
             ImGui::EndCombo();
         }
-        ImGui::BeginDisabled(external);  // Embree chooses its own kernels
+        ImGui::BeginDisabled(external);  // Embree and the GPU choose their own kernels
         const char* isa_label = v.raytrace_isa ? isa_name(*v.raytrace_isa) : "auto";
         if (ImGui::BeginCombo("isa", isa_label)) {
             if (ImGui::Selectable("auto", !v.raytrace_isa)) v.raytrace_isa.reset();
@@ -85,6 +87,7 @@ void draw_view_panel(ViewState& v, const ViewStatus& status, bool has_selection,
             ImGui::TextDisabled("kernel: %s", status.raytrace_kernel.c_str());
             ImGui::TextDisabled("traced %.1f Mrays/s", status.raytrace_mrays);
         }
+        if (!status.raytrace_info.empty()) ImGui::TextDisabled("%s", status.raytrace_info.c_str());
         if (!status.raytrace_note.empty()) {
             ImGui::PushTextWrapPos(0.0f);
             ImGui::TextColored(ImVec4(1, 0.85f, 0.2f, 1), "%s", status.raytrace_note.c_str());

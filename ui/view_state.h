@@ -43,6 +43,7 @@ struct ViewStatus {
     // and a line on why the chosen one is not the one tracing ("" when it is).
     std::vector<std::string> external_tracers;
     std::string raytrace_note;
+    std::string raytrace_info;  // a line about the tracer ("structure uploaded in 0.01 s")
 };
 
 }  // namespace accelscope

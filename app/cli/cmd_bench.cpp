@@ -1,6 +1,6 @@
 // `accelscope bench [SCENE] [build options] [--structure KIND] [--traversal NAME] [--isa ISA]
 //  [--camera EYE,TARGET[,FOVY]] [--rays primary|diffuse] [--width W --height H] [--threads N]
-//  [--repeat R] [--reference embree] [--packets] [--json OUT]`
+//  [--repeat R] [--reference embree] [--packets] [--device cpu|gpu] [--json OUT]`
 //
 // Traces one batch of rays (the benchmark camera's primary rays, or one diffuse bounce from their
 // hits) through the chosen structure and optionally through Embree, under the same scheduling: a
@@ -17,6 +17,7 @@
 #include <memory>
 
 #include "app/cli/cli_common.h"
+#include "app/cli/cli_gpu.h"
 #include "app/cli/cli_ray_options.h"
 #include "app/cli/cli_structure.h"
 #include "app/cli/commands.h"
@@ -42,6 +43,7 @@ struct BenchOptions {
     uint32_t repeat = 5;
     std::string reference;  // "" or "embree"
     bool packets = false;
+    std::string device = "cpu";
     std::string json_out;
 };
 
@@ -151,6 +153,13 @@ int run_bench(const BenchOptions& o) {
         std::cerr << err << "\n";
         return kExitUsage;
     }
+    const bool gpu = opts.device == "gpu";
+    if (gpu) {
+        if (const std::string err = check_gpu_traversal(params.kind, traversal); !err.empty()) {
+            std::cerr << err << "\n";
+            return kExitUsage;
+        }
+    }
     if (!opts.reference.empty() && !embree_available()) {
         std::cerr << "Embree reference is not available in this build\n";
         return kExitUsage;
@@ -210,7 +219,7 @@ int run_bench(const BenchOptions& o) {
                 double(work.steps) * per_ray);
     std::printf("\n%-18s %10s %12s %10s %20s %10s\n", "tracer", "Mrays/s", "best s", "hits",
                 "checksum_t", "build s");
-    print_row("accelscope", ours, built.seconds);
+    print_row(gpu ? "accelscope cpu" : "accelscope", ours, built.seconds);
 
     nlohmann::json j = {
         {"scene", scene_display_name(opts.scene)},
@@ -239,6 +248,76 @@ int run_bench(const BenchOptions& o) {
         {"build_seconds", built.seconds},
     };
 
+    // --device gpu: the same rays through the GPU kernel of the same traversal; its figures
+    // become the run's (the CPU's go under "cpu"), checked against the CPU ray by ray.
+    const std::vector<Hit>* compared = &ours_hits;
+    std::vector<Hit> gpu_hits;
+    double compared_mrays = ours.mrays_per_s;
+    if (gpu) {
+        note_stage("GPU tracing");
+        std::optional<GpuSession> session = open_gpu_or_report(*scene, built.accel);
+        if (!session) return kExitFailure;
+        GpuTraceResult out;
+        double best_gpu = std::numeric_limits<double>::infinity(), best_wall = best_gpu;
+        for (uint32_t i = 0; i <= opts.repeat && !interrupted(); ++i) {  // 0: the warm-up
+            if (const std::string err = session->tracer->trace(rays, {traversal, false}, out);
+                !err.empty()) {
+                std::cerr << "--device gpu: " << err << "\n";
+                return kExitFailure;
+            }
+            if (i == 0) continue;
+            best_gpu = std::min(best_gpu, out.gpu_seconds());
+            best_wall = std::min(best_wall, out.wall_seconds);
+        }
+        if (interrupted()) return kExitInterrupted;
+        gpu_hits = std::move(out.hits);
+        TraceSummary g;
+        g.seconds_best = best_gpu;
+        g.mrays_per_s = best_gpu > 0.0 ? double(n) / best_gpu * 1e-6 : 0.0;
+        for (const Hit& h : gpu_hits)
+            if (h.valid()) ++g.hits, g.checksum_t += double(h.t);
+        const double agree = agreement(ours_hits, gpu_hits);
+        uint64_t counts_equal = 0;
+        // Counts of the GPU pass against a CPU counting pass of the same traversal.
+        {
+            const Triangle* tris = scene->triangles.data();
+            for (size_t i = 0; i < n; ++i) {
+                CountingObserver c;
+                Hit h;
+                intersect_closest(built.accel, traversal, tris, rays[i], h, c);
+                counts_equal +=
+                    out.box_tests[i] == c.box_tests && out.prim_tests[i] == c.prim_tests;
+            }
+        }
+        print_row("accelscope gpu", g, -1.0);
+        std::printf(
+            "gpu                %s, upload %.4f s, timed by %s; wall %.3f Mrays/s "
+            "(rays up, results down)\n",
+            session->renderer.c_str(), session->upload_seconds,
+            out.timer_used ? "GL timer queries" : "glFinish (no timer for compute)",
+            best_wall > 0.0 ? double(n) / best_wall * 1e-6 : 0.0);
+        std::printf(
+            "gpu agreement      %.6f with the cpu (same nearest triangle, or both miss), "
+            "counts equal on %.6f\n",
+            agree, n ? double(counts_equal) / double(n) : 1.0);
+        j["cpu"] = summary_to_json(ours);
+        j["device"] = "gpu";
+        j["gpu_renderer"] = session->renderer;
+        j["upload_seconds"] = session->upload_seconds;
+        j["gpu_timed_by"] = out.timer_used ? "timer_query" : "glfinish";
+        j["mrays_per_s"] = g.mrays_per_s;
+        j["mrays_per_s_wall"] = best_wall > 0.0 ? double(n) / best_wall * 1e-6 : 0.0;
+        j["seconds_best"] = g.seconds_best;
+        j["hits"] = g.hits;
+        j["checksum_t"] = g.checksum_t;
+        j["agreement_cpu"] = agree;
+        j["counts_agreement_cpu"] = n ? double(counts_equal) / double(n) : 1.0;
+        compared = &gpu_hits;
+        compared_mrays = g.mrays_per_s;
+    } else {
+        j["device"] = "cpu";
+    }
+
     if (opts.reference == "embree") {
         std::string error;
         const auto ref = EmbreeReference::create(*scene, error);
@@ -249,8 +328,8 @@ int run_bench(const BenchOptions& o) {
         std::vector<Hit> ref_hits;
         const TraceSummary single =
             time_trace([&](std::vector<Hit>& h) { ref->trace(rays, h); }, n, opts.repeat, ref_hits);
-        const double agree = agreement(ours_hits, ref_hits);
-        const double ratio = single.mrays_per_s > 0.0 ? ours.mrays_per_s / single.mrays_per_s : 0.0;
+        const double agree = agreement(*compared, ref_hits);
+        const double ratio = single.mrays_per_s > 0.0 ? compared_mrays / single.mrays_per_s : 0.0;
         nlohmann::json r = summary_to_json(single);
         r["name"] = "embree";
         r["build_seconds"] = ref->build_seconds();
@@ -263,7 +342,7 @@ int run_bench(const BenchOptions& o) {
                                opts.repeat, packet_hits);
                 r["mrays_per_s_packet8"] = packet8.mrays_per_s;
                 r["seconds_best_packet8"] = packet8.seconds_best;
-                r["agreement_packet8"] = agreement(ours_hits, packet_hits);
+                r["agreement_packet8"] = agreement(*compared, packet_hits);
                 print_row("embree packet8", packet8, -1.0);
             } else {
                 std::printf("embree packet8     skipped: this CPU has no AVX2\n");
@@ -273,7 +352,8 @@ int run_bench(const BenchOptions& o) {
         j["agreement"] = agree;
         j["ratio"] = ratio;
         std::printf("\nagreement          %.6f (same nearest triangle, or both miss)\n", agree);
-        std::printf("ratio              %.3f (accelscope / embree single-ray Mrays/s)\n", ratio);
+        std::printf("ratio              %.3f (accelscope%s / embree single-ray Mrays/s)\n", ratio,
+                    gpu ? " gpu" : "");
     }
 
     if (!opts.json_out.empty() && !write_json_file(opts.json_out, j)) return kExitFailure;
@@ -311,6 +391,7 @@ void add_bench_command(CLI::App& app, CommandResult& result) {
     cmd->add_flag("--packets", opts->packets,
                   "with --reference embree: also time rtcIntersect8 (needs AVX2)")
         ->needs(reference);
+    add_device_option(*cmd, opts->device);
     cmd->add_option("--json", opts->json_out, "also write the results as JSON to this file");
     cmd->callback([opts, &result] { result.exit_code = run_bench(*opts); });
 }

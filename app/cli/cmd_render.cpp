@@ -1,19 +1,21 @@
 // `accelscope render [SCENE] [--mode M] [--width W --height H] [build options]
-//  [--structure bvh|kdtree|grid] [--traversal NAME] [--threads N] --out PNG`: builds the structure,
-//  renders the scene from the benchmark camera on the CPU (core
-// render(), the same renderer the GUI's CPU view uses) and writes a PNG.
+//  [--structure bvh|kdtree|grid] [--traversal NAME] [--threads N] [--device cpu|gpu] --out PNG`:
+//  builds the structure, renders the scene from the benchmark camera on the CPU (core render(),
+//  the same renderer the GUI's CPU view uses) or with the GPU kernels, and writes a PNG.
 #include <algorithm>
 #include <cstdio>
 #include <iostream>
 #include <memory>
 
 #include "app/cli/cli_common.h"
+#include "app/cli/cli_gpu.h"
 #include "app/cli/cli_ray_options.h"
 #include "app/cli/cli_structure.h"
 #include "app/cli/commands.h"
 #include "app/write_png.h"
 #include "core/accel/structure_kinds.h"
 #include "core/exec/memory_budget.h"
+#include "core/render/ray_gen.h"
 #include "core/render/renderer.h"
 
 namespace accelscope {
@@ -33,6 +35,7 @@ struct RenderCommandOptions {
     RenderSettings settings;
     bool no_legend = false;
     std::string out;
+    std::string device = "cpu";
 };
 
 void print_render_report(const RenderCommandOptions& o, const Scene& scene, const RenderResult& r,
@@ -41,8 +44,12 @@ void print_render_report(const RenderCommandOptions& o, const Scene& scene, cons
     std::printf("scene      %s (%zu triangles)\n", scene_display_name(o.scene).c_str(),
                 scene.size());
     std::printf("structure  %s, built in %.4f s\n", structure.c_str(), build_seconds);
-    std::printf("render     %s %u x %u, %s traversal, %u threads\n", render_mode_name(s.mode),
-                s.width, s.height, traversal_name(s.traversal), effective_threads());
+    if (o.device == "gpu")
+        std::printf("render     %s %u x %u, %s traversal, gpu\n", render_mode_name(s.mode), s.width,
+                    s.height, traversal_name(s.traversal));
+    else
+        std::printf("render     %s %u x %u, %s traversal, %u threads\n", render_mode_name(s.mode),
+                    s.width, s.height, traversal_name(s.traversal), effective_threads());
     std::printf("time       %.4f s, %llu rays (%.1f%% hit), %.2f Mrays/s\n", r.seconds,
                 static_cast<unsigned long long>(r.rays),
                 r.rays ? 100.0 * double(r.hits) / double(r.rays) : 0.0, r.mrays_per_second());
@@ -91,6 +98,27 @@ bool check_render_cost(const RenderSettings& s) {
     return true;
 }
 
+// --device gpu: every primary ray through the GPU kernel at once, then shaded as the CPU render
+// shades (render_samples), heatmaps from the kernel's own counts.
+std::optional<RenderResult> render_on_gpu(const Scene& scene, const Accel& accel,
+                                          const RenderSettings& s) {
+    std::optional<GpuSession> session = open_gpu_or_report(scene, accel);
+    if (!session) return std::nullopt;
+    const std::vector<Ray> rays = make_primary_rays(s.camera, s.width, s.height);
+    GpuTraceResult out;
+    if (const std::string err = session->tracer->trace(rays, {s.traversal, false}, out);
+        !err.empty()) {
+        std::cerr << "--device gpu: " << err << "\n";
+        return std::nullopt;
+    }
+    std::vector<PixelSample> samples(rays.size());
+    for (size_t i = 0; i < rays.size(); ++i)
+        samples[i] = {out.hits[i].t, out.hits[i].prim, out.box_tests[i], out.prim_tests[i]};
+    std::printf("gpu        %s, traced in %.4f s (%s)\n", session->renderer.c_str(),
+                out.gpu_seconds(), out.timer_used ? "timer queries" : "glFinish");
+    return render_samples(scene, s, samples, out.wall_seconds);
+}
+
 }  // namespace
 
 void add_render_command(CLI::App& app, CommandResult& result) {
@@ -122,6 +150,7 @@ void add_render_command(CLI::App& app, CommandResult& result) {
     add_structure_options(*cmd, opts->structure, true);
     add_ray_options(*cmd, opts->ray);
     add_threads_option(*cmd, opts->threads);
+    add_device_option(*cmd, opts->device);
 
     cmd->callback([opts, &result] {
         AccelBuildParams params;
@@ -139,6 +168,14 @@ void add_render_command(CLI::App& app, CommandResult& result) {
         if (rc != kExitOk) {
             result.exit_code = rc;
             return;
+        }
+        if (opts->device == "gpu") {
+            if (const std::string err = check_gpu_traversal(params.kind, settings.traversal);
+                !err.empty()) {
+                std::cerr << err << "\n";
+                result.exit_code = kExitUsage;
+                return;
+            }
         }
         const auto mode = parse_render_mode(opts->mode);
         if (!mode) {
@@ -184,7 +221,14 @@ void add_render_command(CLI::App& app, CommandResult& result) {
             return;
         }
         RenderResult rendered;
-        {
+        if (opts->device == "gpu") {
+            std::optional<RenderResult> r = render_on_gpu(*scene, built.accel, settings);
+            if (!r) {
+                result.exit_code = kExitFailure;
+                return;
+            }
+            rendered = std::move(*r);
+        } else {
             ProgressBar bar("render");
             rendered = render(*scene, built.accel, settings, bar.job());
         }

@@ -21,6 +21,7 @@
 #include "app/cli/parse_list.h"
 #include "app/explorer/embree_tracers.h"
 #include "app/explorer/explorer.h"
+#include "app/explorer/gpu_view.h"
 #include "core/accel/structure_kinds.h"
 #include "ui/hybrid_state.h"
 #include "ui/replay_state.h"
@@ -145,8 +146,9 @@ void add_view_command(CLI::App& app, CommandResult& result) {
                     "show the CPU ray tracer's image in this mode (" + render_mode_names() + ")");
     cmd->add_option("--tracer", opts->tracer,
                     "the ray-traced view's tracer: a traversal of --structure's kind (default: "
-                    "the kind's default) or embree / embree8 (Embree 3's rtcIntersect1 / "
-                    "rtcIntersect8, in a build with Embree)");
+                    "the kind's default), gpu-stack / gpu-stackless (a BVH's GLSL compute "
+                    "kernels) or embree / embree8 (Embree 3's rtcIntersect1 / rtcIntersect8, in "
+                    "a build with Embree)");
     CLI::Option* stepper_pixel =
         cmd->add_option("--stepper-pixel", opts->stepper_pixel,
                         "X,Y: open the traversal stepper on the primary ray through this pixel of "
@@ -293,12 +295,16 @@ void add_view_command(CLI::App& app, CommandResult& result) {
         }
         if (!opts->tracer.empty()) {
             std::string err;
+            std::string gpu_names;
+            for (const std::string& g : GpuView::names(structure.kind)) gpu_names += ", " + g;
             if (EmbreeTracers::is_name(opts->tracer))
                 err = EmbreeTracers::unavailable(opts->tracer);
-            else if (!parse_traversal(structure.kind, opts->tracer))
+            else if (!parse_traversal(structure.kind, opts->tracer) &&
+                     !(GpuView::traversal_of(opts->tracer) && !gpu_names.empty()))
                 err = "'" + opts->tracer + "' is not a tracer of --structure " +
                       structure_name(structure.kind) +
-                      " (valid: " + traversal_names(structure.kind) + ", embree, embree8)";
+                      " (valid: " + traversal_names(structure.kind) + gpu_names +
+                      ", embree, embree8)";
             if (!err.empty()) {
                 std::cerr << "--tracer: " << err << "\n";
                 result.exit_code = kExitUsage;

@@ -67,11 +67,19 @@ void Inspection::update(ExplorerState& state, SceneView& view, uint32_t width, u
     settings.traversal = parse_traversal(kind, tracer).value_or(default_traversal(kind));
     settings.legend = false;  // the View panel draws the colour bar
     status.raytrace_kind = kind;
-    status.external_tracers = EmbreeTracers::names();
+    status.external_tracers = GpuView::names(kind);
+    for (std::string& name : EmbreeTracers::names()) status.external_tracers.push_back(name);
+    status.raytrace_note.clear();
+    status.raytrace_info.clear();
+    if (const std::optional<Traversal> gpu = GpuView::traversal_of(tracer);
+        gpu && kind == StructureKind::Bvh) {
+        if (update_gpu(state, settings, *gpu, wait_for_image)) return;
+    } else {
+        gpu_.reset();
+    }
     // An Embree tracer traces the picture modes; heatmaps count our traversals' tests, so they
     // are traced with the kind's default traversal and the panel says so.
     std::shared_ptr<const ExternalTracer> external;
-    status.raytrace_note.clear();
     if (EmbreeTracers::is_name(tracer)) {
         if (is_heatmap(settings.mode)) {
             status.raytrace_note = "Embree reports no test counts: this heatmap is traced with " +
@@ -102,18 +110,45 @@ void Inspection::update(ExplorerState& state, SceneView& view, uint32_t width, u
         kernel_ = external ? external->kernel() : traversal_kernel(settings.traversal);
     if (wait_for_image) job_.wait();
     // Progressive passes replace each other as they finish; headless runs wait for the full one.
-    if (std::optional<RaytracePass> done = job_.take()) {
-        image_.upload(done->result.image);
-        have_image_ = true;
-        status.raytrace_scale = done->result.heatmap_scale;
-        status.raytrace_pass_scale = done->scale;
-        status.raytrace_kernel = kernel_;
-        status.raytrace_mrays = done->result.seconds > 0.0
-                                    ? double(done->result.rays) / done->result.seconds * 1e-6
-                                    : 0.0;
-    }
+    if (std::optional<RaytracePass> done = job_.take()) show(state, std::move(*done), kernel_);
     status.raytrace_running = job_.running();
     status.raytrace_progress = job_.progress();
+}
+
+void Inspection::show(ExplorerState& state, RaytracePass pass, const std::string& kernel) {
+    ViewStatus& status = state.view_status;
+    image_.upload(pass.result.image);
+    have_image_ = true;
+    status.raytrace_scale = pass.result.heatmap_scale;
+    status.raytrace_pass_scale = pass.scale;
+    status.raytrace_kernel = kernel;
+    status.raytrace_mrays =
+        pass.result.seconds > 0.0 ? double(pass.result.rays) / pass.result.seconds * 1e-6 : 0.0;
+}
+
+bool Inspection::update_gpu(ExplorerState& state, RenderSettings settings, Traversal traversal,
+                            bool wait_for_image) {
+    ViewStatus& status = state.view_status;
+    settings.traversal = traversal;
+    std::string error;
+    std::optional<RaytracePass> pass =
+        gpu_.update(state.active.accel, settings, wait_for_image, state.log, error);
+    if (!error.empty()) {
+        // The CPU traces instead; the panel and the log say why (the log once).
+        status.raytrace_note = error + "; traced on the CPU instead";
+        if (error != last_gpu_error_) state.log.error(error);
+        last_gpu_error_ = error;
+        gpu_.reset();
+        return false;
+    }
+    job_.cancel();  // a CPU render of an earlier request must not replace the GPU's image
+    if (pass) show(state, std::move(*pass), gpu_.kernel());
+    char upload[64];
+    std::snprintf(upload, sizeof upload, "structure uploaded in %.4f s", gpu_.upload_seconds());
+    status.raytrace_info = upload;
+    status.raytrace_running = !gpu_.done();
+    status.raytrace_progress = gpu_.done() ? 1.0 : 0.5;
+    return true;
 }
 
 uint32_t Inspection::pick(ExplorerState& state, const SceneView& view, uint32_t x, uint32_t y,

@@ -7,6 +7,7 @@
 
 #include "app/explorer/embree_tracers.h"
 #include "app/explorer/explorer_state.h"
+#include "app/explorer/gpu_view.h"
 #include "core/render/raytrace_job.h"
 #include "core/scene/scene.h"
 #include "render/image_quad.h"
@@ -18,7 +19,7 @@ class Inspection {
   public:
     // `initial_node` is selected in the first structure seen (kInvalidId: none).
     Inspection(const Scene& scene, uint32_t initial_node)
-        : scene_(scene), initial_node_(initial_node), embree_(scene) {}
+        : scene_(scene), initial_node_(initial_node), embree_(scene), gpu_(scene) {}
     std::string init();  // GL objects: needs a current context
 
     // Once a frame, after the panels and the builds; width x height: the 3D view's size.
@@ -36,6 +37,11 @@ class Inspection {
     void report(const ExplorerState& state) const;
 
   private:
+    // The GPU tracers' frame: false when they cannot trace (the CPU then traces, and the note
+    // says why).
+    bool update_gpu(ExplorerState& state, RenderSettings settings, Traversal traversal,
+                    bool wait_for_image);
+    void show(ExplorerState& state, RaytracePass pass, const std::string& kernel);
     // Follows the active structure: its shared data and node table into state.active, its boxes
     // into the overlay.
     void follow_active(ExplorerState& state, SceneView& view);
@@ -44,6 +50,8 @@ class Inspection {
     uint32_t initial_node_;
     uint32_t serial_ = 0;   // the active structure state.active shows (0: none)
     EmbreeTracers embree_;  // the View panel's "embree" tracers, built when first chosen
+    GpuView gpu_;           // the View panel's "gpu" tracers, on this thread's GL context
+    std::string last_gpu_error_;
     RaytraceJob job_;
     std::string last_embree_error_;  // logged once, not every frame
     std::string kernel_;  // what traces the running / last request (the View panel's "kernel")

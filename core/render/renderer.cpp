@@ -62,18 +62,10 @@ TileLoopResult trace_primary(const Scene& scene, const Accel& accel, const Rende
     }
 }
 
-// Shades the traced samples into the result (shared by both render()s).
+// Shades the traced samples into the result (both render()s, through render_samples).
 RenderResult finish(const Scene& scene, const RenderSettings& settings,
                     const std::vector<PixelSample>& samples, const TileLoopResult& traced,
-                    std::chrono::steady_clock::time_point start) {
-    RenderResult result;
-    resolve_image(scene, settings, samples, result);
-    result.rays = traced.pixels_done;
-    result.complete = traced.complete();
-    result.seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    return result;
-}
+                    std::chrono::steady_clock::time_point start);
 
 }  // namespace
 
@@ -87,6 +79,31 @@ RenderResult render(const Scene& scene, const Accel& accel, const RenderSettings
             : trace_primary<NullObserver>(scene, accel, settings, job, samples);
     return finish(scene, settings, samples, traced, start);
 }
+
+RenderResult render_samples(const Scene& scene, const RenderSettings& settings,
+                            std::span<const PixelSample> samples, double seconds) {
+    RenderResult result;
+    resolve_image(scene, settings, samples, result);
+    result.rays = samples.size();
+    result.complete = true;
+    result.seconds = seconds;
+    return result;
+}
+
+namespace {
+
+RenderResult finish(const Scene& scene, const RenderSettings& settings,
+                    const std::vector<PixelSample>& samples, const TileLoopResult& traced,
+                    std::chrono::steady_clock::time_point start) {
+    RenderResult result = render_samples(scene, settings, samples, 0.0);
+    result.rays = traced.pixels_done;
+    result.complete = traced.complete();
+    result.seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return result;
+}
+
+}  // namespace
 
 RenderResult render(const Scene& scene, const ExternalTracer& tracer,
                     const RenderSettings& settings, const JobControl& job) {

@@ -3,11 +3,13 @@
 // traced tile by tile with oneTBB (tile_loop.h), shaded in the selected mode (pixel_shading.h). The
 // GUI's CPU view, `accelscope render` and the tests all call render().
 #include <cstddef>
+#include <span>
 #include <string>
 
 #include "core/accel/accel.h"
 #include "core/bvh/bvh.h"
 #include "core/job.h"
+#include "core/render/pixel_shading.h"
 #include "core/render/render_settings.h"
 #include "core/scene/scene.h"
 
@@ -33,6 +35,11 @@ struct ExternalTracer {
 // traces nothing and returns an empty, incomplete result.
 RenderResult render(const Scene& scene, const ExternalTracer& tracer,
                     const RenderSettings& settings, const JobControl& job = {});
+
+// The image of rays traced elsewhere (the GPU tracer): one sample per pixel, row-major, traced
+// in `seconds`; shaded exactly as render() shades its own samples.
+RenderResult render_samples(const Scene& scene, const RenderSettings& settings,
+                            std::span<const PixelSample> samples, double seconds);
 
 inline RenderResult render(const Scene& scene, const Bvh& bvh, const RenderSettings& settings,
                            const JobControl& job = {}) {

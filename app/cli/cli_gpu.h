@@ -1,0 +1,35 @@
+#pragma once
+// `--device cpu|gpu` of render and bench: with gpu, a headless EGL context (no window, no display)
+// and the GPU tracer (render/gpu_tracer.h) with the scene and the structure uploaded.
+#include <CLI/CLI.hpp>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "core/accel/accel.h"
+#include "core/accel/traversals.h"
+#include "core/scene/scene.h"
+#include "render/gl_context.h"
+#include "render/gpu_tracer.h"
+
+namespace accelscope {
+
+void add_device_option(CLI::App& cmd, std::string& device);
+
+// Empty when `traversal` of `kind` has a GPU kernel; otherwise the usage message naming them.
+std::string check_gpu_traversal(StructureKind kind, Traversal traversal);
+
+struct GpuSession {
+    std::unique_ptr<HeadlessContext> context;  // first: destroyed last
+    std::unique_ptr<GpuTracer> tracer;
+    std::string renderer;  // GL_RENDERER, e.g. "llvmpipe (LLVM 15.0.6, 256 bits)"
+    double upload_seconds = 0.0;
+    ~GpuSession();
+    GpuSession() = default;
+    GpuSession(GpuSession&&) = default;
+};
+
+// The context, the compiled kernels and the upload; prints what failed and returns nothing.
+std::optional<GpuSession> open_gpu_or_report(const Scene& scene, const Accel& accel);
+
+}  // namespace accelscope

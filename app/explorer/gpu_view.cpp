@@ -1,0 +1,97 @@
+#include "app/explorer/gpu_view.h"
+
+#include <algorithm>
+#include <cstdio>
+
+#include "core/render/ray_gen.h"
+#include "core/render/renderer.h"
+#include "render/gl.h"
+
+namespace accelscope {
+
+namespace {
+
+constexpr const char* kPrefix = "gpu-";
+
+bool same_request(const RenderSettings& a, const RenderSettings& b) {
+    return a.mode == b.mode && a.width == b.width && a.height == b.height &&
+           a.camera.eye == b.camera.eye && a.camera.target == b.camera.target &&
+           a.camera.up == b.camera.up && a.camera.vfov_degrees == b.camera.vfov_degrees &&
+           a.traversal == b.traversal && a.heatmap_max == b.heatmap_max && a.legend == b.legend;
+}
+
+}  // namespace
+
+std::vector<std::string> GpuView::names(StructureKind kind) {
+    std::vector<std::string> v;
+    if (kind != StructureKind::Bvh) return v;
+    for (Traversal t : GpuTracer::traversals())
+        v.push_back(kPrefix + std::string(traversal_name(t)));
+    return v;
+}
+
+std::optional<Traversal> GpuView::traversal_of(const std::string& name) {
+    for (Traversal t : GpuTracer::traversals())
+        if (name == kPrefix + std::string(traversal_name(t))) return t;
+    return std::nullopt;
+}
+
+bool GpuView::done() const { return last_ && next_pass_ >= std::size(RaytraceJob::kPassScales); }
+
+std::optional<RaytracePass> GpuView::update(const Accel& accel, const RenderSettings& settings,
+                                            bool full_now, MessageLog& log, std::string& error) {
+    if (!tracer_ && create_error_.empty()) {
+        tracer_ = GpuTracer::create(create_error_);
+        if (!tracer_) log.error("GPU tracer: " + create_error_);
+    }
+    if (!tracer_) {
+        error = "GPU tracer unavailable: " + create_error_;
+        return std::nullopt;
+    }
+    if (uploaded_ != accel.data()) {
+        if (const std::string err = tracer_->upload(scene_, accel, &upload_seconds_);
+            !err.empty()) {
+            error = err;
+            uploaded_ = nullptr;
+            return std::nullopt;
+        }
+        uploaded_ = accel.data();
+        last_.reset();
+        char line[96];
+        std::snprintf(line, sizeof line, "uploaded the structure to the GPU in %.4f s",
+                      upload_seconds_);
+        log.info(line);
+    }
+    if (!last_ || !same_request(*last_, settings)) {
+        last_ = settings;
+        next_pass_ = 0;
+    }
+    constexpr size_t kPasses = std::size(RaytraceJob::kPassScales);
+    if (full_now) next_pass_ = kPasses - 1;
+    // Skip passes smaller than a pixel across, as the CPU job does.
+    while (next_pass_ + 1 < kPasses && (settings.width < RaytraceJob::kPassScales[next_pass_] ||
+                                        settings.height < RaytraceJob::kPassScales[next_pass_]))
+        ++next_pass_;
+    if (next_pass_ >= kPasses) return std::nullopt;  // the full pass is already shown
+    const uint32_t scale = RaytraceJob::kPassScales[next_pass_++];
+    RenderSettings pass = settings;
+    pass.width = std::max(1u, settings.width / scale);
+    pass.height = std::max(1u, settings.height / scale);
+    const std::vector<Ray> rays = make_primary_rays(pass.camera, pass.width, pass.height);
+    GpuTraceResult out;
+    if (const std::string err = tracer_->trace(rays, {settings.traversal, false}, out);
+        !err.empty()) {
+        error = err;
+        return std::nullopt;
+    }
+    std::vector<PixelSample> samples(rays.size());
+    for (size_t i = 0; i < rays.size(); ++i)
+        samples[i] = {out.hits[i].t, out.hits[i].prim, out.box_tests[i], out.prim_tests[i]};
+    const auto* renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+    kernel_ = std::string("gpu ") + traversal_name(settings.traversal) + " on " +
+              (renderer ? renderer : "the GPU");
+    // Mrays/s of the View panel: the tracing itself (timer queries or glFinish).
+    return RaytracePass{render_samples(scene_, pass, samples, out.gpu_seconds()), scale};
+}
+
+}  // namespace accelscope

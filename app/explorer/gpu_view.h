@@ -1,0 +1,53 @@
+#pragma once
+// The ray-traced view on the GPU (issue 16): the View panel's "gpu-stack" / "gpu-stackless"
+// tracers run the GLSL compute kernels (render/gpu_tracer.h) in the window's own context, on the
+// UI thread, one progressive pass per frame (1/8, 1/2, then full resolution, as the CPU job
+// does), shaded as the CPU shades (render_samples), heatmaps from the kernel's counts. The
+// active structure is uploaded again whenever it changes, and the upload's cost is reported.
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/accel/accel.h"
+#include "core/render/raytrace_job.h"
+#include "core/render/render_settings.h"
+#include "core/scene/scene.h"
+#include "render/gpu_tracer.h"
+#include "ui/message_log.h"
+
+namespace accelscope {
+
+class GpuView {
+  public:
+    explicit GpuView(const Scene& scene) : scene_(scene) {}
+
+    // The tracer names offered for a structure of `kind` ("gpu-stack", "gpu-stackless" for a
+    // BVH; none for kinds without kernels) and the traversal a name runs.
+    static std::vector<std::string> names(StructureKind kind);
+    static std::optional<Traversal> traversal_of(const std::string& name);
+
+    // Traces the next pass of `settings` over `accel` (a new request starts at the coarsest;
+    // `full_now`: the full-resolution pass at once, for headless screenshots). Returns the pass
+    // finished in this call. On failure returns nothing and sets error (the kernels do not
+    // compile, the context has no compute, the upload is refused); messages go to `log`.
+    std::optional<RaytracePass> update(const Accel& accel, const RenderSettings& settings,
+                                       bool full_now, MessageLog& log, std::string& error);
+    void reset() { last_.reset(); }
+    // What the last pass ran on: "gpu stack on llvmpipe (LLVM 15.0.6, 256 bits)".
+    const std::string& kernel() const { return kernel_; }
+    double upload_seconds() const { return upload_seconds_; }
+    bool done() const;  // the full-resolution pass of the current request is shown
+
+  private:
+    const Scene& scene_;
+    std::unique_ptr<GpuTracer> tracer_;
+    std::string create_error_;  // kept: the kernels are compiled once
+    const void* uploaded_ = nullptr;
+    double upload_seconds_ = 0.0;
+    std::optional<RenderSettings> last_;
+    size_t next_pass_ = 0;  // index into RaytraceJob::kPassScales
+    std::string kernel_;
+};
+
+}  // namespace accelscope

@@ -1,0 +1,76 @@
+// `render --device gpu` and `bench --device gpu` (issue 16) on EGL surfaceless (llvmpipe here;
+// skipped where no context can be made): the GPU render's PNG is byte for byte the CPU's in every
+// mode, heatmaps included, for both GPU traversals; bench reports the GPU's figures with full
+// agreement with the CPU on hits and counts; structures and traversals without a kernel are usage
+// errors naming the kernels there are.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <iterator>
+
+#include "cli_runner.h"
+
+using namespace accelscope::test;
+
+namespace {
+
+bool no_gpu(const RunResult& r) {
+    return r.exit_code == 1 && r.output.find("no OpenGL context") != std::string::npos;
+}
+
+std::string bytes(const std::filesystem::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+}  // namespace
+
+TEST(CliGpu, RenderOnTheGpuWritesTheCpusImage) {
+    const TempDir dir;
+    for (const char* traversal : {"stack", "stackless"})
+        for (const char* mode :
+             {"shaded", "depth", "normal", "prim-id", "box-tests", "prim-tests"}) {
+            SCOPED_TRACE(std::string(traversal) + " " + mode);
+            const std::string common = std::string("render --width 96 --height 64 --mode ") + mode +
+                                       " --traversal " + traversal + " --out ";
+            const RunResult g = run_accelscope(common + quoted(dir / "g.png") + " --device gpu");
+            if (no_gpu(g)) GTEST_SKIP() << g.output;
+            ASSERT_EQ(g.exit_code, 0) << g.output;
+            EXPECT_NE(g.output.find("gpu"), std::string::npos);
+            const RunResult c = run_accelscope(common + quoted(dir / "c.png"));
+            ASSERT_EQ(c.exit_code, 0) << c.output;
+            EXPECT_EQ(bytes(dir / "g.png"), bytes(dir / "c.png"));
+        }
+}
+
+TEST(CliGpu, BenchReportsTheGpuAndItsAgreementWithTheCpu) {
+    const TempDir dir;
+    for (const char* rays : {"primary", "diffuse"}) {
+        const auto out = dir / "b.json";
+        const RunResult r =
+            run_accelscope(std::string("bench --width 80 --height 50 --repeat 1 --rays ") + rays +
+                           " --traversal stackless --device gpu --json " + quoted(out));
+        if (no_gpu(r)) GTEST_SKIP() << r.output;
+        ASSERT_EQ(r.exit_code, 0) << r.output;
+        const nlohmann::json j = read_json(out);
+        EXPECT_EQ(j["device"], "gpu");
+        EXPECT_EQ(j["agreement_cpu"].get<double>(), 1.0);
+        EXPECT_EQ(j["counts_agreement_cpu"].get<double>(), 1.0);
+        EXPECT_EQ(j["hits"], j["cpu"]["hits"]);
+        EXPECT_EQ(j["checksum_t"].get<double>(), j["cpu"]["checksum_t"].get<double>());
+        EXPECT_GT(j["mrays_per_s"].get<double>(), 0.0);
+        EXPECT_FALSE(j["gpu_renderer"].get<std::string>().empty());
+    }
+}
+
+TEST(CliGpu, WithoutAKernelItIsAUsageError) {
+    for (const char* args : {"--structure bvh8", "--structure kdtree", "--traversal stack-axis"}) {
+        const RunResult r = run_accelscope(std::string("bench --device gpu ") + args);
+        EXPECT_EQ(r.exit_code, 2) << r.output;
+        EXPECT_NE(r.output.find("no GPU kernel for"), std::string::npos) << r.output;
+        EXPECT_NE(r.output.find("GPU kernels: bvh stack, stackless"), std::string::npos)
+            << r.output;
+    }
+    const RunResult bad = run_accelscope("render --device tpu --out x.png");
+    EXPECT_EQ(bad.exit_code, 2) << bad.output;
+}
