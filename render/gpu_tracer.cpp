@@ -8,18 +8,52 @@
 #include "core/accel/structure_kinds.h"
 #include "core/geometry/slab_scale.h"
 #include "core/geometry/triangle.h"
+#include "core/wide/wide_bvh.h"
 #include "render/gl.h"
 #include "render/shaders/trace_bvh.glsl.h"
 #include "render/shaders/trace_common.glsl.h"
+#include "render/shaders/trace_wide.glsl.h"
 
 namespace accelscope {
 
 namespace {
 
 constexpr const char* kCommonFile = "render/shaders/trace_common.glsl";
-constexpr const char* kBvhFile = "render/shaders/trace_bvh.glsl";
 
-constexpr Traversal kKernels[] = {Traversal::Stack, Traversal::Stackless};
+// One compute kernel: the traversal it runs, the kind it reads, its source and defines. The wide
+// kernels follow the wide BVHs' reference traversal ("scalar"), whose tests and order the SIMD
+// kernels share; their stacks hold (W - 1) * depth + 1 entries, checked at upload.
+struct KernelRow {
+    Traversal traversal;
+    StructureKind kind;
+    const char* file;
+    const char* source;
+    const char* defines;
+    int width;  // wide BVHs: W, else 0
+};
+
+constexpr int kWideStack4 = 3 * 40 + 1, kWideStack8 = 7 * 24 + 1;
+
+const KernelRow kKernels[] = {
+    {Traversal::Stack, StructureKind::Bvh, "render/shaders/trace_bvh.glsl", shaders::k_trace_bvh,
+     "", 0},
+    {Traversal::Stackless, StructureKind::Bvh, "render/shaders/trace_bvh.glsl",
+     shaders::k_trace_bvh, "#define TRAVERSAL_STACKLESS 1\n", 0},
+    {Traversal::Bvh4Scalar, StructureKind::Bvh4, "render/shaders/trace_wide.glsl",
+     shaders::k_trace_wide, "#define WIDTH 4\n#define STACK_SIZE 121\n", 4},
+    {Traversal::Bvh8Scalar, StructureKind::Bvh8, "render/shaders/trace_wide.glsl",
+     shaders::k_trace_wide, "#define WIDTH 8\n#define STACK_SIZE 169\n", 8},
+};
+static_assert(kWideStack4 == 121 && kWideStack8 == 169, "the STACK_SIZE defines above");
+
+const Traversal kTraversals[] = {Traversal::Stack, Traversal::Stackless, Traversal::Bvh4Scalar,
+                                 Traversal::Bvh8Scalar};
+
+const KernelRow* row_of(Traversal t) {
+    for (const KernelRow& r : kKernels)
+        if (r.traversal == t) return &r;
+    return nullptr;
+}
 
 enum Buffer { kRays, kTris, kNodes, kParents, kPrimIndex, kHits, kCounts, kBufferCount };
 
@@ -54,7 +88,7 @@ GpuRay pack(const Ray& r) {
 // so a log's "0:12(5): error" (Mesa) or "0(12) : error" (NVIDIA) names the file and its line.
 constexpr int kKernelLine = 100001;
 
-std::string with_file_names(const std::string& log) {
+std::string with_file_names(const std::string& log, const char* kernel_file) {
     static const std::regex where(R"((^|\n)[0-9]+[:(]([0-9]+)\)?)");
     std::string out;
     size_t last = 0;
@@ -62,7 +96,7 @@ std::string with_file_names(const std::string& log) {
         const std::smatch& m = *it;
         out += log.substr(last, size_t(m.position(0)) - last);
         const int line = std::stoi(m[2].str());
-        out += m[1].str() + (line >= kKernelLine ? std::string(kBvhFile) + ":" +
+        out += m[1].str() + (line >= kKernelLine ? std::string(kernel_file) + ":" +
                                                        std::to_string(line - kKernelLine + 1)
                                                  : std::string(kCommonFile) + ":" + m[2].str());
         last = size_t(m.position(0) + m.length(0));
@@ -83,12 +117,13 @@ struct GpuTracer::Program {
 namespace {
 
 std::unique_ptr<GpuTracer::Program> build(const std::string& defines, const std::string& common,
-                                          const std::string& kernel, std::string& error);
+                                          const std::string& kernel, const char* kernel_file,
+                                          std::string& error);
 
 }  // namespace
 
 std::unique_ptr<GpuTracer> GpuTracer::create(std::string& error) {
-    return create_from(shaders::k_trace_common, shaders::k_trace_bvh, error);
+    return create_from(shaders::k_trace_common, "", error);
 }
 
 std::unique_ptr<GpuTracer> GpuTracer::create_from(const std::string& common,
@@ -102,12 +137,12 @@ std::unique_ptr<GpuTracer> GpuTracer::create_from(const std::string& common,
         return nullptr;
     }
     std::unique_ptr<GpuTracer> t(new GpuTracer());
-    for (Traversal k : kKernels) {
-        const std::string defines =
-            k == Traversal::Stackless ? "#define TRAVERSAL_STACKLESS 1\n" : "";
-        std::unique_ptr<Program> p = build(defines, common, kernel, error);
+    for (const KernelRow& k : kKernels) {
+        std::unique_ptr<Program> p =
+            build(k.defines, common, kernel.empty() ? k.source : kernel, k.file, error);
         if (!p) {
-            error = std::string("GPU kernel '") + traversal_name(k) + "': " + error;
+            error = std::string("GPU kernel '") + structure_name(k.kind) + " " +
+                    traversal_name(k.traversal) + "': " + error;
             return nullptr;
         }
         t->programs_.push_back(std::move(p));
@@ -120,7 +155,8 @@ std::unique_ptr<GpuTracer> GpuTracer::create_from(const std::string& common,
 namespace {
 
 std::unique_ptr<GpuTracer::Program> build(const std::string& defines, const std::string& common,
-                                          const std::string& kernel, std::string& error) {
+                                          const std::string& kernel, const char* kernel_file,
+                                          std::string& error) {
     const std::string source = "#version 450\n" + defines + "#line 1\n" + common + "\n#line " +
                                std::to_string(kKernelLine) + "\n" + kernel;
     const GLuint shader = glCreateShader(GL_COMPUTE_SHADER);
@@ -141,7 +177,7 @@ std::unique_ptr<GpuTracer::Program> build(const std::string& defines, const std:
         return log;
     };
     if (!ok) {
-        error = "compile error:\n" + with_file_names(log_of(shader, false));
+        error = "compile error:\n" + with_file_names(log_of(shader, false), kernel_file);
         glDeleteShader(shader);
         return nullptr;
     }
@@ -152,7 +188,7 @@ std::unique_ptr<GpuTracer::Program> build(const std::string& defines, const std:
     glDeleteShader(shader);
     glGetProgramiv(p->id, GL_LINK_STATUS, &ok);
     if (!ok) {
-        error = "link error:\n" + with_file_names(log_of(p->id, true));
+        error = "link error:\n" + with_file_names(log_of(p->id, true), kernel_file);
         return nullptr;
     }
     p->count = glGetUniformLocation(p->id, "u_count");
@@ -168,18 +204,37 @@ GpuTracer::~GpuTracer() {
     if (query_) glDeleteQueries(1, &query_);
 }
 
-std::span<const Traversal> GpuTracer::traversals() { return kKernels; }
+std::span<const Traversal> GpuTracer::traversals() { return kTraversals; }
 
-bool GpuTracer::has_kernel(Traversal t) {
-    return std::find(std::begin(kKernels), std::end(kKernels), t) != std::end(kKernels);
+bool GpuTracer::has_kernel(Traversal t) { return row_of(t) != nullptr; }
+
+std::string GpuTracer::kernel_names() {
+    std::string names;
+    for (const KernelRow& k : kKernels)
+        names += std::string(names.empty() ? "" : ", ") + structure_name(k.kind) + " " +
+                 traversal_name(k.traversal);
+    return names;
 }
 
 std::string GpuTracer::upload(const Scene& scene, const Accel& accel, double* seconds) {
     const auto start = std::chrono::steady_clock::now();
     structure_ = Accel{};
-    if (accel.kind() != StructureKind::Bvh)
-        return std::string("the GPU tracer has kernels for bvh only (stack, stackless); ") +
+    const KernelRow* kernel = nullptr;
+    for (const KernelRow& k : kKernels)
+        if (k.kind == accel.kind()) kernel = &k;
+    if (!kernel)
+        return std::string("the GPU tracer has kernels for ") + kernel_names() + "; " +
                structure_name(accel.kind()) + " has none yet";
+    if (kernel->width && !accel.empty()) {
+        const uint32_t depth =
+            kernel->width == 4 ? accel.get<Bvh4>()->depth : accel.get<Bvh8>()->depth;
+        const uint32_t need = uint32_t(kernel->width - 1) * depth + 1;
+        const uint32_t have = kernel->width == 4 ? kWideStack4 : kWideStack8;
+        if (need > have)
+            return std::string("this ") + structure_name(accel.kind()) + " is " +
+                   std::to_string(depth) + " levels deep; its GPU kernel's stack holds " +
+                   std::to_string(have) + " entries, " + std::to_string(need) + " are needed";
+    }
     GLint64 limit = 0;
     glGetInteger64v(GL_MAX_SHADER_STORAGE_BLOCK_SIZE, &limit);
     struct Upload {
@@ -193,7 +248,8 @@ std::string GpuTracer::upload(const Scene& scene, const Accel& accel, double* se
     if (!accel.empty())
         for (const GpuArray& a : adapter_of(accel.kind()).gpu_arrays(accel)) {
             const std::string n = a.name;
-            const Buffer to = n == "nodes" ? kNodes : n == "parents" ? kParents : kPrimIndex;
+            // The wide kernels read their blocks where the binary one reads parents.
+            const Buffer to = n == "nodes" ? kNodes : n == "prim_index" ? kPrimIndex : kParents;
             uploads.push_back({a.name, a.data, a.bytes, to});
         }
     for (const Upload& u : uploads)
@@ -215,10 +271,11 @@ std::string GpuTracer::trace(std::span<const Ray> rays, const GpuTraceRequest& r
                              GpuTraceResult& out) {
     const auto start = std::chrono::steady_clock::now();
     if (!structure_.has_data()) return "nothing uploaded to the GPU tracer";
-    const auto k = std::find(std::begin(kKernels), std::end(kKernels), request.traversal);
-    if (k == std::end(kKernels))
+    const KernelRow* k = row_of(request.traversal);
+    if (!k || k->kind != structure_.kind())
         return std::string("traversal '") + traversal_name(request.traversal) +
-               "' has no GPU kernel (GPU kernels: stack, stackless)";
+               "' has no GPU kernel for the uploaded " + structure_name(structure_.kind()) +
+               " (GPU kernels: " + kernel_names() + ")";
     const Program& p = *programs_[size_t(k - std::begin(kKernels))];
     out.hits.assign(rays.size(), Hit{});
     out.box_tests.assign(rays.size(), 0);
@@ -263,6 +320,9 @@ std::string GpuTracer::trace(std::span<const Ray> rays, const GpuTraceRequest& r
                 if (h[3] == 0xfffffffeu)
                     return "ray " + std::to_string(first + i) +
                            ": the GPU traversal ran out of its step budget (a cut loop)";
+                if (h[3] == 0xfffffffdu)
+                    return "ray " + std::to_string(first + i) +
+                           ": the GPU kernel's stack overflowed";
                 Hit& o = out.hits[first + i];
                 if (h[3] != kInvalidId) {
                     std::memcpy(&o.t, &h[0], 4);

@@ -40,17 +40,19 @@ class GpuTracer {
     // Compiles the kernels in the current context. nullptr and error (with the shader log, its
     // file and line) when a kernel does not compile or the context lacks compute shaders.
     static std::unique_ptr<GpuTracer> create(std::string& error);
-    // The same for explicit sources of the common part and the BVH kernel (the tests of the
-    // error path); messages name them as render/shaders/trace_common.glsl and trace_bvh.glsl.
+    // The same with explicit sources of the common part and of every kernel (the tests of the
+    // error path; an empty `kernel`: each kernel's own); messages name the files and lines.
     static std::unique_ptr<GpuTracer> create_from(const std::string& common,
                                                   const std::string& kernel, std::string& error);
     ~GpuTracer();
     GpuTracer(const GpuTracer&) = delete;
     GpuTracer& operator=(const GpuTracer&) = delete;
 
-    // The traversals with a GPU kernel: BVH stack and stackless.
+    // The traversals with a GPU kernel: BVH stack and stackless, and the wide BVHs' reference
+    // ("scalar", whose order the SIMD kernels share); "bvh stack, bvh stackless, ...".
     static std::span<const Traversal> traversals();
     static bool has_kernel(Traversal t);
+    static std::string kernel_names();
 
     // Uploads the scene's triangles and the structure's arrays. An error (and nothing kept) when
     // the kind has no GPU kernel yet or an array exceeds GL_MAX_SHADER_STORAGE_BLOCK_SIZE (the

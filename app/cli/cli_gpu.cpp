@@ -10,18 +10,15 @@ namespace accelscope {
 void add_device_option(CLI::App& cmd, std::string& device) {
     cmd.add_option("--device", device,
                    "cpu, or gpu: trace with the GLSL compute kernels in an EGL context (bvh "
-                   "structure, stack or stackless traversal)")
+                   "stack or stackless, bvh4 / bvh8 scalar)")
         ->check(CLI::IsMember({"cpu", "gpu"}))
         ->capture_default_str();
 }
 
 std::string check_gpu_traversal(StructureKind kind, Traversal traversal) {
-    if (kind == StructureKind::Bvh && GpuTracer::has_kernel(traversal)) return {};
-    std::string names;
-    for (Traversal t : GpuTracer::traversals())
-        names += std::string(names.empty() ? "" : ", ") + traversal_name(t);
+    if (GpuTracer::has_kernel(traversal) && structure_of(traversal) == kind) return {};
     return std::string("--device gpu: no GPU kernel for ") + structure_name(kind) + " " +
-           traversal_name(traversal) + " (GPU kernels: bvh " + names + ")";
+           traversal_name(traversal) + " (GPU kernels: " + GpuTracer::kernel_names() + ")";
 }
 
 GpuSession::~GpuSession() {

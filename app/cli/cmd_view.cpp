@@ -300,7 +300,7 @@ void add_view_command(CLI::App& app, CommandResult& result) {
             if (EmbreeTracers::is_name(opts->tracer))
                 err = EmbreeTracers::unavailable(opts->tracer);
             else if (!parse_traversal(structure.kind, opts->tracer) &&
-                     !(GpuView::traversal_of(opts->tracer) && !gpu_names.empty()))
+                     !GpuView::traversal_of(structure.kind, opts->tracer))
                 err = "'" + opts->tracer + "' is not a tracer of --structure " +
                       structure_name(structure.kind) +
                       " (valid: " + traversal_names(structure.kind) + gpu_names +

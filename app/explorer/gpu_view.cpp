@@ -24,15 +24,14 @@ bool same_request(const RenderSettings& a, const RenderSettings& b) {
 
 std::vector<std::string> GpuView::names(StructureKind kind) {
     std::vector<std::string> v;
-    if (kind != StructureKind::Bvh) return v;
     for (Traversal t : GpuTracer::traversals())
-        v.push_back(kPrefix + std::string(traversal_name(t)));
+        if (structure_of(t) == kind) v.push_back(kPrefix + std::string(traversal_name(t)));
     return v;
 }
 
-std::optional<Traversal> GpuView::traversal_of(const std::string& name) {
+std::optional<Traversal> GpuView::traversal_of(StructureKind kind, const std::string& name) {
     for (Traversal t : GpuTracer::traversals())
-        if (name == kPrefix + std::string(traversal_name(t))) return t;
+        if (structure_of(t) == kind && name == kPrefix + std::string(traversal_name(t))) return t;
     return std::nullopt;
 }
 

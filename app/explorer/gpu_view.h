@@ -23,9 +23,10 @@ class GpuView {
     explicit GpuView(const Scene& scene) : scene_(scene) {}
 
     // The tracer names offered for a structure of `kind` ("gpu-stack", "gpu-stackless" for a
-    // BVH; none for kinds without kernels) and the traversal a name runs.
+    // BVH, "gpu-scalar" for BVH4/8: the wide reference traversal; none for kinds without
+    // kernels) and the traversal a name runs on that kind.
     static std::vector<std::string> names(StructureKind kind);
-    static std::optional<Traversal> traversal_of(const std::string& name);
+    static std::optional<Traversal> traversal_of(StructureKind kind, const std::string& name);
 
     // Traces the next pass of `settings` over `accel` (a new request starts at the coarsest;
     // `full_now`: the full-resolution pass at once, for headless screenshots). Returns the pass

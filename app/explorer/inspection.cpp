@@ -71,8 +71,7 @@ void Inspection::update(ExplorerState& state, SceneView& view, uint32_t width, u
     for (std::string& name : EmbreeTracers::names()) status.external_tracers.push_back(name);
     status.raytrace_note.clear();
     status.raytrace_info.clear();
-    if (const std::optional<Traversal> gpu = GpuView::traversal_of(tracer);
-        gpu && kind == StructureKind::Bvh) {
+    if (const std::optional<Traversal> gpu = GpuView::traversal_of(kind, tracer)) {
         if (update_gpu(state, settings, *gpu, wait_for_image)) return;
     } else {
         gpu_.reset();

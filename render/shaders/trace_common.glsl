@@ -33,6 +33,7 @@ bool g_neg[3];
 bool g_precise;
 float g_sx, g_sy, g_sz;
 uint g_box_tests = 0u, g_prim_tests = 0u;
+bool g_overflow = false;  // a kernel's stack was full: the ray is reported, never cut short
 
 // The closest hit so far.
 float g_t;
@@ -187,11 +188,11 @@ bool test_prim(uint prim) {
     return false;
 }
 
-// The result of ray i; `finished` false when the loop budget ran out (the ray is marked, not
-// silently dropped: prim 0xfffffffe).
+// The result of ray i; `finished` false when the loop budget ran out or the stack overflowed
+// (the ray is marked, not silently dropped: prim 0xfffffffe or 0xfffffffd).
 void store(uint i, bool finished) {
-    const uint prim = finished ? g_prim : 0xfffffffeu;
-    const bool hit = prim != kInvalid && finished;
+    const uint prim = g_overflow ? 0xfffffffdu : finished ? g_prim : 0xfffffffeu;
+    const bool hit = prim != kInvalid && finished && !g_overflow;
     hits[i] = uvec4(floatBitsToUint(hit ? g_t : uintBitsToFloat(0x7f800000u)),
                     floatBitsToUint(hit ? g_u : 0.0), floatBitsToUint(hit ? g_v : 0.0), prim);
     counts[i] = uvec2(g_box_tests, g_prim_tests);

@@ -1,8 +1,8 @@
 // `render --device gpu` and `bench --device gpu` (issue 16) on EGL surfaceless (llvmpipe here;
 // skipped where no context can be made): the GPU render's PNG is byte for byte the CPU's in every
-// mode, heatmaps included, for both GPU traversals; bench reports the GPU's figures with full
-// agreement with the CPU on hits and counts; structures and traversals without a kernel are usage
-// errors naming the kernels there are.
+// mode, heatmaps included, for every GPU kernel (BVH stack, stackless, BVH4 and BVH8); bench
+// reports the GPU's figures with full agreement with the CPU on hits and counts; structures and
+// traversals without a kernel are usage errors naming the kernels there are.
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -27,7 +27,8 @@ std::string bytes(const std::filesystem::path& p) {
 
 TEST(CliGpu, RenderOnTheGpuWritesTheCpusImage) {
     const TempDir dir;
-    for (const char* traversal : {"stack", "stackless"})
+    for (const char* traversal :
+         {"stack", "stackless", "scalar --structure bvh4", "scalar --structure bvh8"})
         for (const char* mode :
              {"shaded", "depth", "normal", "prim-id", "box-tests", "prim-tests"}) {
             SCOPED_TRACE(std::string(traversal) + " " + mode);
@@ -68,7 +69,8 @@ TEST(CliGpu, WithoutAKernelItIsAUsageError) {
         const RunResult r = run_accelscope(std::string("bench --device gpu ") + args);
         EXPECT_EQ(r.exit_code, 2) << r.output;
         EXPECT_NE(r.output.find("no GPU kernel for"), std::string::npos) << r.output;
-        EXPECT_NE(r.output.find("GPU kernels: bvh stack, stackless"), std::string::npos)
+        EXPECT_NE(r.output.find("GPU kernels: bvh stack, bvh stackless, bvh4 scalar, bvh8 scalar"),
+                  std::string::npos)
             << r.output;
     }
     const RunResult bad = run_accelscope("render --device tpu --out x.png");

@@ -1,6 +1,7 @@
 // The GPU tracer's compute kernels (render/gpu_tracer.h) on EGL surfaceless (llvmpipe here, skipped
 // where EGL is unavailable), against the CPU traversals on the same rays:
-//  - stack and stackless, closest and any hit: every ray's nearest primitive is the CPU's, t the
+//  - BVH stack and stackless, BVH4 and BVH8 (the wide reference order), closest and any hit:
+//    every ray's nearest primitive is the CPU's, t the
 //    CPU's within a relative 1e-6 (bit for bit where the GPU divides in IEEE, as llvmpipe does),
 //    and the per-ray box and primitive test counts are CountingObserver's for that traversal;
 //  - random rays, camera rays, diffuse bounces, rays with zero direction components and rays aimed
@@ -13,6 +14,7 @@
 #include "assets/load_scene.h"
 #include "assets/procedural.h"
 #include "core/accel/accel_build.h"
+#include "core/accel/structure_kinds.h"
 #include "core/bvh/build/build.h"
 #include "core/render/ray_gen.h"
 #include "gl_test_context.h"
@@ -52,16 +54,24 @@ class GpuTracerTest : public test::GlTest {
   protected:
     // Traces `rays` on the GPU and the CPU with every GPU kernel, closest and any hit.
     void check(const Scene& scene, const std::vector<Ray>& rays, const std::string& what) {
-        const Bvh bvh = build_bvh(scene, BvhBuildParams{});
-        const Accel accel = Accel::borrow(bvh);
+        for (StructureKind kind : {StructureKind::Bvh, StructureKind::Bvh4, StructureKind::Bvh8})
+            check(scene, rays, what, kind);
+    }
+    void check(const Scene& scene, const std::vector<Ray>& rays, const std::string& what,
+               StructureKind kind) {
+        AccelBuildParams params;
+        params.kind = kind;
+        const Accel accel = build_accel(scene, params);
         std::string error;
         const auto gpu = GpuTracer::create(error);
         ASSERT_NE(gpu, nullptr) << error;
         ASSERT_EQ(gpu->upload(scene, accel), "");
         const Triangle* tris = scene.triangles.data();
-        for (Traversal t : GpuTracer::traversals())
+        for (Traversal t : GpuTracer::traversals()) {
+            if (structure_of(t) != kind) continue;
             for (bool any : {false, true}) {
-                SCOPED_TRACE(what + ", " + traversal_name(t) + (any ? ", any hit" : ", closest"));
+                SCOPED_TRACE(what + ", " + structure_name(kind) + " " + traversal_name(t) +
+                             (any ? ", any hit" : ", closest"));
                 GpuTraceResult out;
                 ASSERT_EQ(gpu->trace(rays, {t, any}, out), "");
                 ASSERT_EQ(out.hits.size(), rays.size());
@@ -97,6 +107,7 @@ class GpuTracerTest : public test::GlTest {
                     EXPECT_EQ(exact_t, hits) << "llvmpipe divides in IEEE: t bit for bit";
                 }
             }
+        }
     }
 };
 
