@@ -88,6 +88,18 @@ void draw_view_panel(ViewState& v, const ViewStatus& status, bool has_selection,
             ImGui::TextDisabled("traced %.1f Mrays/s", status.raytrace_mrays);
         }
         if (!status.raytrace_info.empty()) ImGui::TextDisabled("%s", status.raytrace_info.c_str());
+        if (status.raytrace_gpu) {
+            ImGui::Checkbox("difference with the CPU", &v.raytrace_difference);
+            tooltip(
+                "the GPU's hits against the CPU's for the same rays: matching pixels dimmed, "
+                "another primitive red, t off by more than 1e-6 (relative) orange; click one "
+                "to step through its ray");
+            if (!status.raytrace_difference.empty()) {
+                ImGui::PushTextWrapPos(0.0f);
+                ImGui::TextUnformatted(status.raytrace_difference.c_str());
+                ImGui::PopTextWrapPos();
+            }
+        }
         if (!status.raytrace_note.empty()) {
             ImGui::PushTextWrapPos(0.0f);
             ImGui::TextColored(ImVec4(1, 0.85f, 0.2f, 1), "%s", status.raytrace_note.c_str());

@@ -25,6 +25,8 @@ struct ViewState {
     // the ISA of the SIMD kernels (none: auto).
     std::string raytrace_traversal;
     std::optional<Isa> raytrace_isa;
+    // GPU tracers: show the difference view (the GPU's hits against the CPU's, per pixel).
+    bool raytrace_difference = false;
 };
 
 struct ViewStatus {
@@ -43,7 +45,9 @@ struct ViewStatus {
     // and a line on why the chosen one is not the one tracing ("" when it is).
     std::vector<std::string> external_tracers;
     std::string raytrace_note;
-    std::string raytrace_info;  // a line about the tracer ("structure uploaded in 0.01 s")
+    std::string raytrace_info;        // a line about the tracer ("structure uploaded in 0.01 s")
+    bool raytrace_gpu = false;        // a GPU tracer traces the view (the difference view applies)
+    std::string raytrace_difference;  // the difference view's counts ("" when not shown)
 };
 
 }  // namespace accelscope

@@ -149,6 +149,9 @@ void add_view_command(CLI::App& app, CommandResult& result) {
                     "the kind's default), gpu-stack / gpu-stackless (a BVH's GLSL compute "
                     "kernels) or embree / embree8 (Embree 3's rtcIntersect1 / rtcIntersect8, in "
                     "a build with Embree)");
+    cmd->add_flag("--difference", e.difference,
+                  "with a gpu-* --tracer: the difference view, the GPU's hits against the CPU's "
+                  "per pixel");
     CLI::Option* stepper_pixel =
         cmd->add_option("--stepper-pixel", opts->stepper_pixel,
                         "X,Y: open the traversal stepper on the primary ray through this pixel of "
@@ -311,6 +314,15 @@ void add_view_command(CLI::App& app, CommandResult& result) {
                 return;
             }
             e.tracer = opts->tracer;
+        }
+        if (e.difference && !GpuView::traversal_of(structure.kind, opts->tracer)) {
+            std::cerr << "--difference needs a GPU --tracer of --structure "
+                      << structure_name(structure.kind) << " (";
+            const std::vector<std::string> names = GpuView::names(structure.kind);
+            for (size_t i = 0; i < names.size(); ++i) std::cerr << (i ? ", " : "") << names[i];
+            std::cerr << (names.empty() ? "none" : "") << ")\n";
+            result.exit_code = kExitUsage;
+            return;
         }
         const ThreadLimit limit(opts->threads);
         e.scene = opts->scene;

@@ -229,6 +229,7 @@ void Explorer::init_state(const Scene& scene) {
     s.layout.hidden = o_.hide_panels;
     s.view.raytrace_isa = forced_isa();  // `view --isa`: the View panel shows what was forced
     s.view.raytrace_traversal = o_.tracer;
+    s.view.raytrace_difference = o_.difference;
     if (!restore_error_.empty()) s.log.error(restore_error_);
     s.log.info("loaded " + s.scene.name + ", " + std::to_string(scene.size()) + " triangles");
     s.build.next.bvh = o_.params;
@@ -461,8 +462,15 @@ bool Explorer::frame(uint32_t index) {
     if (gpu_.window) {
         handle_camera_input(view.camera(), view_rect_, state_.view.fly_camera);
         uint32_t x, y;
-        if (view_clicked(view_rect_, x, y) && !ses.stepper().handle_click(state_, view, x, y, w, h))
-            ses.inspection().pick(state_, view, x, y, w, h);
+        if (view_clicked(view_rect_, x, y)) {
+            if (ses.inspection().mismatch_at(state_, x, y, w, h)) {
+                // A mismatch of the difference view: its ray in the stepper.
+                state_.layout.set_open(PanelId::Stepper, true);
+                ses.stepper().pick_pixel(state_, view, x, y, w, h);
+            } else if (!ses.stepper().handle_click(state_, view, x, y, w, h)) {
+                ses.inspection().pick(state_, view, x, y, w, h);
+            }
+        }
     }
     bool screenshot = false;
     shortcuts(screenshot);

@@ -70,6 +70,7 @@ struct ExplorerOptions {
     uint32_t select_node = kInvalidId;   // node selected in the first structure (tree, inspector)
     std::optional<RenderMode> raytrace;  // start in the ray-traced view, in this mode
     std::string tracer;  // `view --tracer`: the ray-traced view's tracer (empty: kind's default)
+    bool difference = false;  // `view --difference`: a GPU tracer's difference view
     StepperStart stepper;
     HybridStart hybrid;
     // Measurement: at the second frame turn auto-rebuild on and change K_T as a user would in the

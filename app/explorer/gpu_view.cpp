@@ -1,5 +1,8 @@
 #include "app/explorer/gpu_view.h"
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 #include <cstdio>
 
@@ -35,6 +38,18 @@ std::optional<Traversal> GpuView::traversal_of(StructureKind kind, const std::st
     return std::nullopt;
 }
 
+void GpuView::set_difference(bool on) {
+    if (on == difference_) return;
+    difference_ = on;
+    diff_.reset();
+    if (last_) next_pass_ = std::size(RaytraceJob::kPassScales) - 1;  // the full pass again
+}
+
+bool GpuView::mismatch_at(uint32_t x, uint32_t y, uint32_t w, uint32_t h) const {
+    if (!diff_ || w != diff_width_ || h != diff_height_ || x >= w || y >= h) return false;
+    return diff_->mismatch[size_t(y) * w + x] != HitMismatch::None;
+}
+
 bool GpuView::done() const { return last_ && next_pass_ >= std::size(RaytraceJob::kPassScales); }
 
 std::optional<RaytracePass> GpuView::update(const Accel& accel, const RenderSettings& settings,
@@ -64,6 +79,7 @@ std::optional<RaytracePass> GpuView::update(const Accel& accel, const RenderSett
     if (!last_ || !same_request(*last_, settings)) {
         last_ = settings;
         next_pass_ = 0;
+        diff_.reset();
     }
     constexpr size_t kPasses = std::size(RaytraceJob::kPassScales);
     if (full_now) next_pass_ = kPasses - 1;
@@ -90,7 +106,24 @@ std::optional<RaytracePass> GpuView::update(const Accel& accel, const RenderSett
     kernel_ = std::string("gpu ") + traversal_name(settings.traversal) + " on " +
               (renderer ? renderer : "the GPU");
     // Mrays/s of the View panel: the tracing itself (timer queries or glFinish).
-    return RaytracePass{render_samples(scene_, pass, samples, out.gpu_seconds()), scale};
+    RaytracePass done{render_samples(scene_, pass, samples, out.gpu_seconds()), scale};
+    if (difference_ && scale == 1) {
+        // The same rays through the CPU's default traversal of the kind, on all threads.
+        const Traversal cpu = default_traversal(accel.kind());
+        compared_with_ = traversal_name(cpu);
+        std::vector<Hit> cpu_hits(rays.size());
+        const Triangle* tris = scene_.triangles.data();
+        tbb::parallel_for(tbb::blocked_range<size_t>(0, rays.size(), 4096),
+                          [&](const tbb::blocked_range<size_t>& r) {
+                              intersect_closest_batch(accel, cpu, tris, rays.data() + r.begin(),
+                                                      cpu_hits.data() + r.begin(), r.size());
+                          });
+        diff_ = compare_hits(out.hits, cpu_hits, done.result.image);
+        diff_width_ = pass.width;
+        diff_height_ = pass.height;
+        done.result.image = diff_->image;
+    }
+    return done;
 }
 
 }  // namespace accelscope

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/accel/accel.h"
+#include "core/render/hit_difference.h"
 #include "core/render/raytrace_job.h"
 #include "core/render/render_settings.h"
 #include "core/scene/scene.h"
@@ -40,6 +41,15 @@ class GpuView {
     double upload_seconds() const { return upload_seconds_; }
     bool done() const;  // the full-resolution pass of the current request is shown
 
+    // The difference view: the full-resolution pass also traced by the CPU's default traversal
+    // of the kind and shown as compare_hits' image. Changing it traces the last pass again.
+    void set_difference(bool on);
+    // The last difference (nullptr: none shown) and whether view pixel (x, y) of a w x h view
+    // is a mismatch there (a click on one opens its ray in the stepper).
+    const HitDifference* difference() const { return diff_ ? &*diff_ : nullptr; }
+    bool mismatch_at(uint32_t x, uint32_t y, uint32_t w, uint32_t h) const;
+    const char* compared_with() const { return compared_with_; }
+
   private:
     const Scene& scene_;
     std::unique_ptr<GpuTracer> tracer_;
@@ -49,6 +59,10 @@ class GpuView {
     std::optional<RenderSettings> last_;
     size_t next_pass_ = 0;  // index into RaytraceJob::kPassScales
     std::string kernel_;
+    bool difference_ = false;
+    std::optional<HitDifference> diff_;
+    uint32_t diff_width_ = 0, diff_height_ = 0;
+    const char* compared_with_ = "";
 };
 
 }  // namespace accelscope

@@ -71,6 +71,8 @@ void Inspection::update(ExplorerState& state, SceneView& view, uint32_t width, u
     for (std::string& name : EmbreeTracers::names()) status.external_tracers.push_back(name);
     status.raytrace_note.clear();
     status.raytrace_info.clear();
+    status.raytrace_gpu = false;
+    status.raytrace_difference.clear();
     if (const std::optional<Traversal> gpu = GpuView::traversal_of(kind, tracer)) {
         if (update_gpu(state, settings, *gpu, wait_for_image)) return;
     } else {
@@ -129,6 +131,7 @@ bool Inspection::update_gpu(ExplorerState& state, RenderSettings settings, Trave
                             bool wait_for_image) {
     ViewStatus& status = state.view_status;
     settings.traversal = traversal;
+    gpu_.set_difference(state.view.raytrace_difference);
     std::string error;
     std::optional<RaytracePass> pass =
         gpu_.update(state.active.accel, settings, wait_for_image, state.log, error);
@@ -145,9 +148,26 @@ bool Inspection::update_gpu(ExplorerState& state, RenderSettings settings, Trave
     char upload[64];
     std::snprintf(upload, sizeof upload, "structure uploaded in %.4f s", gpu_.upload_seconds());
     status.raytrace_info = upload;
+    status.raytrace_gpu = true;
+    if (const HitDifference* d = gpu_.difference()) {
+        char line[200];
+        std::snprintf(line, sizeof line,
+                      "against the CPU's %s: %llu of %zu pixels hit another primitive, %llu "
+                      "differ in t by more than %g (relative)",
+                      gpu_.compared_with(), static_cast<unsigned long long>(d->prim_mismatches),
+                      d->mismatch.size(), static_cast<unsigned long long>(d->t_mismatches),
+                      double(d->t_rel_eps));
+        status.raytrace_difference = line;
+    }
     status.raytrace_running = !gpu_.done();
     status.raytrace_progress = gpu_.done() ? 1.0 : 0.5;
     return true;
+}
+
+bool Inspection::mismatch_at(const ExplorerState& state, uint32_t x, uint32_t y, uint32_t width,
+                             uint32_t height) const {
+    return state.view.raytrace && state.view_status.raytrace_gpu &&
+           state.view.raytrace_difference && gpu_.mismatch_at(x, y, width, height);
 }
 
 uint32_t Inspection::pick(ExplorerState& state, const SceneView& view, uint32_t x, uint32_t y,
@@ -193,6 +213,8 @@ void Inspection::report(const ExplorerState& state) const {
     else
         std::printf("raytraced  %s, no image yet\n", render_mode_name(state.view.raytrace_mode));
     if (!st.raytrace_note.empty()) std::printf("tracer     %s\n", st.raytrace_note.c_str());
+    if (!st.raytrace_difference.empty())
+        std::printf("difference %s\n", st.raytrace_difference.c_str());
 }
 
 }  // namespace accelscope

@@ -33,6 +33,9 @@ class Inspection {
     // The frame's 3D view: the ray-traced image with the boxes over it, or the raster view.
     void draw(const ExplorerState& state, const SceneView& view, uint32_t width,
               uint32_t height) const;
+    // Whether view pixel (x, y) is a mismatch of the GPU tracer's difference view.
+    bool mismatch_at(const ExplorerState& state, uint32_t x, uint32_t y, uint32_t width,
+                     uint32_t height) const;
     // The summary lines of a run: the selected node and the ray-traced view.
     void report(const ExplorerState& state) const;
 

@@ -76,3 +76,26 @@ TEST(CliGpu, WithoutAKernelItIsAUsageError) {
     const RunResult bad = run_accelscope("render --device tpu --out x.png");
     EXPECT_EQ(bad.exit_code, 2) << bad.output;
 }
+
+// The explorer's GPU tracers (headless): the view is traced by the kernel named, and the
+// difference view counts no mismatch against the CPU (llvmpipe computes what the CPU does).
+TEST(CliGpu, ViewTracesOnTheGpuWithADifferenceView) {
+    const TempDir dir;
+    for (const char* args :
+         {"--tracer gpu-stack", "--tracer gpu-stackless", "--structure bvh8 --tracer gpu-scalar"}) {
+        SCOPED_TRACE(args);
+        const RunResult r = run_accelscope(
+            std::string("view --headless --width 320 --height 200 --raytrace prim-id ") + args +
+            " --difference --screenshot " + quoted(dir / "v.png"));
+        if (r.exit_code == 1 && r.output.find("EGL") != std::string::npos) GTEST_SKIP() << r.output;
+        ASSERT_EQ(r.exit_code, 0) << r.output;
+        EXPECT_NE(r.output.find("kernel gpu "), std::string::npos) << r.output;
+        EXPECT_NE(r.output.find("pixels hit another primitive"), std::string::npos) << r.output;
+        EXPECT_NE(r.output.find(": 0 of "), std::string::npos) << r.output;
+        EXPECT_NE(r.output.find(", 0 differ in t"), std::string::npos) << r.output;
+        EXPECT_NE(r.output.find("gl errors  0"), std::string::npos) << r.output;
+    }
+    const RunResult bad = run_accelscope("view --headless --difference --tracer stack");
+    EXPECT_EQ(bad.exit_code, 2) << bad.output;
+    EXPECT_NE(bad.output.find("--difference needs a GPU --tracer"), std::string::npos);
+}

@@ -1,0 +1,38 @@
+#!/usr/bin/env bash
+# Every GPU figure of the GPU tracer in one run (for a machine with a GPU and EGL; llvmpipe works
+# too, slowly): bench --device gpu at 1920x1080 on Sponza (benchmark camera and inside) and the
+# 871k dragon, primary and diffuse rays, every GPU kernel; prints Mrays/s (GPU time and wall),
+# the agreement with the CPU and the GL renderer. Usage: scripts/measure-gpu.sh [BUILD_DIR]
+set -euo pipefail
+BIN=${1:-build}/bin/accelscope
+S=$(cd "$(dirname "$0")/../.." && pwd)/shared/scenes
+OUT=$(mktemp -d)
+trap 'rm -rf "$OUT"' EXIT
+SCENES=(
+    "sponza|$S/architectural/dabrovic-sponza/sponza.obj|"
+    "sponza-inside|$S/architectural/dabrovic-sponza/sponza.obj|-12,3,0,12,5,0,70"
+    "dragon|$S/scanned/dragon_vrip.ply|"
+)
+KERNELS=("bvh stack" "bvh stackless" "bvh4 scalar" "bvh8 scalar")
+printf "%-14s %-8s %-14s %10s %10s %9s %9s  %s\n" scene rays kernel "gpu Mr/s" "wall Mr/s" \
+    agree counts renderer
+for entry in "${SCENES[@]}"; do
+    IFS='|' read -r name scene camera <<<"$entry"
+    [ -f "$scene" ] || { echo "missing $scene" >&2; continue; }
+    for rays in primary diffuse; do
+        for k in "${KERNELS[@]}"; do
+            read -r structure traversal <<<"$k"
+            "$BIN" bench "$scene" --structure "$structure" --traversal "$traversal" \
+                --rays "$rays" --width 1920 --height 1080 --repeat 3 --device gpu \
+                ${camera:+--camera "$camera"} --json "$OUT/r.json" >/dev/null 2>"$OUT/err" ||
+                { echo "failed: $name $rays $k: $(tail -1 "$OUT/err")" >&2; continue; }
+            python3 - "$OUT/r.json" "$name" "$rays" "$k" <<'PY'
+import json, sys
+j = json.load(open(sys.argv[1]))
+print(f"{sys.argv[2]:14} {sys.argv[3]:8} {sys.argv[4]:14} {j['mrays_per_s']:10.1f} "
+      f"{j['mrays_per_s_wall']:10.1f} {j['agreement_cpu']:9.6f} {j['counts_agreement_cpu']:9.6f}"
+      f"  {j['gpu_renderer']} ({j['gpu_timed_by']})")
+PY
+        done
+    done
+done
