@@ -8,10 +8,12 @@
 #include "core/accel/structure_kinds.h"
 #include "core/geometry/slab_scale.h"
 #include "core/geometry/triangle.h"
+#include "core/grid/grid.h"
 #include "core/wide/wide_bvh.h"
 #include "render/gl.h"
 #include "render/shaders/trace_bvh.glsl.h"
 #include "render/shaders/trace_common.glsl.h"
+#include "render/shaders/trace_grid.glsl.h"
 #include "render/shaders/trace_wide.glsl.h"
 
 namespace accelscope {
@@ -43,11 +45,13 @@ const KernelRow kKernels[] = {
      shaders::k_trace_wide, "#define WIDTH 4\n#define STACK_SIZE 121\n", 4},
     {Traversal::Bvh8Scalar, StructureKind::Bvh8, "render/shaders/trace_wide.glsl",
      shaders::k_trace_wide, "#define WIDTH 8\n#define STACK_SIZE 169\n", 8},
+    {Traversal::GridDda, StructureKind::Grid, "render/shaders/trace_grid.glsl",
+     shaders::k_trace_grid, "", 0},
 };
 static_assert(kWideStack4 == 121 && kWideStack8 == 169, "the STACK_SIZE defines above");
 
 const Traversal kTraversals[] = {Traversal::Stack, Traversal::Stackless, Traversal::Bvh4Scalar,
-                                 Traversal::Bvh8Scalar};
+                                 Traversal::Bvh8Scalar, Traversal::GridDda};
 
 const KernelRow* row_of(Traversal t) {
     for (const KernelRow& r : kKernels)
@@ -248,8 +252,11 @@ std::string GpuTracer::upload(const Scene& scene, const Accel& accel, double* se
     if (!accel.empty())
         for (const GpuArray& a : adapter_of(accel.kind()).gpu_arrays(accel)) {
             const std::string n = a.name;
-            // The wide kernels read their blocks where the binary one reads parents.
-            const Buffer to = n == "nodes" ? kNodes : n == "prim_index" ? kPrimIndex : kParents;
+            // The second array of a kind (parents, blocks, a grid's references) goes where the
+            // binary BVH's parents go; a grid's cell offsets where the nodes go.
+            const Buffer to = n == "nodes" || n == "cell_start" ? kNodes
+                              : n == "prim_index"               ? kPrimIndex
+                                                                : kParents;
             uploads.push_back({a.name, a.data, a.bytes, to});
         }
     for (const Upload& u : uploads)
@@ -285,6 +292,13 @@ std::string GpuTracer::trace(std::span<const Ray> rays, const GpuTraceRequest& r
         glUseProgram(p.id);
         glUniform1i(p.any, request.any_hit ? 1 : 0);
         glUniform1f(p.far_scale, kSlabFarScale);
+        if (const Grid* g = structure_.get<Grid>()) {  // the grid's frame, bit-exact
+            glUniform3fv(glGetUniformLocation(p.id, "u_grid_min"), 1, &g->bounds.min[0]);
+            glUniform3fv(glGetUniformLocation(p.id, "u_grid_max"), 1, &g->bounds.max[0]);
+            glUniform3uiv(glGetUniformLocation(p.id, "u_grid_res"), 1, &g->res[0]);
+            glUniform3fv(glGetUniformLocation(p.id, "u_cell_size"), 1, &g->cell_size[0]);
+            glUniform3fv(glGetUniformLocation(p.id, "u_inv_cell_size"), 1, &g->inv_cell_size[0]);
+        }
         for (int b = 0; b < kBufferCount; ++b)
             glBindBufferBase(GL_SHADER_STORAGE_BUFFER, GLuint(b), buffers_[b]);
         std::vector<GpuRay> packed;

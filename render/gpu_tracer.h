@@ -48,8 +48,8 @@ class GpuTracer {
     GpuTracer(const GpuTracer&) = delete;
     GpuTracer& operator=(const GpuTracer&) = delete;
 
-    // The traversals with a GPU kernel: BVH stack and stackless, and the wide BVHs' reference
-    // ("scalar", whose order the SIMD kernels share); "bvh stack, bvh stackless, ...".
+    // The traversals with a GPU kernel: BVH stack and stackless, the wide BVHs' reference
+    // ("scalar", whose order the SIMD kernels share) and the grid's dda; "bvh stack, ...".
     static std::span<const Traversal> traversals();
     static bool has_kernel(Traversal t);
     static std::string kernel_names();

@@ -10,7 +10,7 @@ namespace accelscope {
 void add_device_option(CLI::App& cmd, std::string& device) {
     cmd.add_option("--device", device,
                    "cpu, or gpu: trace with the GLSL compute kernels in an EGL context (bvh "
-                   "stack or stackless, bvh4 / bvh8 scalar)")
+                   "stack or stackless, bvh4 / bvh8 scalar, grid dda)")
         ->check(CLI::IsMember({"cpu", "gpu"}))
         ->capture_default_str();
 }

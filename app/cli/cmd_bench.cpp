@@ -277,7 +277,8 @@ int run_bench(const BenchOptions& o) {
         for (const Hit& h : gpu_hits)
             if (h.valid()) ++g.hits, g.checksum_t += double(h.t);
         const double agree = agreement(ours_hits, gpu_hits);
-        uint64_t counts_equal = 0;
+        uint64_t counts_equal = 0, gpu_box = 0, gpu_prim = 0;
+        for (size_t i = 0; i < n; ++i) gpu_box += out.box_tests[i], gpu_prim += out.prim_tests[i];
         // Counts of the GPU pass against a CPU counting pass of the same traversal.
         {
             const Triangle* tris = scene->triangles.data();
@@ -300,6 +301,8 @@ int run_bench(const BenchOptions& o) {
             "gpu agreement      %.6f with the cpu (same nearest triangle, or both miss), "
             "counts equal on %.6f\n",
             agree, n ? double(counts_equal) / double(n) : 1.0);
+        std::printf("gpu per ray        %.2f box tests, %.2f triangle tests\n",
+                    double(gpu_box) * per_ray, double(gpu_prim) * per_ray);
         j["cpu"] = summary_to_json(ours);
         j["device"] = "gpu";
         j["gpu_renderer"] = session->renderer;
@@ -312,6 +315,8 @@ int run_bench(const BenchOptions& o) {
         j["checksum_t"] = g.checksum_t;
         j["agreement_cpu"] = agree;
         j["counts_agreement_cpu"] = n ? double(counts_equal) / double(n) : 1.0;
+        j["gpu_box_tests_per_ray"] = double(gpu_box) * per_ray;
+        j["gpu_prim_tests_per_ray"] = double(gpu_prim) * per_ray;
         compared = &gpu_hits;
         compared_mrays = g.mrays_per_s;
     } else {

@@ -27,10 +27,14 @@ std::string bytes(const std::filesystem::path& p) {
 
 TEST(CliGpu, RenderOnTheGpuWritesTheCpusImage) {
     const TempDir dir;
-    for (const char* traversal :
-         {"stack", "stackless", "scalar --structure bvh4", "scalar --structure bvh8"})
+    for (const char* traversal : {"stack", "stackless", "scalar --structure bvh4",
+                                  "scalar --structure bvh8", "dda --structure grid"})
         for (const char* mode :
              {"shaded", "depth", "normal", "prim-id", "box-tests", "prim-tests"}) {
+            // The grid kernel's mailbox is smaller than the CPU's: its primitive tests differ.
+            if (std::string(traversal).find("grid") != std::string::npos &&
+                std::string(mode) == "prim-tests")
+                continue;
             SCOPED_TRACE(std::string(traversal) + " " + mode);
             const std::string common = std::string("render --width 96 --height 64 --mode ") + mode +
                                        " --traversal " + traversal + " --out ";

@@ -1,6 +1,7 @@
 // The GPU tracer's compute kernels (render/gpu_tracer.h) on EGL surfaceless (llvmpipe here, skipped
 // where EGL is unavailable), against the CPU traversals on the same rays:
-//  - BVH stack and stackless, BVH4 and BVH8 (the wide reference order), closest and any hit:
+//  - BVH stack and stackless, BVH4 and BVH8 (the wide reference order), grid DDA, closest and
+//    any hit:
 //    every ray's nearest primitive is the CPU's, t the
 //    CPU's within a relative 1e-6 (bit for bit where the GPU divides in IEEE, as llvmpipe does),
 //    and the per-ray box and primitive test counts are CountingObserver's for that traversal;
@@ -54,7 +55,8 @@ class GpuTracerTest : public test::GlTest {
   protected:
     // Traces `rays` on the GPU and the CPU with every GPU kernel, closest and any hit.
     void check(const Scene& scene, const std::vector<Ray>& rays, const std::string& what) {
-        for (StructureKind kind : {StructureKind::Bvh, StructureKind::Bvh4, StructureKind::Bvh8})
+        for (StructureKind kind :
+             {StructureKind::Bvh, StructureKind::Bvh4, StructureKind::Bvh8, StructureKind::Grid})
             check(scene, rays, what, kind);
     }
     void check(const Scene& scene, const std::vector<Ray>& rays, const std::string& what,
@@ -96,8 +98,12 @@ class GpuTracerTest : public test::GlTest {
                             wrong_t += std::abs(g.t - ref.t) > 1e-6f * std::abs(ref.t);
                         }
                     }
+                    // The grid kernel's mailbox is a ring of 8 (trace_grid.glsl): a
+                    // triangle met again beyond it is tested again, never skipped.
                     wrong_counts +=
-                        out.box_tests[i] != c.box_tests || out.prim_tests[i] != c.prim_tests;
+                        out.box_tests[i] != c.box_tests ||
+                        (kind == StructureKind::Grid ? out.prim_tests[i] < c.prim_tests
+                                                     : out.prim_tests[i] != c.prim_tests);
                 }
                 EXPECT_EQ(wrong_prim, 0u);
                 EXPECT_EQ(wrong_t, 0u);
@@ -156,10 +162,10 @@ TEST_F(GpuTracerTest, ErrorsAreMessagesNotCrashes) {
     const std::vector<Ray> rays(4, Ray{});
     EXPECT_EQ(gpu->trace(rays, {}, out), "nothing uploaded to the GPU tracer");
     const Scene scene = make_default_scene();
-    AccelBuildParams grid;
-    grid.kind = StructureKind::Grid;
-    const Accel g = build_accel(scene, grid);
-    EXPECT_NE(gpu->upload(scene, g).find("grid has none yet"), std::string::npos);
+    AccelBuildParams kd;
+    kd.kind = StructureKind::Kdtree;
+    const Accel k = build_accel(scene, kd);
+    EXPECT_NE(gpu->upload(scene, k).find("kdtree has none yet"), std::string::npos);
     const Bvh bvh = build_bvh(scene, BvhBuildParams{});
     ASSERT_EQ(gpu->upload(scene, Accel::borrow(bvh)), "");
     EXPECT_NE(gpu->trace(rays, {Traversal::StackAxis, false}, out).find("has no GPU kernel"),
