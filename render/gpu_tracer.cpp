@@ -61,6 +61,20 @@ const KernelRow* row_of(Traversal t) {
 
 enum Buffer { kRays, kTris, kNodes, kParents, kPrimIndex, kHits, kCounts, kBufferCount };
 
+constexpr uint32_t kCutLoop = 0xfffffffeu, kStackFull = 0xfffffffdu;
+
+// The ray indices of a w-wide image in 8 x 8 tiles, tile rows top to bottom.
+std::vector<uint32_t> tile_order(size_t n, uint32_t w) {
+    const uint32_t h = uint32_t(n / w);
+    std::vector<uint32_t> order;
+    order.reserve(n);
+    for (uint32_t ty = 0; ty < h; ty += 8)
+        for (uint32_t tx = 0; tx < w; tx += 8)
+            for (uint32_t y = ty; y < std::min(h, ty + 8); ++y)
+                for (uint32_t x = tx; x < std::min(w, tx + 8); ++x) order.push_back(y * w + x);
+    return order;
+}
+
 // A ray as the kernels read it (trace_common.glsl's GpuRay): the CPU's per-ray constants.
 struct GpuRay {
     float org_tmin[4], dir_tmax[4], inv_flags[4], shear[4];
@@ -125,6 +139,24 @@ std::unique_ptr<GpuTracer::Program> build(const std::string& defines, const std:
                                           std::string& error);
 
 }  // namespace
+
+const char* gpu_schedule_name(GpuSchedule s) {
+    switch (s) {
+        case GpuSchedule::Rows:
+            return "rows";
+        case GpuSchedule::Tiles:
+            return "tiles";
+    }
+    return "?";
+}
+
+std::optional<GpuSchedule> parse_gpu_schedule(std::string_view name) {
+    for (GpuSchedule s : {GpuSchedule::Rows, GpuSchedule::Tiles})
+        if (name == gpu_schedule_name(s)) return s;
+    return std::nullopt;
+}
+
+const char* GpuTracer::common_source() { return shaders::k_trace_common; }
 
 std::unique_ptr<GpuTracer> GpuTracer::create(std::string& error) {
     return create_from(shaders::k_trace_common, "", error);
@@ -283,6 +315,27 @@ std::string GpuTracer::trace(std::span<const Ray> rays, const GpuTraceRequest& r
         return std::string("traversal '") + traversal_name(request.traversal) +
                "' has no GPU kernel for the uploaded " + structure_name(structure_.kind()) +
                " (GPU kernels: " + kernel_names() + ")";
+    if (request.schedule == GpuSchedule::Tiles) {
+        // Rays in tile order, traced as rows, results put back in the caller's order.
+        if (request.image_width == 0 || rays.size() % request.image_width != 0)
+            return "the tiles schedule needs the rays of an image (image_width)";
+        const std::vector<uint32_t> order = tile_order(rays.size(), request.image_width);
+        std::vector<Ray> tiled(rays.size());
+        for (size_t i = 0; i < order.size(); ++i) tiled[i] = rays[order[i]];
+        GpuTraceRequest rows = request;
+        rows.schedule = GpuSchedule::Rows;
+        GpuTraceResult t;
+        if (std::string err = trace(tiled, rows, t); !err.empty()) return err;
+        out = t;
+        for (size_t i = 0; i < order.size(); ++i) {
+            out.hits[order[i]] = t.hits[i];
+            out.box_tests[order[i]] = t.box_tests[i];
+            out.prim_tests[order[i]] = t.prim_tests[i];
+        }
+        out.wall_seconds =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        return {};
+    }
     const Program& p = *programs_[size_t(k - std::begin(kKernels))];
     out.hits.assign(rays.size(), Hit{});
     out.box_tests.assign(rays.size(), 0);
@@ -311,11 +364,12 @@ std::string GpuTracer::trace(std::span<const Ray> rays, const GpuTraceRequest& r
                               GL_STREAM_DRAW);
             glNamedBufferData(buffers_[kHits], GLsizeiptr(n * 16), nullptr, GL_STREAM_READ);
             glNamedBufferData(buffers_[kCounts], GLsizeiptr(n * 8), nullptr, GL_STREAM_READ);
+            const GLuint groups = GLuint((n + 63) / 64);
             glUniform1ui(p.count, GLuint(n));
             glFinish();  // the uploads are not timed
             const auto dispatched = std::chrono::steady_clock::now();
             glBeginQuery(GL_TIME_ELAPSED, query_);
-            glDispatchCompute(GLuint((n + 63) / 64), 1, 1);
+            glDispatchCompute(groups, 1, 1);
             glEndQuery(GL_TIME_ELAPSED);
             glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
             glFinish();
@@ -331,10 +385,11 @@ std::string GpuTracer::trace(std::span<const Ray> rays, const GpuTraceRequest& r
             out.timer_seconds += double(ns) * 1e-9;
             for (size_t i = 0; i < n; ++i) {
                 const uint32_t* h = &hits[4 * i];
-                if (h[3] == 0xfffffffeu)
+                if (h[3] == kCutLoop)
                     return "ray " + std::to_string(first + i) +
-                           ": the GPU traversal ran out of its step budget (a cut loop)";
-                if (h[3] == 0xfffffffdu)
+                           ": the GPU traversal ran out of its step budget, or a shader loop was "
+                           "cut (llvmpipe's loop budget)";
+                if (h[3] == kStackFull)
                     return "ray " + std::to_string(first + i) +
                            ": the GPU kernel's stack overflowed";
                 Hit& o = out.hits[first + i];

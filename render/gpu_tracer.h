@@ -7,8 +7,10 @@
 // (EGL surfaceless for the CLI and tests, the window's in the explorer).
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "core/accel/accel.h"
@@ -18,10 +20,19 @@
 
 namespace accelscope {
 
+// How rays are handed to invocations: in the ray array's order (an image's rows), or in 8 x 8
+// pixel tiles of an image `image_width` rays wide, so a workgroup's rays are neighbours.
+enum class GpuSchedule : uint8_t { Rows, Tiles };
+
 struct GpuTraceRequest {
     Traversal traversal = Traversal::Stack;
     bool any_hit = false;  // any hit: hits[i].prim is the first primitive found, or none
+    GpuSchedule schedule = GpuSchedule::Rows;
+    uint32_t image_width = 0;  // Tiles: the rays are an image this wide, row-major
 };
+
+const char* gpu_schedule_name(GpuSchedule s);  // "rows", "tiles"
+std::optional<GpuSchedule> parse_gpu_schedule(std::string_view name);
 
 struct GpuTraceResult {
     std::vector<Hit> hits;
@@ -44,6 +55,7 @@ class GpuTracer {
     // error path; an empty `kernel`: each kernel's own); messages name the files and lines.
     static std::unique_ptr<GpuTracer> create_from(const std::string& common,
                                                   const std::string& kernel, std::string& error);
+    static const char* common_source();  // render/shaders/trace_common.glsl
     ~GpuTracer();
     GpuTracer(const GpuTracer&) = delete;
     GpuTracer& operator=(const GpuTracer&) = delete;
@@ -73,7 +85,7 @@ class GpuTracer {
 
   private:
     GpuTracer() = default;
-    std::vector<std::unique_ptr<Program>> programs_;  // one per traversals() entry
+    std::vector<std::unique_ptr<Program>> programs_;  // one per kernel row
     unsigned buffers_[7] = {};  // rays, tris, nodes, parents, prim_index, hits, counts
     unsigned query_ = 0;
     Accel structure_;

@@ -13,8 +13,8 @@ SCENES=(
     "sponza-inside|$S/architectural/dabrovic-sponza/sponza.obj|-12,3,0,12,5,0,70"
     "dragon|$S/scanned/dragon_vrip.ply|"
 )
-KERNELS=("bvh stack" "bvh stackless" "bvh4 scalar" "bvh8 scalar")
-printf "%-14s %-8s %-14s %10s %10s %9s %9s  %s\n" scene rays kernel "gpu Mr/s" "wall Mr/s" \
+KERNELS=("bvh stack" "bvh stackless" "bvh4 scalar" "bvh8 scalar" "grid dda")
+printf "%-14s %-8s %-20s %10s %10s %9s %9s  %s\n" scene rays kernel "gpu Mr/s" "wall Mr/s" \
     agree counts renderer
 for entry in "${SCENES[@]}"; do
     IFS='|' read -r name scene camera <<<"$entry"
@@ -22,17 +22,21 @@ for entry in "${SCENES[@]}"; do
     for rays in primary diffuse; do
         for k in "${KERNELS[@]}"; do
             read -r structure traversal <<<"$k"
-            "$BIN" bench "$scene" --structure "$structure" --traversal "$traversal" \
-                --rays "$rays" --width 1920 --height 1080 --repeat 3 --device gpu \
-                ${camera:+--camera "$camera"} --json "$OUT/r.json" >/dev/null 2>"$OUT/err" ||
-                { echo "failed: $name $rays $k: $(tail -1 "$OUT/err")" >&2; continue; }
-            python3 - "$OUT/r.json" "$name" "$rays" "$k" <<'PY'
+            for schedule in rows tiles; do
+                [ "$schedule" = tiles ] && [ "$rays" != primary ] && continue
+                "$BIN" bench "$scene" --structure "$structure" --traversal "$traversal" \
+                    --rays "$rays" --width 1920 --height 1080 --repeat 3 --device gpu \
+                    --gpu-schedule "$schedule" ${camera:+--camera "$camera"} \
+                    --json "$OUT/r.json" >/dev/null 2>"$OUT/err" ||
+                    { echo "failed: $name $rays $k $schedule: $(tail -1 "$OUT/err")" >&2; continue; }
+                python3 - "$OUT/r.json" "$name" "$rays" "$k $schedule" <<'PY'
 import json, sys
 j = json.load(open(sys.argv[1]))
-print(f"{sys.argv[2]:14} {sys.argv[3]:8} {sys.argv[4]:14} {j['mrays_per_s']:10.1f} "
+print(f"{sys.argv[2]:14} {sys.argv[3]:8} {sys.argv[4]:20} {j['mrays_per_s']:10.1f} "
       f"{j['mrays_per_s_wall']:10.1f} {j['agreement_cpu']:9.6f} {j['counts_agreement_cpu']:9.6f}"
       f"  {j['gpu_renderer']} ({j['gpu_timed_by']})")
 PY
+            done
         done
     done
 done

@@ -7,11 +7,16 @@
 
 namespace accelscope {
 
-void add_device_option(CLI::App& cmd, std::string& device) {
+void add_device_options(CLI::App& cmd, std::string& device, std::string& schedule) {
     cmd.add_option("--device", device,
                    "cpu, or gpu: trace with the GLSL compute kernels in an EGL context (bvh "
                    "stack or stackless, bvh4 / bvh8 scalar, grid dda)")
         ->check(CLI::IsMember({"cpu", "gpu"}))
+        ->capture_default_str();
+    cmd.add_option("--gpu-schedule", schedule,
+                   "with --device gpu: rows (one invocation per ray in image order) or tiles "
+                   "(8x8 pixel tiles per 64 invocations; primary rays)")
+        ->check(CLI::IsMember({"rows", "tiles"}))
         ->capture_default_str();
 }
 

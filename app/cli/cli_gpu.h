@@ -14,7 +14,8 @@
 
 namespace accelscope {
 
-void add_device_option(CLI::App& cmd, std::string& device);
+// --device cpu|gpu and --gpu-schedule rows|tiles|persistent.
+void add_device_options(CLI::App& cmd, std::string& device, std::string& schedule);
 
 // Empty when `traversal` of `kind` has a GPU kernel; otherwise the usage message naming them.
 std::string check_gpu_traversal(StructureKind kind, Traversal traversal);

@@ -44,6 +44,7 @@ struct BenchOptions {
     std::string reference;  // "" or "embree"
     bool packets = false;
     std::string device = "cpu";
+    std::string gpu_schedule = "rows";
     std::string json_out;
 };
 
@@ -159,6 +160,11 @@ int run_bench(const BenchOptions& o) {
             std::cerr << err << "\n";
             return kExitUsage;
         }
+        if (opts.gpu_schedule == "tiles" && opts.rays_kind != "primary") {
+            std::cerr << "--gpu-schedule tiles: the rays must be an image (--rays primary); "
+                         "diffuse rays start only where primary rays hit\n";
+            return kExitUsage;
+        }
     }
     if (!opts.reference.empty() && !embree_available()) {
         std::cerr << "Embree reference is not available in this build\n";
@@ -260,8 +266,9 @@ int run_bench(const BenchOptions& o) {
         GpuTraceResult out;
         double best_gpu = std::numeric_limits<double>::infinity(), best_wall = best_gpu;
         for (uint32_t i = 0; i <= opts.repeat && !interrupted(); ++i) {  // 0: the warm-up
-            if (const std::string err = session->tracer->trace(rays, {traversal, false}, out);
-                !err.empty()) {
+            const GpuTraceRequest request{traversal, false, *parse_gpu_schedule(opts.gpu_schedule),
+                                          opts.width};
+            if (const std::string err = session->tracer->trace(rays, request, out); !err.empty()) {
                 std::cerr << "--device gpu: " << err << "\n";
                 return kExitFailure;
             }
@@ -301,11 +308,13 @@ int run_bench(const BenchOptions& o) {
             "gpu agreement      %.6f with the cpu (same nearest triangle, or both miss), "
             "counts equal on %.6f\n",
             agree, n ? double(counts_equal) / double(n) : 1.0);
-        std::printf("gpu per ray        %.2f box tests, %.2f triangle tests\n",
-                    double(gpu_box) * per_ray, double(gpu_prim) * per_ray);
+        std::printf("gpu per ray        %.2f box tests, %.2f triangle tests; schedule %s\n",
+                    double(gpu_box) * per_ray, double(gpu_prim) * per_ray,
+                    opts.gpu_schedule.c_str());
         j["cpu"] = summary_to_json(ours);
         j["device"] = "gpu";
         j["gpu_renderer"] = session->renderer;
+        j["gpu_schedule"] = opts.gpu_schedule;
         j["upload_seconds"] = session->upload_seconds;
         j["gpu_timed_by"] = out.timer_used ? "timer_query" : "glfinish";
         j["mrays_per_s"] = g.mrays_per_s;
@@ -396,7 +405,7 @@ void add_bench_command(CLI::App& app, CommandResult& result) {
     cmd->add_flag("--packets", opts->packets,
                   "with --reference embree: also time rtcIntersect8 (needs AVX2)")
         ->needs(reference);
-    add_device_option(*cmd, opts->device);
+    add_device_options(*cmd, opts->device, opts->gpu_schedule);
     cmd->add_option("--json", opts->json_out, "also write the results as JSON to this file");
     cmd->callback([opts, &result] { result.exit_code = run_bench(*opts); });
 }

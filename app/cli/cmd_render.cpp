@@ -36,6 +36,7 @@ struct RenderCommandOptions {
     bool no_legend = false;
     std::string out;
     std::string device = "cpu";
+    std::string gpu_schedule = "rows";
 };
 
 void print_render_report(const RenderCommandOptions& o, const Scene& scene, const RenderResult& r,
@@ -101,12 +102,13 @@ bool check_render_cost(const RenderSettings& s) {
 // --device gpu: every primary ray through the GPU kernel at once, then shaded as the CPU render
 // shades (render_samples), heatmaps from the kernel's own counts.
 std::optional<RenderResult> render_on_gpu(const Scene& scene, const Accel& accel,
-                                          const RenderSettings& s) {
+                                          const RenderSettings& s, GpuSchedule schedule) {
     std::optional<GpuSession> session = open_gpu_or_report(scene, accel);
     if (!session) return std::nullopt;
     const std::vector<Ray> rays = make_primary_rays(s.camera, s.width, s.height);
     GpuTraceResult out;
-    if (const std::string err = session->tracer->trace(rays, {s.traversal, false}, out);
+    if (const std::string err =
+            session->tracer->trace(rays, {s.traversal, false, schedule, s.width}, out);
         !err.empty()) {
         std::cerr << "--device gpu: " << err << "\n";
         return std::nullopt;
@@ -150,7 +152,7 @@ void add_render_command(CLI::App& app, CommandResult& result) {
     add_structure_options(*cmd, opts->structure, true);
     add_ray_options(*cmd, opts->ray);
     add_threads_option(*cmd, opts->threads);
-    add_device_option(*cmd, opts->device);
+    add_device_options(*cmd, opts->device, opts->gpu_schedule);
 
     cmd->callback([opts, &result] {
         AccelBuildParams params;
@@ -222,7 +224,8 @@ void add_render_command(CLI::App& app, CommandResult& result) {
         }
         RenderResult rendered;
         if (opts->device == "gpu") {
-            std::optional<RenderResult> r = render_on_gpu(*scene, built.accel, settings);
+            std::optional<RenderResult> r = render_on_gpu(*scene, built.accel, settings,
+                                                          *parse_gpu_schedule(opts->gpu_schedule));
             if (!r) {
                 result.exit_code = kExitFailure;
                 return;

@@ -22,8 +22,10 @@ uint leaf_count(uint n) { return nodes[n].count_axis >> 2; }
 // Tests a leaf's primitives in order; true when an any-hit query is answered.
 bool test_leaf(uint n) {
     const uint first = nodes[n].first, count = leaf_count(n);
-    for (uint i = 0u; i < count; ++i)
+    uint i = 0u;
+    for (; i < count; ++i)
         if (test_prim(prim_index[first + i])) return true;
+    if (i < count) g_cut = true;
     return false;
 }
 
@@ -69,7 +71,7 @@ bool traverse() {
                 break;
             }
         }
-        if (!found) return true;
+        if (!found) return sp == 0;  // sp > 0: the pop loop was cut
     }
     return false;  // the step budget ran out
 }
@@ -126,10 +128,3 @@ bool traverse() {
 }
 
 #endif
-
-void main() {
-    const uint i = gl_GlobalInvocationID.x;
-    if (i >= u_count) return;
-    load_ray(i);
-    store(i, traverse());
-}

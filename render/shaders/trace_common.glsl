@@ -34,6 +34,11 @@ bool g_precise;
 float g_sx, g_sy, g_sz;
 uint g_box_tests = 0u, g_prim_tests = 0u;
 bool g_overflow = false;  // a kernel's stack was full: the ray is reported, never cut short
+// A loop of the traversal ended before its condition did: llvmpipe ends a shader loop silently
+// after 65,535 iterations (ENVIRONMENT.md), which could end a traversal early with a wrong hit.
+// Every loop whose end is not fixed at compile time checks its own exit and sets this; the ray
+// is then reported as unfinished. (Loops of a constant trip count are unrolled.)
+bool g_cut = false;
 
 // The closest hit so far.
 float g_t;
@@ -41,6 +46,13 @@ float g_u = 0.0, g_v = 0.0;
 uint g_prim = kInvalid;
 
 void load_ray(uint i) {
+    g_box_tests = 0u;
+    g_prim_tests = 0u;
+    g_overflow = false;
+    g_cut = false;
+    g_u = 0.0;
+    g_v = 0.0;
+    g_prim = kInvalid;
     const GpuRay r = rays[i];
     g_org = r.org_tmin.xyz;
     g_tmin = r.org_tmin.w;
@@ -196,4 +208,17 @@ void store(uint i, bool finished) {
     hits[i] = uvec4(floatBitsToUint(hit ? g_t : uintBitsToFloat(0x7f800000u)),
                     floatBitsToUint(hit ? g_u : 0.0), floatBitsToUint(hit ? g_v : 0.0), prim);
     counts[i] = uvec2(g_box_tests, g_prim_tests);
+}
+
+// The kernel's traversal of the loaded ray (defined after this file); false when it could not
+// finish (its step budget or its stack).
+bool traverse();
+
+// One invocation per ray, in the order of the ray array (rows of the image, or 8 x 8 tiles).
+void main() {
+    const uint i = gl_GlobalInvocationID.x;
+    if (i >= u_count) return;
+    load_ray(i);
+    const bool finished = traverse();
+    store(i, finished && !g_cut);
 }

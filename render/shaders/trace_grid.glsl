@@ -75,7 +75,8 @@ bool traverse() {
         const float t_out = t1 < t_next[a] ? t1 : t_next[a];
         const uint cell = c[0] + u_grid_res.x * (c[1] + u_grid_res.y * c[2]);
         const uint begin = cell_start[cell], end = cell_start[cell + 1u];
-        for (uint k = begin; k < end; ++k) {
+        uint k = begin;
+        for (; k < end; ++k) {
             const uint prim = refs[k];
             bool seen = false;
             for (int m = 0; m < kMailbox; ++m) seen = seen || mailbox[m] == prim;
@@ -84,6 +85,7 @@ bool traverse() {
             next_slot = (next_slot + 1) % kMailbox;
             if (test_prim(prim)) return true;
         }
+        if (k < end) g_cut = true;
         if ((u_any ? g_tmax : g_t) <= t_out) return true;
         if (!(t_out < t1)) return true;
         if (step[a] > 0) {
@@ -98,11 +100,4 @@ bool traverse() {
         }
     }
     return false;
-}
-
-void main() {
-    const uint i = gl_GlobalInvocationID.x;
-    if (i >= u_count) return;
-    load_ray(i);
-    store(i, traverse());
 }

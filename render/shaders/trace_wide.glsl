@@ -30,11 +30,13 @@ bool is_leaf(uint ref) { return (ref & kLeafBit) != 0u; }
 bool test_leaf(uint ref) {
     const uint first = ref & kFirstMask;
     const uint last = first + ((ref & ~kLeafBit) >> kCountShift) + 1u;
-    for (uint k = first; k < last; ++k)
+    uint k = first;
+    for (; k < last; ++k)
         for (int l = 0; l < WIDTH; ++l) {
             const uint prim = blocks[k].prim[l];
             if (prim != kEmpty && test_prim(prim)) return true;
         }
+    if (k < last) g_cut = true;
     return false;
 }
 
@@ -67,27 +69,33 @@ bool traverse() {
                     keys[count++] = u_any ? uint(l)
                                           : (floatBitsToUint(t0) & ~uint(WIDTH - 1)) | uint(l);
             }
-            if (!u_any)  // insertion sort, as wide_order::sort
-                for (int i = 1; i < count; ++i) {
+            if (!u_any) {  // insertion sort, as wide_order::sort
+                int i = 1;
+                for (; i < count; ++i) {
                     const uint k = keys[i];
                     int j = i - 1;
                     while (j >= 0 && keys[j] > k) {
                         keys[j + 1] = keys[j];
                         --j;
                     }
+                    if (j >= 0 && keys[j] > k) g_cut = true;
                     keys[j + 1] = k;
                 }
+                if (i < count) g_cut = true;
+            }
             if (count > 0) {
                 if (sp + count - 1 > STACK_SIZE) {  // reported, never dropped
                     g_overflow = true;
                     return false;
                 }
-                for (int i = count - 1; i > 0; --i) {
+                int i = count - 1;
+                for (; i > 0; --i) {
                     const uint l = keys[i] & uint(WIDTH - 1);
                     stack_ref[sp] = nodes[ref].child[l];
                     stack_t[sp] = t_entry[l];
                     ++sp;
                 }
+                if (i > 0) g_cut = true;
                 ref = nodes[ref].child[keys[0] & uint(WIDTH - 1)];
                 continue;
             }
@@ -103,14 +111,7 @@ bool traverse() {
                 break;
             }
         }
-        if (!found) return true;
+        if (!found) return sp == 0;  // sp > 0: the pop loop was cut
     }
     return false;
-}
-
-void main() {
-    const uint i = gl_GlobalInvocationID.x;
-    if (i >= u_count) return;
-    load_ray(i);
-    store(i, traverse());
 }

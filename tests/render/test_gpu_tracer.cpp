@@ -20,6 +20,7 @@
 #include "core/render/ray_gen.h"
 #include "gl_test_context.h"
 #include "ray_sampling.h"
+#include "render/gl.h"
 #include "render/gpu_tracer.h"
 #include "shared_scenes.h"
 
@@ -136,6 +137,68 @@ TEST_F(GpuTracerTest, KernelsGiveTheCpuHitsAndCountsOnTheDefaultScene) {
             diffuse.push_back(bounce_ray(scene, cam[i], h, Bounce::Diffuse, 1, uint32_t(i)));
     }
     check(scene, diffuse, "diffuse rays");
+}
+
+// Tiles hand the rays out differently; every ray's result is the same.
+TEST_F(GpuTracerTest, SchedulesGiveTheSameResultsAsRows) {
+    const Scene scene = make_default_scene();
+    constexpr uint32_t kW = 72, kH = 45;  // not a multiple of the 8 x 8 tiles
+    const std::vector<Ray> rays = test::camera_rays(scene.bounds, kW, kH);
+    std::string error;
+    const auto gpu = GpuTracer::create(error);
+    ASSERT_NE(gpu, nullptr) << error;
+    for (StructureKind kind : {StructureKind::Bvh, StructureKind::Bvh8, StructureKind::Grid}) {
+        AccelBuildParams params;
+        params.kind = kind;
+        const Accel accel = build_accel(scene, params);
+        ASSERT_EQ(gpu->upload(scene, accel), "");
+        for (Traversal t : GpuTracer::traversals()) {
+            if (structure_of(t) != kind) continue;
+            GpuTraceResult rows;
+            ASSERT_EQ(gpu->trace(rays, {t, false}, rows), "");
+            for (GpuSchedule sch : {GpuSchedule::Tiles}) {
+                SCOPED_TRACE(std::string(traversal_name(t)) + " " + gpu_schedule_name(sch));
+                GpuTraceResult other;
+                ASSERT_EQ(gpu->trace(rays, {t, false, sch, kW}, other), "");
+                size_t differ = 0;
+                for (size_t i = 0; i < rays.size(); ++i)
+                    differ += other.hits[i].prim != rows.hits[i].prim ||
+                              other.hits[i].t != rows.hits[i].t ||
+                              other.box_tests[i] != rows.box_tests[i] ||
+                              other.prim_tests[i] != rows.prim_tests[i];
+                EXPECT_EQ(differ, 0u);
+            }
+        }
+    }
+    GpuTraceResult out;
+    EXPECT_NE(gpu->trace(rays, {Traversal::GridDda, false, GpuSchedule::Tiles, 7}, out), "");
+    EXPECT_EQ(parse_gpu_schedule("tiles"), GpuSchedule::Tiles);
+    EXPECT_FALSE(parse_gpu_schedule("persistent"));
+}
+
+// llvmpipe ends shader loops silently after 65,535 iterations: a kernel whose loop ends before
+// its condition says so is reported, not returned as a finished ray (elsewhere it just runs).
+TEST_F(GpuTracerTest, ACutLoopIsReportedNotReturnedAsAHit) {
+    std::string error;
+    const auto gpu = GpuTracer::create_from(
+        GpuTracer::common_source(),
+        "bool traverse() {\n  uint k = 0u;\n  for (; k < 70000u + u_count; ++k) g_box_tests += 1u;"
+        "\n  if (k < 70000u + u_count) g_cut = true;\n  return true;\n}\n",
+        error);
+    ASSERT_NE(gpu, nullptr) << error;
+    const Scene scene = make_default_scene();
+    const Bvh bvh = build_bvh(scene, BvhBuildParams{});
+    ASSERT_EQ(gpu->upload(scene, Accel::borrow(bvh)), "");
+    const std::vector<Ray> rays = test::camera_rays(scene.bounds, 8, 8);
+    GpuTraceResult out;
+    const std::string err = gpu->trace(rays, {Traversal::Stack, false}, out);
+    const std::string renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+    if (renderer.find("llvmpipe") != std::string::npos) {
+        EXPECT_NE(err.find("a shader loop was cut"), std::string::npos) << err;
+    } else {
+        EXPECT_EQ(err, "");
+        EXPECT_EQ(out.box_tests[0], 70064u);
+    }
 }
 
 TEST_F(GpuTracerTest, KernelsGiveTheCpuHitsOnAScan) {
