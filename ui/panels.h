@@ -25,7 +25,9 @@ void draw_structure_panel(BuildSettings& build, const BuildStatus& status,
 void draw_boxes_panel(ViewState& view, const ViewStatus& status, const NodeTable* nodes);
 // What the 3D view shows (raster or ray traced) and the camera.
 void draw_view_panel(ViewState& view, const ViewStatus& status, bool has_selection, Commands& out);
-void draw_statistics_panel(const SceneInfo& scene, const BuiltStructure* active, double frame_ms);
+// gpu_upload_seconds < 0: no GPU tracer holds the active structure.
+void draw_statistics_panel(const SceneInfo& scene, const BuiltStructure* active, double frame_ms,
+                           double gpu_upload_seconds = -1.0);
 // The comparison table of the built structures; choose the active one, delete one.
 void draw_structures_panel(const StructureList& list, Commands& out);
 void draw_messages_panel(MessageLog& log);

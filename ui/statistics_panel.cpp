@@ -1,6 +1,6 @@
 // Statistics panel: the scene, the active structure of any kind (core compute_accel_stats: the
-// figures every kind has, named as its kind row names them, then the kind's own fields) and the
-// frame time.
+// figures every kind has, named as its kind row names them, then the kind's own fields, and the
+// time its upload to the GPU tracer took when one traces the view) and the frame time.
 #include <string>
 
 #include "core/accel/structure_kinds.h"
@@ -21,7 +21,8 @@ void row(const char* name, const char* fmt, auto value) {
 
 }  // namespace
 
-void draw_statistics_panel(const SceneInfo& scene, const BuiltStructure* active, double frame_ms) {
+void draw_statistics_panel(const SceneInfo& scene, const BuiltStructure* active, double frame_ms,
+                           double gpu_upload_seconds) {
     if (!ImGui::BeginTable("stats", 2, ImGuiTableFlags_RowBg)) return;
     using ull = unsigned long long;
     row("scene", "%s", scene.name.c_str());
@@ -38,6 +39,7 @@ void draw_statistics_panel(const SceneInfo& scene, const BuiltStructure* active,
         row(k.cost_word, "%.3f", a.cost);
         row("memory", "%.2f MiB", double(a.memory_bytes) / (1024.0 * 1024.0));
         row("build", "%.3f s", active->seconds);
+        if (gpu_upload_seconds >= 0.0) row("gpu upload", "%.4f s", gpu_upload_seconds);
     }
     row("frame", "%.2f ms", frame_ms);
     ImGui::EndTable();

@@ -45,9 +45,10 @@ struct ViewStatus {
     // and a line on why the chosen one is not the one tracing ("" when it is).
     std::vector<std::string> external_tracers;
     std::string raytrace_note;
-    std::string raytrace_info;        // a line about the tracer ("structure uploaded in 0.01 s")
-    bool raytrace_gpu = false;        // a GPU tracer traces the view (the difference view applies)
-    std::string raytrace_difference;  // the difference view's counts ("" when not shown)
+    std::string raytrace_info;         // a line about the tracer ("structure uploaded in 0.01 s")
+    bool raytrace_gpu = false;         // a GPU tracer traces the view (the difference view applies)
+    double gpu_upload_seconds = -1.0;  // its upload of the active structure (< 0: none)
+    std::string raytrace_difference;   // the difference view's counts ("" when not shown)
 };
 
 }  // namespace accelscope

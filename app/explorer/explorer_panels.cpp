@@ -34,7 +34,8 @@ ViewRect draw_explorer_panels(ExplorerState& s) {
                                 s.commands);
                 break;
             case PanelId::Statistics:
-                draw_statistics_panel(s.scene, active, s.view_status.frame_ms);
+                draw_statistics_panel(s.scene, active, s.view_status.frame_ms,
+                                      s.view_status.gpu_upload_seconds);
                 break;
             case PanelId::Structures:
                 draw_structures_panel(s.structures, s.commands);

@@ -55,6 +55,8 @@ void Inspection::update(ExplorerState& state, SceneView& view, uint32_t width, u
         job_.cancel();
         have_image_ = false;
         status.raytrace_running = false;
+        status.raytrace_gpu = false;
+        status.gpu_upload_seconds = -1.0;
         return;
     }
     RenderSettings settings;
@@ -73,6 +75,7 @@ void Inspection::update(ExplorerState& state, SceneView& view, uint32_t width, u
     status.raytrace_info.clear();
     status.raytrace_gpu = false;
     status.raytrace_difference.clear();
+    status.gpu_upload_seconds = -1.0;
     if (const std::optional<Traversal> gpu = GpuView::traversal_of(kind, tracer)) {
         if (update_gpu(state, settings, *gpu, wait_for_image)) return;
     } else {
@@ -149,6 +152,7 @@ bool Inspection::update_gpu(ExplorerState& state, RenderSettings settings, Trave
     std::snprintf(upload, sizeof upload, "structure uploaded in %.4f s", gpu_.upload_seconds());
     status.raytrace_info = upload;
     status.raytrace_gpu = true;
+    status.gpu_upload_seconds = gpu_.upload_seconds();
     if (const HitDifference* d = gpu_.difference()) {
         char line[200];
         std::snprintf(line, sizeof line,
