@@ -16,13 +16,6 @@ namespace {
 
 constexpr const char* kPrefix = "gpu-";
 
-bool same_request(const RenderSettings& a, const RenderSettings& b) {
-    return a.mode == b.mode && a.width == b.width && a.height == b.height &&
-           a.camera.eye == b.camera.eye && a.camera.target == b.camera.target &&
-           a.camera.up == b.camera.up && a.camera.vfov_degrees == b.camera.vfov_degrees &&
-           a.traversal == b.traversal && a.heatmap_max == b.heatmap_max && a.legend == b.legend;
-}
-
 }  // namespace
 
 std::vector<std::string> GpuView::names(StructureKind kind) {
@@ -76,7 +69,7 @@ std::optional<RaytracePass> GpuView::update(const Accel& accel, const RenderSett
                       upload_seconds_);
         log.info(line);
     }
-    if (!last_ || !same_request(*last_, settings)) {
+    if (!last_ || !same_image(*last_, settings)) {
         last_ = settings;
         next_pass_ = 0;
         diff_.reset();

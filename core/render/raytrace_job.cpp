@@ -7,25 +7,10 @@
 
 namespace accelscope {
 
-namespace {
-
-bool same_camera(const Camera& a, const Camera& b) {
-    return a.eye == b.eye && a.target == b.target && a.up == b.up &&
-           a.vfov_degrees == b.vfov_degrees;
-}
-
-bool same_settings(const RenderSettings& a, const RenderSettings& b) {
-    return a.mode == b.mode && a.width == b.width && a.height == b.height &&
-           same_camera(a.camera, b.camera) && a.tile == b.tile && a.heatmap_max == b.heatmap_max &&
-           a.legend == b.legend && a.traversal == b.traversal;
-}
-
-}  // namespace
-
 bool RaytraceJob::request(const Scene& scene, Accel accel, const RenderSettings& settings,
                           std::shared_ptr<const ExternalTracer> tracer) {
     const void* source = tracer ? static_cast<const void*>(tracer.get()) : accel.data();
-    if (last_ && last_structure_ == source && same_settings(*last_, settings)) return false;
+    if (last_ && last_structure_ == source && same_image(*last_, settings)) return false;
     cancel();
     last_ = settings;
     last_structure_ = source;

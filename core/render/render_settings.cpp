@@ -20,4 +20,12 @@ std::string validate(const RenderSettings& s) {
     return {};
 }
 
+bool same_image(const RenderSettings& a, const RenderSettings& b) {
+    const Camera &ca = a.camera, &cb = b.camera;
+    return a.mode == b.mode && a.width == b.width && a.height == b.height && ca.eye == cb.eye &&
+           ca.target == cb.target && ca.up == cb.up && ca.vfov_degrees == cb.vfov_degrees &&
+           a.tile == b.tile && a.heatmap_max == b.heatmap_max && a.legend == b.legend &&
+           a.traversal == b.traversal;
+}
+
 }  // namespace accelscope

@@ -51,4 +51,7 @@ struct RenderResult {
 // Empty when valid; otherwise a message naming the parameter, its value and the valid range.
 std::string validate(const RenderSettings& s);
 
+// Whether a and b ask for the same image (so a finished or running render of one serves both).
+bool same_image(const RenderSettings& a, const RenderSettings& b);
+
 }  // namespace accelscope
