@@ -73,8 +73,9 @@ void load_ray(uint i) {
     g_t = g_tmax;
 }
 
-// intersect_box: the clipped interval [t0, t1]; NaNs are absorbed by the comparisons' order.
-bool box_test(vec3 bmin, vec3 bmax, float lo, float hi, out float t_enter) {
+// intersect_box: the clipped interval [t_enter, t_exit]; NaNs are absorbed by the comparisons'
+// order.
+bool box_interval(vec3 bmin, vec3 bmax, float lo, float hi, out float t_enter, out float t_exit) {
     precise float t0 = lo;
     precise float t1 = hi;
     for (int a = 0; a < 3; ++a) {
@@ -87,7 +88,13 @@ bool box_test(vec3 bmin, vec3 bmax, float lo, float hi, out float t_enter) {
     }
     ++g_box_tests;
     t_enter = t0;
+    t_exit = t1;
     return t0 <= t1;
+}
+
+bool box_test(vec3 bmin, vec3 bmax, float lo, float hi, out float t_enter) {
+    float t_exit;
+    return box_interval(bmin, bmax, lo, hi, t_enter, t_exit);
 }
 
 float cull_distance() { return g_t * u_far_scale; }

@@ -29,24 +29,8 @@ uint coord(int a, float p) {
 }
 
 bool traverse() {
-    float t0;
-    const float tfar = u_any ? g_tmax : g_t;
-    precise float t1 = tfar;
-    // intersect_box of the scene box, keeping its exit distance too.
-    {
-        precise float lo = g_tmin;
-        for (int a = 0; a < 3; ++a) {
-            const float nb = g_neg[a] ? u_grid_max[a] : u_grid_min[a];
-            const float fb = g_neg[a] ? u_grid_min[a] : u_grid_max[a];
-            precise float tn = (nb - g_org[a]) * g_inv[a];
-            precise float tf = ((fb - g_org[a]) * g_inv[a]) * u_far_scale;
-            lo = tn > lo ? tn : lo;
-            t1 = tf < t1 ? tf : t1;
-        }
-        ++g_box_tests;
-        t0 = lo;
-        if (!(lo <= t1)) return true;
-    }
+    float t0, t1;
+    if (!box_interval(u_grid_min, u_grid_max, g_tmin, u_any ? g_tmax : g_t, t0, t1)) return true;
     uint c[3];
     int step[3];
     float t_next[3];
