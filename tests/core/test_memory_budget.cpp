@@ -100,6 +100,11 @@ uint64_t peak_rss() {
 // (the same kind of scene the figures were measured on; a loose check that they do not
 // underestimate, for the default parameters of each kind and every BVH builder).
 TEST(MemoryBudget, EstimatesCoverWhatTheBuildsTake) {
+#if defined(__SANITIZE_ADDRESS__)
+    // AddressSanitizer's redzones and freed-memory quarantine raise the peak RSS by several times
+    // (sweep-sah: 334 MB against 29 MB): the estimates are for the builds users run.
+    GTEST_SKIP() << "peak RSS is not the build's under AddressSanitizer";
+#endif
     const std::optional<Scene> scene = make_procedural("sphere", 200000);
     ASSERT_TRUE(scene);
     std::vector<AccelBuildParams> all;
