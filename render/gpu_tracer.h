@@ -70,8 +70,6 @@ class GpuTracer {
     // the kind has no GPU kernel yet or an array exceeds GL_MAX_SHADER_STORAGE_BLOCK_SIZE (the
     // message names the array, its size and the limit). Returns the seconds the upload took.
     std::string upload(const Scene& scene, const Accel& accel, double* seconds = nullptr);
-    bool uploaded() const { return !structure_.empty(); }
-    const void* uploaded_structure() const { return structure_.data(); }
 
     // Traces the rays (in dispatches of kChunk) with the requested kernel. An error when nothing
     // is uploaded, the traversal has no kernel or is not of the uploaded kind, or a ray's loop

@@ -93,8 +93,18 @@ void trace_ours(Traversal traversal, const Accel& accel, const Scene& scene,
 
 // The extra, untimed pass with CountingObserver, through the same traversal as the timed passes:
 // per-ray work the timing alone cannot show.
+// `per_ray` (when given): each ray's box and primitive tests, the CPU side of --device gpu's
+// count check, from the same pass.
+struct RayCounts {
+    std::vector<uint32_t> box, prim;
+};
+
 CountingObserver count_work(Traversal traversal, const Accel& accel, const Scene& scene,
-                            const std::vector<Ray>& rays) {
+                            const std::vector<Ray>& rays, RayCounts* per_ray = nullptr) {
+    if (per_ray) {
+        per_ray->box.assign(rays.size(), 0);
+        per_ray->prim.assign(rays.size(), 0);
+    }
     tbb::combinable<CountingObserver> per_thread;
     const Triangle* tris = scene.triangles.data();
     for_each_ray_chunk(
@@ -103,7 +113,12 @@ CountingObserver count_work(Traversal traversal, const Accel& accel, const Scene
             CountingObserver& obs = per_thread.local();
             for (size_t i = begin; i < end; ++i) {
                 Hit h;
+                const uint64_t box0 = obs.box_tests, prim0 = obs.prim_tests;
                 intersect_closest(accel, traversal, tris, rays[i], h, obs);
+                if (per_ray) {
+                    per_ray->box[i] = uint32_t(obs.box_tests - box0);
+                    per_ray->prim[i] = uint32_t(obs.prim_tests - prim0);
+                }
             }
         },
         interrupt_token());
@@ -199,7 +214,9 @@ int run_bench(const BenchOptions& o) {
     const TraceSummary ours = time_trace(
         [&](std::vector<Hit>& h) { trace_ours(traversal, built.accel, *scene, rays, h); }, n,
         opts.repeat, ours_hits);
-    const CountingObserver work = count_work(traversal, built.accel, *scene, rays);
+    RayCounts cpu_counts;
+    const CountingObserver work =
+        count_work(traversal, built.accel, *scene, rays, gpu ? &cpu_counts : nullptr);
     if (interrupted()) return kExitInterrupted;  // run_cli says so
     const double per_ray = n ? 1.0 / double(n) : 0.0;
 
@@ -286,17 +303,10 @@ int run_bench(const BenchOptions& o) {
         const double agree = agreement(ours_hits, gpu_hits);
         uint64_t counts_equal = 0, gpu_box = 0, gpu_prim = 0;
         for (size_t i = 0; i < n; ++i) gpu_box += out.box_tests[i], gpu_prim += out.prim_tests[i];
-        // Counts of the GPU pass against a CPU counting pass of the same traversal.
-        {
-            const Triangle* tris = scene->triangles.data();
-            for (size_t i = 0; i < n; ++i) {
-                CountingObserver c;
-                Hit h;
-                intersect_closest(built.accel, traversal, tris, rays[i], h, c);
-                counts_equal +=
-                    out.box_tests[i] == c.box_tests && out.prim_tests[i] == c.prim_tests;
-            }
-        }
+        // Counts of the GPU pass against the CPU counting pass of the same traversal.
+        for (size_t i = 0; i < n; ++i)
+            counts_equal +=
+                out.box_tests[i] == cpu_counts.box[i] && out.prim_tests[i] == cpu_counts.prim[i];
         print_row("accelscope gpu", g, -1.0);
         std::printf(
             "gpu                %s, upload %.4f s, timed by %s; wall %.3f Mrays/s "
