@@ -69,12 +69,13 @@ std::vector<double> plot_ticks(double lo, double hi, bool log) {
     return t;
 }
 
-void draw_line_plot(const char* id, std::span<const PlotSeries> series, const PlotOptions& o) {
+PlotPick draw_line_plot(const char* id, std::span<const PlotSeries> series, const PlotOptions& o) {
     ImGui::PushID(id);
     const float width = std::max(160.0f, ImGui::GetContentRegionAvail().x);
     const ImVec2 origin = ImGui::GetCursorScreenPos();
     ImGui::InvisibleButton("plot", ImVec2(width, o.height));
     const bool hovered = ImGui::IsItemHovered();
+    const bool clicked = ImGui::IsItemClicked();
     ImDrawList* dl = ImGui::GetWindowDrawList();
     const bool has_right =
         std::any_of(series.begin(), series.end(), [](const PlotSeries& s) { return s.right; });
@@ -160,11 +161,24 @@ void draw_line_plot(const char* id, std::span<const PlotSeries> series, const Pl
                 continue;
             }
             const ImVec2 p(fx(s.x[i]), fy(s.y[i], s.right));
-            if (have) dl->AddLine(prev, p, s.color, 2.0f);
-            dl->AddCircleFilled(p, 3.0f, s.color);
+            if (have && s.lines) dl->AddLine(prev, p, s.color, 2.0f);
+            if (s.lines)
+                dl->AddCircleFilled(p, 3.0f, s.color);
+            else
+                dl->AddRectFilled(ImVec2(p.x - 1.5f, p.y - 1.5f), ImVec2(p.x + 1.5f, p.y + 1.5f),
+                                  s.color);
             prev = p;
             have = true;
         }
+    }
+    if (o.diagonal) {  // y = x over the part of the x range the left axis covers
+        const double lo = std::max(o.x.log ? std::pow(10.0, x0) : x0,
+                                   o.y.log ? std::pow(10.0, l0) : l0),
+                     hi = std::min(o.x.log ? std::pow(10.0, x1) : x1,
+                                   o.y.log ? std::pow(10.0, l1) : l1);
+        if (lo < hi)
+            dl->AddLine(ImVec2(fx(lo), fy(lo, false)), ImVec2(fx(hi), fy(hi, false)),
+                        IM_COL32(200, 200, 200, 160), 1.0f);
     }
     if (o.marked && o.marked->first < series.size()) {
         const PlotSeries& s = series[o.marked->first];
@@ -180,25 +194,34 @@ void draw_line_plot(const char* id, std::span<const PlotSeries> series, const Pl
                           series[i].color);
         dl->AddText(ImVec2(at.x + 14.0f, at.y), kTextColor, legend[i].c_str());
     }
-    // The read-out of the nearest point within 10 pixels.
+    // The read-out of the nearest point within 10 pixels; a click picks it.
+    PlotPick pick;
     if (hovered) {
         const ImVec2 m = ImGui::GetIO().MousePos;
         float best = 100.0f;
-        const PlotSeries* hit = nullptr;
-        size_t hit_i = 0;
-        for (const PlotSeries& s : series)
+        std::optional<std::pair<size_t, size_t>> hit;
+        for (size_t si = 0; si < series.size(); ++si) {
+            const PlotSeries& s = series[si];
             for (size_t i = 0; i < s.x.size() && i < s.y.size(); ++i) {
                 if (!usable(s.x[i], o.x.log) || !usable(s.y[i], s.right ? o.y_right.log : o.y.log))
                     continue;
                 const float dx = fx(s.x[i]) - m.x, dy = fy(s.y[i], s.right) - m.y;
-                if (dx * dx + dy * dy < best) best = dx * dx + dy * dy, hit = &s, hit_i = i;
+                if (dx * dx + dy * dy < best) best = dx * dx + dy * dy, hit = {{si, i}};
             }
-        if (hit)
-            ImGui::SetTooltip("%s\n%s = %.6g\n%s = %.6g", hit->name.c_str(), o.x.title.c_str(),
-                              hit->x[hit_i], (hit->right ? o.y_right : o.y).title.c_str(),
-                              hit->y[hit_i]);
+        }
+        if (hit) {
+            const PlotSeries& s = series[hit->first];
+            const size_t i = hit->second;
+            const std::string tag =
+                i < s.tags.size() ? "\n" + s.tag_name + " " + std::to_string(s.tags[i]) : "";
+            ImGui::SetTooltip("%s%s\n%s = %.6g\n%s = %.6g", s.name.c_str(), tag.c_str(),
+                              o.x.title.c_str(), s.x[i], (s.right ? o.y_right : o.y).title.c_str(),
+                              s.y[i]);
+            if (clicked) pick = hit;
+        }
     }
     ImGui::PopID();
+    return pick;
 }
 
 void draw_heat_table(const char* id, const std::string& row_name, std::span<const double> rows,

@@ -42,6 +42,16 @@ GpuSession::~GpuSession() {
 }
 
 std::optional<GpuSession> open_gpu_or_report(const Scene& scene, const Accel& accel) {
+    std::optional<GpuSession> s = open_gpu_context_or_report();
+    if (!s) return std::nullopt;
+    if (const std::string err = s->tracer->upload(scene, accel, &s->upload_seconds); !err.empty()) {
+        std::cerr << "--device gpu: " << err << "\n";
+        return std::nullopt;
+    }
+    return s;
+}
+
+std::optional<GpuSession> open_gpu_context_or_report() {
     GpuSession s;
     std::string error;
     GlContextOptions options;
@@ -54,10 +64,6 @@ std::optional<GpuSession> open_gpu_or_report(const Scene& scene, const Accel& ac
     s.tracer = GpuTracer::create(error);
     if (!s.tracer) {
         std::cerr << "--device gpu: " << error << "\n";
-        return std::nullopt;
-    }
-    if (const std::string err = s.tracer->upload(scene, accel, &s.upload_seconds); !err.empty()) {
-        std::cerr << "--device gpu: " << err << "\n";
         return std::nullopt;
     }
     const auto* renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));

@@ -40,5 +40,7 @@ struct GpuSession {
 
 // The context, the compiled kernels and the upload; prints what failed and returns nothing.
 std::optional<GpuSession> open_gpu_or_report(const Scene& scene, const Accel& accel);
+// The context and the kernels, nothing uploaded (`sweep --device gpu` uploads every setting).
+std::optional<GpuSession> open_gpu_context_or_report();
 
 }  // namespace accelscope

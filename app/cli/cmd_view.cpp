@@ -41,6 +41,8 @@ struct ViewCommandOptions {
     std::string raytrace;                     // --raytrace MODE
     std::string tracer;                       // --tracer NAME
     std::vector<std::string> cost_lab_sweep;  // --cost-lab-sweep SPEC...
+    std::vector<std::string> cost_lab_kinds;  // --cost-lab-kinds KIND,...
+    std::string cost_lab_rank = "cpu";        // --cost-lab-rank cpu|gpu
     std::string color_by;                     // --color-by MODE
     std::string stepper_pixel, stepper_traversal = traversal_name(Traversal::Stackless),
                                stepper_compare;
@@ -246,7 +248,25 @@ void add_view_command(CLI::App& app, CommandResult& result) {
            "--cost-lab-sweep", opts->cost_lab_sweep,
            "with --cost-lab: run this sweep of --structure's kind (NAME=LO:HI:STEPS[:log], "
            "once or twice, as `sweep --param`)")
-        ->expected(1, 2)
+        ->expected(1, 8)
+        ->needs(cost_lab);
+    std::vector<std::string> kind_names;
+    for (StructureKind k : structure_kinds()) kind_names.emplace_back(structure_name(k));
+    cmd->add_option("--cost-lab-kinds", opts->cost_lab_kinds,
+                    "with --cost-lab-sweep: sweep across these kinds (comma-separated, as "
+                    "`sweep --kinds`)")
+        ->delimiter(',')
+        ->check(CLI::IsMember(kind_names))
+        ->needs(cost_lab);
+    cmd->add_flag("--cost-lab-gpu", e.cost_lab.gpu,
+                  "with --cost-lab: time the batch on the GPU tracer too")
+        ->needs(cost_lab);
+    cmd->add_option("--cost-lab-rank", opts->cost_lab_rank,
+                    "with --cost-lab-gpu: rank the sweep's settings by cpu or gpu time")
+        ->check(CLI::IsMember({"cpu", "gpu"}))
+        ->needs(cost_lab);
+    cmd->add_flag("--cost-lab-nodes", e.cost_lab.nodes,
+                  "with --cost-lab: open its predicted-against-measured node shares")
         ->needs(cost_lab);
     cmd->add_flag(
         "--measure-rebuild", e.measure_rebuild,
@@ -349,17 +369,40 @@ void add_view_command(CLI::App& app, CommandResult& result) {
                 if (opts->color_by == names[m]) e.boxes.mode = BoxColorMode(m);
             e.boxes.color_by_depth = true;
         }
+        // The sweep's specs checked as the panel will resolve them (across kinds: per kind).
+        std::vector<AccelBuildParams> bases;
+        for (const std::string& name : opts->cost_lab_kinds) {
+            e.cost_lab.kinds.push_back(*parse_structure(name));
+            bases.push_back(structure);
+            bases.back().kind = e.cost_lab.kinds.back();
+        }
+        if (bases.empty()) bases.push_back(structure);
         for (const std::string& spec : opts->cost_lab_sweep) {
             std::string err;
             const std::optional<SweepParam> p = parse_sweep_param(spec, err);
-            SweepAxis axis;
-            if (p) err = resolve_sweep_axis(structure, *p, axis);
+            if (p) {
+                std::vector<std::vector<SweepAxis>> axes;
+                std::vector<SweepParam> so_far = e.cost_lab.sweep;
+                so_far.push_back(*p);
+                err = resolve_sweep_kinds(bases, so_far, axes);
+            }
             if (!err.empty()) {
                 std::cerr << "--cost-lab-sweep: " << err << "\n";
                 result.exit_code = kExitUsage;
                 return;
             }
             e.cost_lab.sweep.push_back(*p);
+        }
+        if (e.cost_lab.sweep.size() > 2) {
+            std::cerr << "--cost-lab-sweep: the panel sweeps one or two parameters\n";
+            result.exit_code = kExitUsage;
+            return;
+        }
+        e.cost_lab.rank_gpu = opts->cost_lab_rank == "gpu";
+        if (e.cost_lab.rank_gpu && !e.cost_lab.gpu) {
+            std::cerr << "--cost-lab-rank gpu needs --cost-lab-gpu\n";
+            result.exit_code = kExitUsage;
+            return;
         }
         if (e.time_tracers && opts->raytrace.empty()) {
             std::cerr << "--time-tracers needs --raytrace MODE (the view it times)\n";

@@ -289,6 +289,11 @@ void Explorer::apply_start_options() {
             s.cost_lab.axis[i] = {p.name, p.lo, p.hi, int(p.steps), p.log};
         }
         if (o_.cost_lab.sweep.size() == 1) s.cost_lab.axis[1].name.clear();
+        s.cost_lab.across_kinds = !o_.cost_lab.kinds.empty();
+        s.cost_lab.kinds = o_.cost_lab.kinds;
+        s.cost_lab.gpu_time = o_.cost_lab.gpu;
+        s.cost_lab.rank_by = o_.cost_lab.rank_gpu ? SweepClock::Gpu : SweepClock::Cpu;
+        s.cost_lab.nodes_open = o_.cost_lab.nodes;
         if (!o_.cost_lab.sweep.empty()) s.commands.push(CommandKind::CostLabSweep);
         if (!o_.cost_lab.export_base.empty()) {
             s.cost_lab.export_base = o_.cost_lab.export_base;

@@ -61,6 +61,10 @@ struct CostLabStart {
     bool open = false;
     std::string rays = "primary";
     std::vector<SweepParam> sweep;
+    std::vector<StructureKind> kinds;  // `--cost-lab-kinds`: the sweep across these
+    bool gpu = false;                  // `--cost-lab-gpu`: time on the GPU tracer too
+    bool rank_gpu = false;             // `--cost-lab-rank gpu`
+    bool nodes = false;                // `--cost-lab-nodes`: open the node shares section
     std::string export_base;  // `--cost-lab-export BASE`: then write BASE.json and BASE.csv
 };
 

@@ -24,11 +24,21 @@ std::vector<double> ranks(std::span<const double> v) {
     return r;
 }
 
+// A constant side has no correlation. Equal up to rounding counts as constant: the same tree
+// summed in another order (a BVH4 whose leaves hold their triangles in another order) differs in
+// the last bits, and a correlation with that noise would be arbitrary.
+bool constant(std::span<const double> v) {
+    if (v.empty()) return true;
+    const auto [lo, hi] = std::minmax_element(v.begin(), v.end());
+    return *hi - *lo <= 1e-12 * std::max(std::abs(*hi), std::abs(*lo));
+}
+
 }  // namespace
 
 std::optional<double> pearson(std::span<const double> x, std::span<const double> y) {
     const size_t n = std::min(x.size(), y.size());
     if (n < 2) return std::nullopt;
+    if (constant(x.first(n)) || constant(y.first(n))) return std::nullopt;
     double mx = 0.0, my = 0.0;
     for (size_t i = 0; i < n; ++i) mx += x[i], my += y[i];
     mx /= double(n);
@@ -45,6 +55,7 @@ std::optional<double> pearson(std::span<const double> x, std::span<const double>
 
 std::optional<double> spearman(std::span<const double> x, std::span<const double> y) {
     const size_t n = std::min(x.size(), y.size());
+    if (n < 2 || constant(x.first(n)) || constant(y.first(n))) return std::nullopt;
     const std::vector<double> rx = ranks(x.first(n)), ry = ranks(y.first(n));
     return pearson(rx, ry);
 }

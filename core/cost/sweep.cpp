@@ -44,7 +44,21 @@ SweepSetting measure_setting(const SweepRequest& rq, const AccelBuildParams& par
     s.sah_cost = compute_accel_stats(accel, rq.eval_cost).cost;
     if (rq.epo) s.epo = accel_epo(accel, *rq.scene, rq.eval_cost, job);
     s.measured = measure_cost(accel, rq.traversal, *rq.scene, rq.batch, rq.repeat);
+    if (rq.gpu && !job.stopped()) {
+        double seconds = 0.0;
+        s.gpu_error = rq.gpu(accel, rq.batch, seconds);
+        if (s.gpu_error.empty()) s.gpu_seconds = seconds;
+    }
     return s;
+}
+
+// A spec's kind prefix: "grid.lambda" names the grid's lambda; a name without a known kind
+// before its first dot is a plain name.
+void split_kind(SweepParam& p) {
+    const size_t dot = p.name.find('.');
+    if (dot == std::string::npos || !parse_structure(p.name.substr(0, dot))) return;
+    p.kind = p.name.substr(0, dot);
+    p.name = p.name.substr(dot + 1);
 }
 
 }  // namespace
@@ -80,6 +94,7 @@ std::optional<SweepParam> parse_sweep_param(std::string_view spec, std::string& 
     const long steps = std::strtol(parts[2].c_str(), &end, 10);
     if (parts[2].empty() || *end || steps < 1 || steps > 64) return fail();
     p.steps = uint32_t(steps);
+    split_kind(p);
     return p;  // the range itself is resolve_sweep_axis's to check
 }
 
@@ -148,20 +163,32 @@ std::string resolve_sweep_axis(const AccelBuildParams& base, const SweepParam& p
     return {};
 }
 
-void correlate_sweep(SweepResult& r) {
+std::optional<double> SweepSetting::gpu_ns_per_ray() const {
+    if (!gpu_seconds || measured.rays == 0) return std::nullopt;
+    return *gpu_seconds * 1e9 / double(measured.rays);
+}
+
+std::optional<double> setting_ns_per_ray(const SweepSetting& s, SweepClock clock) {
+    if (!s.error.empty()) return std::nullopt;
+    if (clock == SweepClock::Gpu) return s.gpu_ns_per_ray();
+    return s.measured.rays ? std::optional<double>(s.measured.ns_per_ray()) : std::nullopt;
+}
+
+SweepCorrelations correlate_settings(const std::vector<const SweepSetting*>& settings,
+                                     SweepClock clock) {
+    SweepCorrelations r;
     std::vector<double> sah, epo, time;
     bool all_epo = true;
-    for (const SweepSetting& s : r.settings) {
-        if (!s.error.empty()) continue;
-        sah.push_back(s.sah_cost);
-        time.push_back(s.measured.ns_per_ray());
-        all_epo = all_epo && s.epo.has_value();
-        epo.push_back(s.epo.value_or(0.0));
+    for (const SweepSetting* s : settings) {
+        const std::optional<double> ns = setting_ns_per_ray(*s, clock);
+        if (!ns) continue;
+        sah.push_back(s->sah_cost);
+        time.push_back(*ns);
+        all_epo = all_epo && s->epo.has_value();
+        epo.push_back(s->epo.value_or(0.0));
     }
     r.sah = {pearson(sah, time), spearman(sah, time)};
-    r.epo = r.combined = {};
-    r.combined_w = 0.0;
-    if (!all_epo || sah.empty()) return;
+    if (!all_epo || sah.empty()) return r;
     r.epo = {pearson(epo, time), spearman(epo, time)};
     std::vector<double> mix(sah.size());
     double best = -2.0;
@@ -175,11 +202,34 @@ void correlate_sweep(SweepResult& r) {
             r.combined = {p, spearman(mix, time)};
         }
     }
+    return r;
+}
+
+void correlate_sweep(SweepResult& r) {
+    std::vector<const SweepSetting*> all;
+    r.best.reset();
+    for (size_t i = 0; i < r.settings.size(); ++i) {
+        all.push_back(&r.settings[i]);
+        const std::optional<double> ns = setting_ns_per_ray(r.settings[i], r.ranked_by);
+        if (ns && (!r.best || *ns < *setting_ns_per_ray(r.settings[*r.best], r.ranked_by)))
+            r.best = i;
+    }
+    r.cpu = correlate_settings(all, SweepClock::Cpu);
+    r.gpu = correlate_settings(all, SweepClock::Gpu);
 }
 
 SweepResult run_sweep(const SweepRequest& rq, const JobControl& job,
                       const std::function<void(int, const SweepSetting&)>& on_setting) {
     SweepResult r;
+    r.ranked_by = rq.gpu ? rq.rank_by : SweepClock::Cpu;
+    if (rq.axes.empty()) {  // a kind of a sweep across kinds without a parameter of its own
+        r.defaults = measure_setting(rq, rq.base, job);
+        if (job.stopped()) return r;
+        r.settings.push_back(r.defaults);
+        if (on_setting) on_setting(0, r.settings.back());
+        correlate_sweep(r);
+        return r;
+    }
     // Every combination, the first axis slowest.
     std::vector<std::vector<double>> combos = {{}};
     for (const SweepAxis& a : rq.axes) {
@@ -206,10 +256,6 @@ SweepResult run_sweep(const SweepRequest& rq, const JobControl& job,
         if (job.stopped()) break;
         r.settings.push_back(std::move(s));
         if (on_setting) on_setting(int(i), r.settings.back());
-        if (r.settings.back().error.empty() &&
-            (!r.best ||
-             r.settings.back().measured.ns_per_ray() < r.settings[*r.best].measured.ns_per_ray()))
-            r.best = i;
         job.report(double(i + 2) / total);
     }
     // The defaults once more at the end, the faster time kept: the first measurement of a
@@ -218,9 +264,84 @@ SweepResult run_sweep(const SweepRequest& rq, const JobControl& job,
         const SweepSetting again = measure_setting(rq, rq.base, job);
         if (!job.stopped() && again.measured.seconds < r.defaults.measured.seconds)
             r.defaults.measured = again.measured;
+        if (!job.stopped() && again.gpu_seconds &&
+            (!r.defaults.gpu_seconds || *again.gpu_seconds < *r.defaults.gpu_seconds))
+            r.defaults.gpu_seconds = again.gpu_seconds;
     }
     correlate_sweep(r);
     return r;
+}
+
+void correlate_sweep_across(SweepAcrossResult& r) {
+    std::vector<const SweepSetting*> all;
+    r.best.reset();
+    for (size_t p = 0; p < r.parts.size(); ++p) {
+        const SweepResult& part = r.parts[p];
+        for (const SweepSetting& s : part.settings) all.push_back(&s);
+        if (!part.best) continue;
+        const auto ns = [&](std::pair<size_t, size_t> at) {
+            return *setting_ns_per_ray(r.parts[at.first].settings[at.second],
+                                       r.parts[at.first].ranked_by);
+        };
+        if (!r.best || ns({p, *part.best}) < ns(*r.best)) r.best = {{p, *part.best}};
+    }
+    r.pooled_cpu = correlate_settings(all, SweepClock::Cpu);
+    r.pooled_gpu = correlate_settings(all, SweepClock::Gpu);
+}
+
+SweepAcrossResult run_sweep_across(
+    const std::vector<SweepRequest>& parts, const JobControl& job,
+    const std::function<void(size_t, int, const SweepSetting&)>& on_setting) {
+    SweepAcrossResult r;
+    for (size_t p = 0; p < parts.size() && !job.stopped(); ++p) {
+        JobControl part_job;
+        part_job.stop = job.stop;
+        part_job.progress = [&job, p, n = double(parts.size())](double f) {
+            job.report((double(p) + f) / n);
+        };
+        r.parts.push_back(run_sweep(parts[p], part_job, [&](int index, const SweepSetting& s) {
+            if (on_setting) on_setting(p, index, s);
+        }));
+    }
+    correlate_sweep_across(r);
+    return r;
+}
+
+std::string resolve_sweep_kinds(const std::vector<AccelBuildParams>& bases,
+                                const std::vector<SweepParam>& params,
+                                std::vector<std::vector<SweepAxis>>& axes) {
+    axes.assign(bases.size(), {});
+    std::string kinds;
+    for (const AccelBuildParams& b : bases)
+        kinds += (kinds.empty() ? "" : ", ") + std::string(structure_name(b.kind));
+    for (const SweepParam& p : params) {
+        const std::string spec = (p.kind.empty() ? "" : p.kind + ".") + p.name;
+        bool placed = false;
+        for (size_t k = 0; k < bases.size(); ++k) {
+            const char* kind = structure_name(bases[k].kind);
+            if (!p.kind.empty() && p.kind != kind) continue;
+            const std::vector<std::string> used = sweep_params_used(bases[k]);
+            // Unscoped: only the kinds that use it; scoped: its kind must (the error says why).
+            if (p.kind.empty() && std::find(used.begin(), used.end(), p.name) == used.end())
+                continue;
+            SweepAxis axis;
+            if (std::string err = resolve_sweep_axis(bases[k], p, axis); !err.empty())
+                return p.kind.empty() ? err : "--param " + spec + err.substr(err.find(':'));
+            if (axes[k].size() == 2)
+                return "--param " + spec + ": " + kind + " has two swept parameters already";
+            axes[k].push_back(std::move(axis));
+            placed = true;
+        }
+        if (!placed && bases.size() == 1) {  // the kind's own message (no such name, unused)
+            SweepAxis axis;
+            return resolve_sweep_axis(bases[0], p, axis);
+        }
+        if (!placed)
+            return "--param " + spec + ": " +
+                   (p.kind.empty() ? "no kind of the sweep (" + kinds + ") uses it"
+                                   : p.kind + " is not a kind of the sweep (" + kinds + ")");
+    }
+    return {};
 }
 
 }  // namespace accelscope

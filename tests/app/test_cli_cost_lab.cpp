@@ -62,3 +62,39 @@ TEST(CliCostLab, AKdTreeHasNoEpoAndBadSpecsAreUsageErrors) {
         EXPECT_EQ(bad.exit_code, 2) << args << "\n" << bad.output;
     }
 }
+
+TEST(CliCostLab, SweepsAcrossKindsOnTheGpuAndComparesNodeShares) {
+    const TempDir dir;
+    const auto base = dir / "lab";
+    const RunResult r = run_accelscope(
+        "view --headless --width 640 --height 400 --cost-lab --cost-lab-gpu --cost-lab-rank gpu "
+        "--cost-lab-nodes --cost-lab-kinds bvh,grid --cost-lab-sweep max-leaf=2:8:2 "
+        "--cost-lab-export " +
+        quoted(base));
+    if (r.exit_code == 1 && r.output.find("EGL") != std::string::npos) GTEST_SKIP() << r.output;
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    // The active BVH timed on the GPU too, and compared node by node.
+    EXPECT_NE(r.output.find(" primary rays; gpu "), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("cost nodes "), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("share correlation SAH pearson 0."), std::string::npos) << r.output;
+    // The BVH's two settings and the grid's defaults (it has no max-leaf).
+    EXPECT_NE(r.output.find("cost sweep 3 settings, best "), std::string::npos) << r.output;
+    const nlohmann::json j = read_json(dir / "lab.json");
+    ASSERT_EQ(j["kinds"].size(), 2u);
+    EXPECT_EQ(j["kinds"][0]["settings"].size(), 2u);
+    EXPECT_EQ(j["kinds"][1]["structure"], "grid");
+    EXPECT_EQ(j["kinds"][1]["settings"].size(), 1u);
+    double least = 1e300;
+    for (const nlohmann::json& k : j["kinds"]) {
+        EXPECT_EQ(k["ranked_by"], "gpu");
+        for (const nlohmann::json& s : k["settings"]) {
+            ASSERT_TRUE(s.contains("gpu_ns_per_ray")) << s;
+            least = std::min(least, s["gpu_ns_per_ray"].get<double>());
+        }
+    }
+    EXPECT_EQ(j["best"]["gpu_ns_per_ray"].get<double>(), least);
+    const RunResult bad =
+        run_accelscope("view --headless --cost-lab --cost-lab-rank gpu --cost-lab-sweep kt=1:2:2");
+    EXPECT_EQ(bad.exit_code, 2) << bad.output;
+    EXPECT_NE(bad.output.find("--cost-lab-rank gpu needs --cost-lab-gpu"), std::string::npos);
+}

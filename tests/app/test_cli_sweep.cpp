@@ -89,3 +89,80 @@ TEST(CliSweep, BadParametersAreUsageErrors) {
         EXPECT_NE(r.output.find(message), std::string::npos) << args << "\n" << r.output;
     }
 }
+
+TEST(CliSweep, AcrossKindsEachKindTakesItsParametersAndTheBestIsTheFastestOfAll) {
+    const TempDir dir;
+    const auto json = dir / "k.json", csv = dir / "k.csv";
+    const RunResult r = run_accelscope(
+        std::string("sweep --kinds bvh,kdtree,grid --param kt=1:2:2 --param grid.lambda=1:4:2 "
+                    "--rays random") +
+        kSmall + " --json " + quoted(json) + " --csv " + quoted(csv));
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_NE(r.output.find("all kinds  SAH pearson"), std::string::npos) << r.output;
+    const nlohmann::json j = read_json(json);
+    ASSERT_EQ(j["kinds"].size(), 3u);
+    double least = 1e300;
+    std::string fastest;
+    for (const nlohmann::json& k : j["kinds"]) {
+        ASSERT_EQ(k["settings"].size(), 2u) << k["structure"];
+        const char* name = k["structure"] == "grid" ? "lambda" : "kt";
+        EXPECT_EQ(k["axes"][0]["name"], name);
+        for (const nlohmann::json& s : k["settings"]) {
+            EXPECT_TRUE(s["params"].contains(name));
+            if (s["ns_per_ray"].get<double>() < least) {
+                least = s["ns_per_ray"].get<double>();
+                fastest = k["structure"].get<std::string>();
+            }
+        }
+    }
+    EXPECT_EQ(j["best"]["ns_per_ray"].get<double>(), least);
+    EXPECT_EQ(j["best"]["structure"], fastest);
+    EXPECT_GT(j["best"]["speedup_over_fastest_defaults"].get<double>(), 0.0);
+    EXPECT_TRUE(j["correlations"]["sah"]["pearson"].is_number());
+    std::ifstream f(csv);
+    std::string header, line;
+    std::getline(f, header);
+    EXPECT_EQ(header.rfind("structure,traversal,kt,lambda,sah_cost,", 0), 0u) << header;
+    size_t rows = 0, grid_rows = 0;
+    while (std::getline(f, line)) ++rows, grid_rows += line.rfind("grid,dda,,", 0) == 0;
+    EXPECT_EQ(rows, 6u);
+    EXPECT_EQ(grid_rows, 2u);  // the grid has no kt column value
+}
+
+TEST(CliSweep, OnTheGpuEverySettingIsTimedThereAndRankedByIt) {
+    const TempDir dir;
+    const auto json = dir / "g.json";
+    const RunResult r =
+        run_accelscope(std::string("sweep --device gpu --kinds bvh,bvh4 --param max-leaf=1:6:2") +
+                       kSmall + " --json " + quoted(json));
+    if (r.exit_code == 1 && r.output.find("no OpenGL context") != std::string::npos)
+        GTEST_SKIP() << r.output;
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_NE(r.output.find("settings ranked by their gpu time"), std::string::npos) << r.output;
+    const nlohmann::json j = read_json(json);
+    double least = 1e300;
+    for (const nlohmann::json& k : j["kinds"]) {
+        EXPECT_EQ(k["ranked_by"], "gpu");
+        EXPECT_TRUE(k["correlations_gpu"]["sah"].contains("pearson"));
+        for (const nlohmann::json& s : k["settings"]) {
+            ASSERT_TRUE(s.contains("gpu_ns_per_ray")) << s;
+            EXPECT_GT(s["gpu_ns_per_ray"].get<double>(), 0.0);
+            least = std::min(least, s["gpu_ns_per_ray"].get<double>());
+        }
+    }
+    EXPECT_EQ(j["best"]["gpu_ns_per_ray"].get<double>(), least);
+}
+
+TEST(CliSweep, BadKindsAreUsageErrors) {
+    for (const auto& [args, message] : std::vector<std::pair<std::string, std::string>>{
+             {"--kinds bvh,bvh --param kt=1:2:2", "bvh is named twice"},
+             {"--kinds bvh,grid --param grid.kt=1:2:2", "--param grid.kt: grid has no such"},
+             {"--kinds bvh,kdtree --param lambda=1:2:2", "no kind of the sweep (bvh, kdtree)"},
+             {"--kinds bvh,kdtree --param bvh4.kt=1:2:2", "bvh4 is not a kind of the sweep"},
+             {"--kinds bvh,grid --traversal stack --param kt=1:2:2", "stack: grid has dda"},
+             {"--kinds bvh,octree --param kt=1:2:2", "octree"}}) {
+        const RunResult r = run_accelscope("sweep " + args);
+        EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.output;
+        EXPECT_NE(r.output.find(message), std::string::npos) << args << "\n" << r.output;
+    }
+}

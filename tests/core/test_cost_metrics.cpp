@@ -95,6 +95,10 @@ TEST(CostMetrics, CorrelationsOfKnownSeries) {
     const std::vector<double> tied = {1, 2, 2, 3}, line = {1, 2, 3, 4};
     EXPECT_NEAR(*spearman(tied, line), 4.5 / std::sqrt(4.5 * 5.0), 1e-12);
     EXPECT_FALSE(pearson(x, std::vector<double>(5, 1.0)));
+    // Equal up to rounding (one tree summed in two orders) is constant too.
+    const std::vector<double> noise = {1.0, 1.0 + 2e-16, 1.0, 1.0 - 2e-16, 1.0};
+    EXPECT_FALSE(pearson(x, noise));
+    EXPECT_FALSE(spearman(x, noise));
     EXPECT_FALSE(pearson(std::vector<double>{1}, std::vector<double>{2}));
 }
 
