@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cstring>
-#include <regex>
 
 #include "core/accel/structure_kinds.h"
 #include "core/geometry/slab_scale.h"
@@ -11,6 +10,7 @@
 #include "core/grid/grid.h"
 #include "core/kdtree/kd_node.h"
 #include "core/wide/wide_bvh.h"
+#include "render/compute_shader.h"
 #include "render/gl.h"
 #include "render/shaders/trace_bvh.glsl.h"
 #include "render/shaders/trace_common.glsl.h"
@@ -133,26 +133,6 @@ GpuRay pack(const Ray& r) {
     return g;
 }
 
-// The kernel's lines are numbered from kKernelLine on (#line below) and the common part's from 1,
-// so a log's "0:12(5): error" (Mesa) or "0(12) : error" (NVIDIA) names the file and its line.
-constexpr int kKernelLine = 100001;
-
-std::string with_file_names(const std::string& log, const char* kernel_file) {
-    static const std::regex where(R"((^|\n)[0-9]+[:(]([0-9]+)\)?)");
-    std::string out;
-    size_t last = 0;
-    for (std::sregex_iterator it(log.begin(), log.end(), where), end; it != end; ++it) {
-        const std::smatch& m = *it;
-        out += log.substr(last, size_t(m.position(0)) - last);
-        const int line = std::stoi(m[2].str());
-        out += m[1].str() + (line >= kKernelLine ? std::string(kernel_file) + ":" +
-                                                       std::to_string(line - kKernelLine + 1)
-                                                 : std::string(kCommonFile) + ":" + m[2].str());
-        last = size_t(m.position(0) + m.length(0));
-    }
-    return out + log.substr(last);
-}
-
 }  // namespace
 
 struct GpuTracer::Program {
@@ -229,40 +209,10 @@ namespace {
 std::unique_ptr<GpuTracer::Program> build(const std::string& defines, const std::string& common,
                                           const std::string& kernel, const char* kernel_file,
                                           std::string& error) {
-    const std::string source = "#version 450\n" + defines + "#line 1\n" + common + "\n#line " +
-                               std::to_string(kKernelLine) + "\n" + kernel;
-    const GLuint shader = glCreateShader(GL_COMPUTE_SHADER);
-    const char* text = source.c_str();
-    glShaderSource(shader, 1, &text, nullptr);
-    glCompileShader(shader);
-    GLint ok = GL_FALSE;
-    glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
-    const auto log_of = [](GLuint obj, bool program) {
-        GLint len = 0;
-        program ? glGetProgramiv(obj, GL_INFO_LOG_LENGTH, &len)
-                : glGetShaderiv(obj, GL_INFO_LOG_LENGTH, &len);
-        std::string log(size_t(std::max(len, 0)), '\0');
-        if (len > 0)
-            program ? glGetProgramInfoLog(obj, len, nullptr, log.data())
-                    : glGetShaderInfoLog(obj, len, nullptr, log.data());
-        while (!log.empty() && (log.back() == '\0' || log.back() == '\n')) log.pop_back();
-        return log;
-    };
-    if (!ok) {
-        error = "compile error:\n" + with_file_names(log_of(shader, false), kernel_file);
-        glDeleteShader(shader);
-        return nullptr;
-    }
+    const GLuint id = compile_compute(defines, common, kCommonFile, kernel, kernel_file, error);
+    if (!id) return nullptr;
     auto p = std::make_unique<GpuTracer::Program>();
-    p->id = glCreateProgram();
-    glAttachShader(p->id, shader);
-    glLinkProgram(p->id);
-    glDeleteShader(shader);
-    glGetProgramiv(p->id, GL_LINK_STATUS, &ok);
-    if (!ok) {
-        error = "link error:\n" + with_file_names(log_of(p->id, true), kernel_file);
-        return nullptr;
-    }
+    p->id = id;
     p->count = glGetUniformLocation(p->id, "u_count");
     p->any = glGetUniformLocation(p->id, "u_any");
     p->far_scale = glGetUniformLocation(p->id, "u_far_scale");

@@ -9,6 +9,7 @@
 #include "app/cli/cli_common.h"
 #include "app/cli/commands.h"
 #include "app/cli/interrupt.h"
+#include "render/gpu_bvh_builders.h"
 
 namespace accelscope {
 
@@ -53,6 +54,7 @@ int parse_and_run(int argc, char** argv, bool& ran_subcommand) {
 int run_cli(int argc, char** argv) {
     // Before any thread starts (app/cli/interrupt.h): Ctrl-C stops the jobs through their token.
     install_interrupt_handler();
+    register_gpu_bvh_builders();  // the gpu-* builder rows build through it
     try {
         bool ran = false;
         const int rc = parse_and_run(argc, argv, ran);

@@ -167,6 +167,15 @@ void add_build_command(CLI::App& app, CommandResult& result) {
         const bool insertion =
             p.builder == BvhBuilder::InsertionOpt || p.builder == BvhBuilder::Incremental;
         if (insertion) print_insertion_report(p, log);
+        const bool gpu = builder_row(tree_builder(p)).gpu;
+        const double mtri =
+            log.gpu_seconds > 0.0 ? double(scene->size()) / log.gpu_seconds * 1e-6 : 0.0;
+        if (gpu)
+            std::printf(
+                "gpu passes         %.4f s (%.1f Mtri/s; %s), %u dispatches; upload %.4f s, "
+                "download %.4f s\n",
+                log.gpu_seconds, mtri, log.gpu_timer_used ? "timer queries" : "to glFinish",
+                log.gpu_dispatches, log.gpu_upload_seconds, log.gpu_download_seconds);
         if (!opts->json_out.empty()) {
             nlohmann::json j = {
                 {"scene", scene_display_name(opts->scene)},
@@ -188,6 +197,13 @@ void add_build_command(CLI::App& app, CommandResult& result) {
                 {"peak_rss_bytes", peak_rss_bytes()},
             };
             if (insertion) j["insertion_log"] = insertion_log_json(log);
+            if (gpu)
+                j["gpu"] = {{"seconds", log.gpu_seconds},
+                            {"mtri_per_s", mtri},
+                            {"timed_by", log.gpu_timer_used ? "timer_query" : "glfinish"},
+                            {"dispatches", log.gpu_dispatches},
+                            {"upload_seconds", log.gpu_upload_seconds},
+                            {"download_seconds", log.gpu_download_seconds}};
             if (!write_json_file(opts->json_out, j)) {
                 result.exit_code = kExitFailure;
                 return;

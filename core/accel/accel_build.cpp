@@ -3,6 +3,8 @@
 #include <cstdio>
 
 #include "core/accel/structure_kinds.h"
+#include "core/bvh/build/builders.h"
+#include "core/bvh/build/gpu_bvh_backend.h"
 #include "core/exec/memory_budget.h"
 
 namespace accelscope {
@@ -11,7 +13,11 @@ SahCost cost_of(const AccelBuildParams& p) { return adapter_of(p.kind).cost(p); 
 
 std::string validate(const AccelBuildParams& p) {
     const StructureAdapter& a = adapter_of(p.kind);
-    return validate_params(a.param_sections(), a.settings(p));
+    if (std::string err = validate_params(a.param_sections(), a.settings(p)); !err.empty())
+        return err;
+    if (built_by_bvh_builder(p.kind) && builder_row(tree_builder(p.bvh)).gpu)
+        return gpu_builder_problem(tree_builder(p.bvh));  // no GPU, or no backend linked
+    return {};
 }
 
 bool same_params(const AccelBuildParams& a, const AccelBuildParams& b, bool used_only) {
@@ -24,6 +30,9 @@ std::string check_build_memory(size_t triangles, const AccelBuildParams& p) {
     const StructureAdapter& a = adapter_of(p.kind);
     std::string what = "building the ";
     what.append(a.title(p)).append(" over ").append(std::to_string(triangles)).append(" triangles");
+    if (built_by_bvh_builder(p.kind) && builder_row(tree_builder(p.bvh)).gpu)
+        if (std::string err = gpu_builder_problem(tree_builder(p.bvh), triangles); !err.empty())
+            return err;  // the GPU's own limit first
     return check_memory(what, a.build_bytes(triangles, p));
 }
 

@@ -5,7 +5,9 @@
 #include "assets/load_scene.h"
 #include "cli_runner.h"
 #include "core/bvh/build/build.h"
+#include "core/bvh/build/gpu_bvh_backend.h"
 #include "core/bvh/stats/bvh_stats.h"
+#include "render/gpu_bvh_builders.h"
 
 using namespace accelscope;
 using namespace accelscope::test;
@@ -47,9 +49,14 @@ TEST(CliBuild, EveryBuilderMatchesTheLibrary) {
     const auto loaded = load_scene(kScene);
     ASSERT_TRUE(loaded.scene) << loaded.error;
     TempDir dir;
+    register_gpu_bvh_builders();  // the library builds gpu-lbvh here as the program does
     for (const BuilderRow& row : bvh_builders()) {
         const char* name = row.name;
         SCOPED_TRACE(name);
+        if (row.gpu && !gpu_builder_problem(row.id).empty()) {
+            std::cout << "skipped " << name << ": " << gpu_builder_problem(row.id) << "\n";
+            continue;
+        }
         const auto out = dir / args(name).append(".json");
         const auto r =
             run_accelscope(args("build", kScene, "--builder", name, "--json", quoted(out)));

@@ -132,3 +132,28 @@ TEST(CliGpu, TimeTracersTimesEveryTracerOfTheKindAndReturns) {
     EXPECT_EQ(bad.exit_code, 2) << bad.output;
     EXPECT_NE(bad.output.find("--time-tracers needs --raytrace"), std::string::npos);
 }
+
+// `build --builder gpu-lbvh` (issue 18): the GPU's passes timed, and the tree the CPU's lbvh
+// builds (on llvmpipe the codes are bit for bit the CPU's, so the trees are equal).
+TEST(CliGpu, GpuLbvhBuildsTheLbvhTree) {
+    const TempDir dir;
+    const auto gpu = dir / "g.json", cpu = dir / "c.json";
+    const RunResult g =
+        run_accelscope("build procedural:sphere:40000 --builder gpu-lbvh --json " + quoted(gpu));
+    if (g.exit_code != 0 && g.output.find("no OpenGL context") != std::string::npos)
+        GTEST_SKIP() << g.output;
+    ASSERT_EQ(g.exit_code, 0) << g.output;
+    EXPECT_NE(g.output.find("gpu passes "), std::string::npos) << g.output;
+    ASSERT_EQ(run_accelscope("build procedural:sphere:40000 --builder lbvh --json " + quoted(cpu))
+                  .exit_code,
+              0);
+    const nlohmann::json a = read_json(gpu), b = read_json(cpu);
+    EXPECT_EQ(a["builder"], "gpu-lbvh");
+    EXPECT_GT(a["gpu"]["seconds"].get<double>(), 0.0);
+    EXPECT_GT(a["gpu"]["dispatches"].get<int>(), 30);
+    EXPECT_EQ(a["nodes"], b["nodes"]);
+    EXPECT_EQ(a["leaves"], b["leaves"]);
+    EXPECT_EQ(a["depth_max"], b["depth_max"]);
+    EXPECT_NEAR(a["sah_cost"].get<double>(), b["sah_cost"].get<double>(),
+                1e-3 * b["sah_cost"].get<double>());
+}

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "assets/procedural.h"
+#include "builder_lists.h"
 #include "core/accel/accel_build.h"
 #include "core/accel/structure_kinds.h"
 #include "core/bvh/build/builders.h"
@@ -109,6 +110,7 @@ TEST(MemoryBudget, EstimatesCoverWhatTheBuildsTake) {
     ASSERT_TRUE(scene);
     std::vector<AccelBuildParams> all;
     for (const BuilderRow& r : bvh_builders()) {
+        if (!test::can_build_here(r)) continue;  // a GPU builder without its backend
         AccelBuildParams p;
         p.kind = StructureKind::Bvh;
         p.bvh.builder = r.id;

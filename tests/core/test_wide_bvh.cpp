@@ -15,6 +15,7 @@
 
 #include "assets/load_scene.h"
 #include "assets/procedural.h"
+#include "builder_lists.h"
 #include "core/accel/structure_kinds.h"
 #include "core/accel/traversals.h"
 #include "core/bvh/build/build.h"
@@ -235,6 +236,7 @@ void check_scene(const Scene& scene, const std::string& name, BvhBuilder builder
 TEST(WideBvh, CollapseKeepsEveryTriangleOnceForEveryBuilder) {
     const Scene scene = make_teapot_in_stadium(3000);
     for (const BuilderRow& r : bvh_builders()) {
+        if (!test::can_build_here(r)) continue;  // a GPU builder without its backend
         check_scene<4>(scene, "teapot-stadium", r.id, 0);
         check_scene<8>(scene, "teapot-stadium", r.id, 0);
     }

@@ -92,12 +92,18 @@ RadixTree build_radix_tree(std::span<const uint64_t> keys, const Executor& exec)
 
 Bvh build_lbvh(const BuildPrims& prims, const TopDownConfig& config, const Executor& exec,
                const JobControl& job) {
-    Bvh bvh;
-    const size_t n = prims.size();
-    if (n == 0) return bvh;
+    if (prims.size() == 0) return Bvh{};
     const std::vector<uint64_t> keys = lbvh_keys(prims, exec);
     job.report(0.3);
     if (job.stopped()) return {};
+    return build_lbvh_from_keys(prims, keys, config, exec, job);
+}
+
+Bvh build_lbvh_from_keys(const BuildPrims& prims, std::span<const uint64_t> keys,
+                         const TopDownConfig& config, const Executor& exec, const JobControl& job) {
+    Bvh bvh;
+    const size_t n = prims.size();
+    if (n == 0 || keys.size() != n) return bvh;
     const RadixTree tree = build_radix_tree(keys, exec);
     job.report(0.6);
     if (job.stopped()) return {};

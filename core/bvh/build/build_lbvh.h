@@ -30,5 +30,10 @@ RadixTree build_radix_tree(std::span<const uint64_t> keys, const Executor& exec)
 // Reads max_leaf and max_depth (a node at max_depth becomes a leaf, as in the top-down builders).
 Bvh build_lbvh(const BuildPrims& prims, const TopDownConfig& config,
                const Executor& exec = Executor::parallel(), const JobControl& job = {});
+// The same from sorted unique keys made elsewhere (the GPU LBVH's codes: its tree must equal
+// this one node for node, render/gpu_lbvh.h).
+Bvh build_lbvh_from_keys(const BuildPrims& prims, std::span<const uint64_t> keys,
+                         const TopDownConfig& config, const Executor& exec = Executor::parallel(),
+                         const JobControl& job = {});
 
 }  // namespace accelscope

@@ -19,6 +19,11 @@ struct BvhBuildLog {
     bool reverted = false;          // insertion-opt: optimisation ended above the start; undone
     // Every BHH13 pass (cost of the one-primitive-per-leaf tree before compaction).
     std::vector<InsertionPassLog> passes;
+    // A GPU builder (gpu_bvh_backend.h): its passes' time (GL timer queries, or the dispatches
+    // to glFinish where the queries miss the work: llvmpipe), and the transfers around them.
+    double gpu_seconds = 0.0, gpu_upload_seconds = 0.0, gpu_download_seconds = 0.0;
+    uint32_t gpu_dispatches = 0;
+    bool gpu_timer_used = false;
 };
 
 }  // namespace accelscope

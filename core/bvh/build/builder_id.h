@@ -13,5 +13,6 @@ enum class BvhBuilder : uint8_t {
     InsertionOpt,   // BHH13: the tree of `insertion_from`, optimised by re-insertions
     Incremental,    // BHH15: primitives inserted one by one, with global BHH13 updates
     Lbvh,           // Karras 2012: Morton codes, radix tree, leaves collapsed to max-leaf
+    GpuLbvh,        // the same tree built by compute passes on the GPU (gpu_bvh_backend.h)
 };
 }  // namespace accelscope

@@ -5,6 +5,7 @@
 
 #include <array>
 #include <chrono>
+#include <cstdio>
 #include <sstream>
 
 #include "core/bvh/build/build_binned_sah.h"
@@ -12,6 +13,7 @@
 #include "core/bvh/build/build_median.h"
 #include "core/bvh/build/build_params.h"
 #include "core/bvh/build/build_sweep_sah.h"
+#include "core/bvh/build/gpu_bvh_backend.h"
 #include "core/bvh/insertion/build_incremental.h"
 #include "core/bvh/insertion/optimize_tree.h"
 
@@ -39,6 +41,18 @@ Bvh binned_sah(const BuildPrims &p, const BvhBuildParams &s, const Executor &e, 
 Bvh lbvh(const BuildPrims &p, const BvhBuildParams &s, const Executor &e, const JobControl &j,
          BvhBuildLog *) {
     return build_lbvh(p, s.top_down(), e, j);
+}
+
+// The registered GPU backend's tree; validate() has checked it can build (an error here, rare:
+// a GL error during the build, leaves the tree empty and the message on stderr).
+Bvh gpu_lbvh(const BuildPrims &p, const BvhBuildParams &s, const Executor &, const JobControl &j,
+             BvhBuildLog *log) {
+    Bvh out;
+    const GpuBvhBackend *g = gpu_bvh_backend();
+    const std::string err = g ? g->build(BvhBuilder::GpuLbvh, p, s, j, out, log)
+                              : gpu_builder_problem(BvhBuilder::GpuLbvh);
+    if (!err.empty()) std::fprintf(stderr, "gpu-lbvh: %s\n", err.c_str());
+    return out;
 }
 
 // BHH15's own parallel variant is IncrementalParams::parallel; the executor is
@@ -134,6 +148,13 @@ constexpr BuilderRow kRows[] = {
      .reads = {.parallel = true},
      .peak_bytes_per_triangle = 96,
      .build = lbvh},
+    {.id = BvhBuilder::GpuLbvh,
+     .name = "gpu-lbvh",
+     .summary = "LBVH on the GPU (compute passes: Morton codes, radix sort, Karras radix tree, "
+                "boxes bottom-up with atomic flags): the lbvh tree, node for node",
+     .gpu = true,
+     .peak_bytes_per_triangle = 96,
+     .build = gpu_lbvh},
 };
 
 constexpr bool in_enum_order() {
@@ -204,7 +225,9 @@ std::string parameter_summary(const BvhBuildParams &p) {
     if (use.min_leaf) s << ", min-leaf " << p.min_leaf;
     if (use.bins) s << ", bins " << p.bins;
     s << ", max-depth " << p.max_depth << ", ";
-    if (use.parallel)
+    if (builder_row(tree_builder(p)).gpu)
+        s << (p.builder == BvhBuilder::InsertionOpt ? "initial tree on the GPU" : "on the GPU");
+    else if (use.parallel)
         s << (p.parallel ? "parallel" : "sequential");
     else
         s << (p.incremental.parallel ? "parallel insertion" : "sequential insertion");

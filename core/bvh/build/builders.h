@@ -40,6 +40,7 @@ struct BuilderRow {
     bool seeds_bhh13 = true;   // insertion-opt can start from its tree
     bool insertion = false;    // reads the BHH13 pass parameters (InsertionOptParams)
     bool incremental = false;  // reads the BHH15 parameters (IncrementalParams)
+    bool gpu = false;          // built on the GPU by the registered backend (gpu_bvh_backend.h)
     // Peak memory of the build beyond the scene, per triangle, for the check before a build
     // (core/exec/memory_budget.h): measured peak RSS over `info` of a 1M-triangle sphere, times
     // about 1.5 for scenes less even. insertion-opt adds its initial builder's.

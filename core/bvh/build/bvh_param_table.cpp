@@ -3,6 +3,7 @@
 #include <sstream>
 
 #include "core/bvh/build/builders.h"
+#include "core/bvh/build/gpu_bvh_backend.h"
 #include "core/cost/sah_cost_params.h"
 
 namespace accelscope {
@@ -246,7 +247,11 @@ std::span<const ParamSection> bvh_param_sections() {
     return sections;
 }
 
-std::string validate(const BvhBuildParams& p) { return validate_params(bvh_param_sections(), &p); }
+std::string validate(const BvhBuildParams& p) {
+    if (std::string err = validate_params(bvh_param_sections(), &p); !err.empty()) return err;
+    if (builder_row(tree_builder(p)).gpu) return gpu_builder_problem(tree_builder(p));
+    return {};
+}
 std::string validate(const InsertionOptParams& p) {
     return validate_params(insertion_opt_param_rows(), &p);
 }

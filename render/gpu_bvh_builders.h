@@ -1,0 +1,10 @@
+#pragma once
+// The GPU BVH builders' backend (core/bvh/build/gpu_bvh_backend.h; issue 18): builds run on one
+// thread of their own that holds its own EGL surfaceless context, made on the first use, so any
+// thread may build (the explorer's build jobs, the CLI) and no caller's current context (the
+// explorer's window) is touched. The program calls register_gpu_bvh_builders() at start.
+namespace accelscope {
+
+void register_gpu_bvh_builders();
+
+}  // namespace accelscope

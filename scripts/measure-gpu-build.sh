@@ -1,0 +1,38 @@
+#!/usr/bin/env bash
+# GPU BVH build times (issue 18): the 871k dragon and a procedural 10M-triangle soup built with
+# the CPU's lbvh and binned-sah and with gpu-lbvh (compute passes; on llvmpipe without a GPU, for
+# information). Prints per build the wall time, the GPU passes' time and Mtri/s, the SAH cost
+# and, for gpu-lbvh, whether its tree equals lbvh's (same node count and SAH cost).
+# Usage: scripts/measure-gpu-build.sh [BUILD_DIR] (THREADS=N: CPU threads, default all).
+set -euo pipefail
+BIN=${1:-build}/bin/accelscope
+S=$(cd "$(dirname "$0")/../.." && pwd)/shared/scenes
+OUT=$(mktemp -d)
+SCENES=("dragon|$S/scanned/dragon_vrip.ply" "soup-10M|procedural:soup:10000000")
+printf "%-10s %-11s %9s %9s %9s %10s  %s\n" scene builder "wall s" "gpu s" "Mtri/s" "SAH" note
+for entry in "${SCENES[@]}"; do
+    IFS='|' read -r name scene <<<"$entry"
+    case "$scene" in procedural:*) ;; *) [ -f "$scene" ] || { echo "missing $scene" >&2; continue; } ;; esac
+    for b in lbvh binned-sah gpu-lbvh; do
+        json="$OUT/$name-$b.json"
+        "$BIN" build "$scene" --builder "$b" ${THREADS:+--threads $THREADS} --json "$json" \
+            >/dev/null 2>"$OUT/err" || { echo "failed: $name $b: $(cat "$OUT/err")" >&2; continue; }
+        python3 - "$json" "$name" "$b" "$OUT/$name-lbvh.json" <<'PY'
+import json, os, sys
+j = json.load(open(sys.argv[1]))
+g = j.get("gpu", {})
+n = j["triangles"]
+wall = j["build_seconds"]
+gpu_s = g.get("seconds", 0.0)
+mtri = n / (gpu_s if gpu_s > 0 else wall) * 1e-6
+note = ""
+if g:
+    note = f"timed by {g['timed_by']}, {g['dispatches']} dispatches, upload {g['upload_seconds']:.3f} s"
+    if os.path.exists(sys.argv[4]):
+        l = json.load(open(sys.argv[4]))
+        same = l["nodes"] == j["nodes"] and abs(l["sah_cost"] - j["sah_cost"]) <= 1e-9 * l["sah_cost"]
+        note += "; tree " + ("equals lbvh's" if same else f"differs from lbvh's (SAH {l['sah_cost']:.4f})")
+print(f"{sys.argv[2]:10} {sys.argv[3]:11} {wall:9.3f} {gpu_s:9.4f} {mtri:9.1f} {j['sah_cost']:10.4f}  {note}")
+PY
+    done
+done
