@@ -13,6 +13,7 @@
 #include "core/job.h"
 #include "render/gl_context.h"
 #include "render/gpu_lbvh.h"
+#include "render/gpu_sah.h"
 
 namespace accelscope {
 
@@ -41,6 +42,7 @@ class GpuBuildThread {
     const std::string& problem() const { return problem_; }
     uint64_t max_primitives() const { return max_primitives_; }
     GpuLbvh* lbvh() { return lbvh_.get(); }
+    GpuSah* sah() { return sah_.get(); }
 
   private:
     GpuBuildThread() {
@@ -63,7 +65,8 @@ class GpuBuildThread {
             return;
         }
         lbvh_ = GpuLbvh::create(error);
-        if (!lbvh_) {
+        if (lbvh_) sah_ = GpuSah::create(error);
+        if (!lbvh_ || !sah_) {
             problem_ = error;
             return;
         }
@@ -88,6 +91,7 @@ class GpuBuildThread {
     std::deque<std::function<void()>> tasks_;
     std::unique_ptr<HeadlessContext> context_;
     std::unique_ptr<GpuLbvh> lbvh_;
+    std::unique_ptr<GpuSah> sah_;
     std::string problem_;
     uint64_t max_primitives_ = 0;
 };
@@ -101,16 +105,23 @@ std::string build(BvhBuilder builder, const BuildPrims& prims, const BvhBuildPar
     GpuBuildThread& t = GpuBuildThread::get();
     if (!t.problem().empty()) return t.problem();
     if (job.stopped()) return {};
-    if (builder != BvhBuilder::GpuLbvh) return "not a GPU builder";
     GpuBuildReport report;
-    const std::string err =
-        t.run([&] { return t.lbvh()->build(prims, p.top_down(), out, &report); });
+    GpuPoolReport pool;
+    std::string err;
+    if (builder == BvhBuilder::GpuLbvh)
+        err = t.run([&] { return t.lbvh()->build(prims, p.top_down(), out, &report); });
+    else if (builder == BvhBuilder::GpuSah)
+        err = t.run([&] { return t.sah()->build(prims, p.binned_sah(), out, &report, &pool); });
+    else
+        return "not a GPU builder";
     if (log) {
         log->gpu_seconds = report.gpu_seconds;
         log->gpu_upload_seconds = report.upload_seconds;
         log->gpu_download_seconds = report.download_seconds;
         log->gpu_dispatches = report.dispatches;
         log->gpu_timer_used = report.timer_used;
+        log->gpu_pool_rounds = pool.rounds;
+        log->gpu_pool_tasks = pool.tasks;
     }
     job.report(1.0);
     return err;

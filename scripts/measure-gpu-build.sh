@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # GPU BVH build times (issue 18): the 871k dragon and a procedural 10M-triangle soup built with
-# the CPU's lbvh and binned-sah and with gpu-lbvh (compute passes; on llvmpipe without a GPU, for
-# information). Prints per build the wall time, the GPU passes' time and Mtri/s, the SAH cost
-# and, for gpu-lbvh, whether its tree equals lbvh's (same node count and SAH cost).
+# the CPU's lbvh and binned-sah and with gpu-lbvh (compute passes) and gpu-sah (VBHH13's task
+# pool); on llvmpipe without a GPU, for information. Prints per build the wall time, the GPU
+# passes' time and Mtri/s, the SAH cost, and for gpu-lbvh whether its tree equals lbvh's, for
+# gpu-sah its cost over binned-sah's and the pool's task records and worker dispatches.
 # Usage: scripts/measure-gpu-build.sh [BUILD_DIR] (THREADS=N: CPU threads, default all).
 set -euo pipefail
 BIN=${1:-build}/bin/accelscope
@@ -13,11 +14,11 @@ printf "%-10s %-11s %9s %9s %9s %10s  %s\n" scene builder "wall s" "gpu s" "Mtri
 for entry in "${SCENES[@]}"; do
     IFS='|' read -r name scene <<<"$entry"
     case "$scene" in procedural:*) ;; *) [ -f "$scene" ] || { echo "missing $scene" >&2; continue; } ;; esac
-    for b in lbvh binned-sah gpu-lbvh; do
+    for b in lbvh binned-sah gpu-lbvh gpu-sah; do
         json="$OUT/$name-$b.json"
         "$BIN" build "$scene" --builder "$b" ${THREADS:+--threads $THREADS} --json "$json" \
             >/dev/null 2>"$OUT/err" || { echo "failed: $name $b: $(cat "$OUT/err")" >&2; continue; }
-        python3 - "$json" "$name" "$b" "$OUT/$name-lbvh.json" <<'PY'
+        python3 - "$json" "$name" "$b" "$OUT/$name-lbvh.json" "$OUT/$name-binned-sah.json" <<'PY'
 import json, os, sys
 j = json.load(open(sys.argv[1]))
 g = j.get("gpu", {})
@@ -28,7 +29,12 @@ mtri = n / (gpu_s if gpu_s > 0 else wall) * 1e-6
 note = ""
 if g:
     note = f"timed by {g['timed_by']}, {g['dispatches']} dispatches, upload {g['upload_seconds']:.3f} s"
-    if os.path.exists(sys.argv[4]):
+    if "pool_tasks" in g and g["pool_tasks"]:
+        note += f"; {g['pool_tasks']} tasks over {g['pool_rounds']} worker dispatches"
+        if os.path.exists(sys.argv[5]):
+            ref = json.load(open(sys.argv[5]))["sah_cost"]
+            note += f"; SAH {j['sah_cost'] / ref:.4f}x binned-sah's"
+    elif os.path.exists(sys.argv[4]):
         l = json.load(open(sys.argv[4]))
         same = l["nodes"] == j["nodes"] and abs(l["sah_cost"] - j["sah_cost"]) <= 1e-9 * l["sah_cost"]
         note += "; tree " + ("equals lbvh's" if same else f"differs from lbvh's (SAH {l['sah_cost']:.4f})")

@@ -172,10 +172,13 @@ void add_build_command(CLI::App& app, CommandResult& result) {
             log.gpu_seconds > 0.0 ? double(scene->size()) / log.gpu_seconds * 1e-6 : 0.0;
         if (gpu)
             std::printf(
-                "gpu passes         %.4f s (%.1f Mtri/s; %s), %u dispatches; upload %.4f s, "
+                "gpu passes         %.4f s (%.3g Mtri/s; %s), %u dispatches; upload %.4f s, "
                 "download %.4f s\n",
                 log.gpu_seconds, mtri, log.gpu_timer_used ? "timer queries" : "to glFinish",
                 log.gpu_dispatches, log.gpu_upload_seconds, log.gpu_download_seconds);
+        if (gpu && log.gpu_pool_tasks > 0)
+            std::printf("task pool          %u task records over %u worker dispatches\n",
+                        log.gpu_pool_tasks, log.gpu_pool_rounds);
         if (!opts->json_out.empty()) {
             nlohmann::json j = {
                 {"scene", scene_display_name(opts->scene)},
@@ -203,7 +206,9 @@ void add_build_command(CLI::App& app, CommandResult& result) {
                             {"timed_by", log.gpu_timer_used ? "timer_query" : "glfinish"},
                             {"dispatches", log.gpu_dispatches},
                             {"upload_seconds", log.gpu_upload_seconds},
-                            {"download_seconds", log.gpu_download_seconds}};
+                            {"download_seconds", log.gpu_download_seconds},
+                            {"pool_tasks", log.gpu_pool_tasks},
+                            {"pool_rounds", log.gpu_pool_rounds}};
             if (!write_json_file(opts->json_out, j)) {
                 result.exit_code = kExitFailure;
                 return;

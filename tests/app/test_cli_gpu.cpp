@@ -157,3 +157,29 @@ TEST(CliGpu, GpuLbvhBuildsTheLbvhTree) {
     EXPECT_NEAR(a["sah_cost"].get<double>(), b["sah_cost"].get<double>(),
                 1e-3 * b["sah_cost"].get<double>());
 }
+
+// `build --builder gpu-sah` (issue 18, VBHH13's task pool): a tree within 5% of the CPU binned
+// SAH's cost, the task records and worker dispatches reported; --bins past the shared memory's
+// 32 is a usage error naming the range.
+TEST(CliGpu, GpuSahBuildsThroughTheTaskPool) {
+    const TempDir dir;
+    const auto gpu = dir / "g.json", cpu = dir / "c.json";
+    const RunResult g =
+        run_accelscope("build procedural:sphere:20000 --builder gpu-sah --json " + quoted(gpu));
+    if (g.exit_code != 0 && g.output.find("no OpenGL context") != std::string::npos)
+        GTEST_SKIP() << g.output;
+    ASSERT_EQ(g.exit_code, 0) << g.output;
+    EXPECT_NE(g.output.find("task pool          "), std::string::npos) << g.output;
+    ASSERT_EQ(
+        run_accelscope("build procedural:sphere:20000 --builder binned-sah --json " + quoted(cpu))
+            .exit_code,
+        0);
+    const nlohmann::json a = read_json(gpu), b = read_json(cpu);
+    EXPECT_LE(a["sah_cost"].get<double>(), 1.05 * b["sah_cost"].get<double>());
+    EXPECT_GT(a["gpu"]["pool_tasks"].get<int>(), 1000);
+    EXPECT_GT(a["gpu"]["pool_rounds"].get<int>(), 0);
+    const RunResult bins = run_accelscope("build --builder gpu-sah --bins 64");
+    EXPECT_EQ(bins.exit_code, 2) << bins.output;
+    EXPECT_NE(bins.output.find("outside gpu-sah's range [2, 32]"), std::string::npos)
+        << bins.output;
+}

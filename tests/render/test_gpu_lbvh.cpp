@@ -145,6 +145,17 @@ TEST_F(GpuLbvhTest, TheGpuLbvhRowBuildsThroughTheRegisteredBackend) {
     ASSERT_NE(o.get<Bvh>(), nullptr);
     test::expect_valid_bvh(*o.get<Bvh>(), scene, ~0u);
     EXPECT_LE(compute_accel_stats(o, {}).cost, compute_accel_stats(a, {}).cost);
+    // gpu-sah through the same backend: a valid tree within 5% of the CPU binned SAH.
+    AccelBuildParams sah = p;
+    sah.bvh.builder = BvhBuilder::GpuSah;
+    ASSERT_EQ(validate(sah), "");
+    const Accel s = build_accel(scene, sah);
+    ASSERT_NE(s.get<Bvh>(), nullptr);
+    test::expect_valid_bvh(*s.get<Bvh>(), scene, p.bvh.max_leaf);
+    AccelBuildParams binned = p;
+    binned.bvh.builder = BvhBuilder::BinnedSah;
+    EXPECT_LE(compute_accel_stats(s, {}).cost,
+              1.05 * compute_accel_stats(build_accel(scene, binned), {}).cost);
     // A BVH8 collapsed from it.
     AccelBuildParams wide = p;
     wide.kind = StructureKind::Bvh8;

@@ -24,6 +24,7 @@ struct BvhBuildLog {
     double gpu_seconds = 0.0, gpu_upload_seconds = 0.0, gpu_download_seconds = 0.0;
     uint32_t gpu_dispatches = 0;
     bool gpu_timer_used = false;
+    uint32_t gpu_pool_rounds = 0, gpu_pool_tasks = 0;  // gpu-sah: worker dispatches, task records
 };
 
 }  // namespace accelscope

@@ -14,5 +14,6 @@ enum class BvhBuilder : uint8_t {
     Incremental,    // BHH15: primitives inserted one by one, with global BHH13 updates
     Lbvh,           // Karras 2012: Morton codes, radix tree, leaves collapsed to max-leaf
     GpuLbvh,        // the same tree built by compute passes on the GPU (gpu_bvh_backend.h)
+    GpuSah,         // VBHH13: binned SAH built on the GPU through a task pool
 };
 }  // namespace accelscope

@@ -45,14 +45,21 @@ Bvh lbvh(const BuildPrims &p, const BvhBuildParams &s, const Executor &e, const 
 
 // The registered GPU backend's tree; validate() has checked it can build (an error here, rare:
 // a GL error during the build, leaves the tree empty and the message on stderr).
-Bvh gpu_lbvh(const BuildPrims &p, const BvhBuildParams &s, const Executor &, const JobControl &j,
-             BvhBuildLog *log) {
+Bvh gpu_build(BvhBuilder b, const BuildPrims &p, const BvhBuildParams &s, const JobControl &j,
+              BvhBuildLog *log) {
     Bvh out;
     const GpuBvhBackend *g = gpu_bvh_backend();
-    const std::string err = g ? g->build(BvhBuilder::GpuLbvh, p, s, j, out, log)
-                              : gpu_builder_problem(BvhBuilder::GpuLbvh);
-    if (!err.empty()) std::fprintf(stderr, "gpu-lbvh: %s\n", err.c_str());
+    const std::string err = g ? g->build(b, p, s, j, out, log) : gpu_builder_problem(b);
+    if (!err.empty()) std::fprintf(stderr, "%s: %s\n", builder_name(b), err.c_str());
     return out;
+}
+Bvh gpu_lbvh(const BuildPrims &p, const BvhBuildParams &s, const Executor &, const JobControl &j,
+             BvhBuildLog *log) {
+    return gpu_build(BvhBuilder::GpuLbvh, p, s, j, log);
+}
+Bvh gpu_sah(const BuildPrims &p, const BvhBuildParams &s, const Executor &, const JobControl &j,
+            BvhBuildLog *log) {
+    return gpu_build(BvhBuilder::GpuSah, p, s, j, log);
 }
 
 // BHH15's own parallel variant is IncrementalParams::parallel; the executor is
@@ -155,6 +162,14 @@ constexpr BuilderRow kRows[] = {
      .gpu = true,
      .peak_bytes_per_triangle = 96,
      .build = gpu_lbvh},
+    {.id = BvhBuilder::GpuSah,
+     .name = "gpu-sah",
+     .summary = "VBHH13: binned SAH on the GPU through a task pool (persistent workgroups; large "
+                "nodes binned and partitioned by many at once, small ones by one)",
+     .reads = {.bins = true, .min_leaf = true},
+     .gpu = true,
+     .peak_bytes_per_triangle = 96,
+     .build = gpu_sah},
 };
 
 constexpr bool in_enum_order() {

@@ -249,6 +249,9 @@ std::span<const ParamSection> bvh_param_sections() {
 
 std::string validate(const BvhBuildParams& p) {
     if (std::string err = validate_params(bvh_param_sections(), &p); !err.empty()) return err;
+    if (tree_builder(p) == BvhBuilder::GpuSah && p.bins > kGpuSahMaxBins)
+        return "--bins " + std::to_string(p.bins) + " is outside gpu-sah's range [2, " +
+               std::to_string(kGpuSahMaxBins) + "] (its bins live in a workgroup's shared memory)";
     if (builder_row(tree_builder(p)).gpu) return gpu_builder_problem(tree_builder(p));
     return {};
 }

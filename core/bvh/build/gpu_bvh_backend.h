@@ -29,6 +29,9 @@ struct GpuBvhBackend {
                          const JobControl& job, Bvh& out, BvhBuildLog* log) = nullptr;
 };
 
+// gpu-sah's bins sit in a workgroup's shared memory (render/shaders/gpu_task_pool.glsl MAX_BINS).
+constexpr uint32_t kGpuSahMaxBins = 32;
+
 void register_gpu_bvh_backend(const GpuBvhBackend& backend);
 const GpuBvhBackend* gpu_bvh_backend();  // null until registered
 

@@ -1,0 +1,57 @@
+#pragma once
+// VBHH13's GPU binned-SAH build through a task pool (issue 18; Vinkler et al. 2013;
+// docs/algorithms.md section 10): render/shaders/gpu_task_pool.glsl. Persistent workgroups take
+// tasks (a node in a phase) and work chunks from a queue with atomic head, tail and active
+// counters; large nodes are binned and partitioned by many workgroups at once, small ones by one
+// workgroup in one step, and phases of different nodes overlap. The CPU only re-dispatches the
+// workers until the counters say the build is done (no workgroup ever waits for another to start,
+// so the pool cannot hang on llvmpipe or a GPU). Needs a current GL 4.3+ context.
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/bvh/build/build_prims.h"
+#include "core/bvh/build/gpu_bvh_backend.h"
+#include "core/bvh/build/top_down_config.h"
+#include "core/bvh/bvh.h"
+#include "render/gpu_lbvh.h"
+
+namespace accelscope {
+
+// One task record as the workers took it: the pop's sequence number (the pool's clock), the
+// workgroup and the phase (0: a small node in one step, 1: binning, 2: partitioning chunks).
+struct GpuTaskRecord {
+    uint32_t sequence = 0, workgroup = 0, phase = 0;
+};
+
+struct GpuPoolReport {
+    uint32_t rounds = 0;  // dispatches of the workers
+    uint32_t tasks = 0;   // task records pushed
+    uint32_t grows = 0;   // times the task buffer was found too small and the build redone
+    std::vector<GpuTaskRecord> records;  // in push order
+    std::vector<uint8_t> node_phase;     // per node: the phase that built it (0 small, 1 large)
+};
+
+class GpuSah {
+  public:
+    static std::unique_ptr<GpuSah> create(std::string& error);
+    ~GpuSah();
+    GpuSah(const GpuSah&) = delete;
+    GpuSah& operator=(const GpuSah&) = delete;
+
+    static constexpr uint32_t kMaxBins = kGpuSahMaxBins;  // MAX_BINS of the shader
+
+    // config.bins must be 2..kMaxBins. `capacity` (tests): the task records to start with
+    // (0: enough for any tree); a full buffer grows and the build is redone.
+    std::string build(const BuildPrims& prims, const BinnedSahConfig& config, Bvh& out,
+                      GpuBuildReport* report = nullptr, GpuPoolReport* pool = nullptr,
+                      uint32_t capacity = 0);
+
+  private:
+    GpuSah() = default;
+    struct Passes;
+    std::unique_ptr<Passes> passes_;
+};
+
+}  // namespace accelscope
