@@ -38,6 +38,8 @@ const char* box_color_mode_name(BoxColorMode mode) {
             return "EPO term";
         case BoxColorMode::Visits:
             return "measured visits";
+        case BoxColorMode::BuildPhase:
+            return "build phase (gpu-sah)";
     }
     return "?";
 }
@@ -62,6 +64,8 @@ double BoxOverlay::node_value(uint32_t n, BoxColorMode mode) const {
             return n < epo_.size() && std::isfinite(epo_[n]) ? epo_[n] : 0.0;
         case BoxColorMode::Visits:
             return n < visits_.size() && std::isfinite(visits_[n]) ? visits_[n] : 0.0;
+        case BoxColorMode::BuildPhase:
+            return n < phase_.size() && std::isfinite(phase_[n]) ? phase_[n] : 0.0;
     }
     return 0.0;
 }
@@ -81,7 +85,19 @@ void BoxOverlay::set_measured(const std::vector<double>& epo_by_id,
     upload_instances();
 }
 
+void BoxOverlay::set_build_phase(const std::vector<uint8_t>& phase_by_id) {
+    phase_.clear();
+    if (!phase_by_id.empty()) {
+        phase_.assign(nodes_.size(), NAN);
+        for (uint32_t i = 0; i < nodes_.size(); ++i)
+            if (nodes_[i].id < phase_by_id.size())
+                phase_[i] = 1.0 + double(phase_by_id[nodes_[i].id]);
+    }
+    upload_instances();
+}
+
 bool BoxOverlay::has_measured(BoxColorMode mode) const {
+    if (mode == BoxColorMode::BuildPhase) return !phase_.empty();
     if (mode == BoxColorMode::EpoShare) return !epo_.empty();
     if (mode == BoxColorMode::Visits) return !visits_.empty();
     return true;
@@ -129,6 +145,7 @@ void BoxOverlay::set_nodes(std::vector<OverlayNode> nodes,
     nodes_ = std::move(nodes);
     epo_.clear();
     visits_.clear();
+    phase_.clear();
     forced_mode_ = forced_mode;
     tree_depth_ = 0;
     highlight_ = kInvalidId;  // node ids of the previous structure mean nothing in this one

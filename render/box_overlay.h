@@ -26,6 +26,9 @@ enum class BoxColorMode : uint8_t {
     // often the lab's ray batch entered it; log-scaled viridis. 0 until measured.
     EpoShare,
     Visits,
+    // gpu-sah's task pool (set_build_phase): 1 for a node one workgroup built in one step, 2 for
+    // one split in chunks by many workgroups (VBHH13's large phases).
+    BuildPhase,
 };
 const char* box_color_mode_name(BoxColorMode mode);
 
@@ -75,6 +78,9 @@ class BoxOverlay {
     // shorter vectors or NaN: unknown, drawn as 0). A new structure (set_nodes) clears them.
     void set_measured(const std::vector<double>& epo_by_id,
                       const std::vector<double>& visits_by_id);
+    // The phase that built each node, by node id (GpuPoolLog::node_phase); cleared like the
+    // measures.
+    void set_build_phase(const std::vector<uint8_t>& phase_by_id);
     bool has_measured(BoxColorMode mode) const;
     // Counts of the boxes in the selected depth range by value (log-spaced bins over the
     // positive values, the zeros in bin 0), before the range filter; the range is written.
@@ -110,7 +116,7 @@ class BoxOverlay {
 
     BoxBatch batch_;
     std::vector<OverlayNode> nodes_;
-    std::vector<double> epo_, visits_;  // by table index (empty: not measured)
+    std::vector<double> epo_, visits_, phase_;  // by table index (empty: not measured)
     std::optional<BoxColorMode> forced_mode_;
     BoxSelection selection_;
     std::vector<Rgba8> colors_;

@@ -6,6 +6,7 @@
 #include <future>
 #include <mutex>
 #include <thread>
+#include <utility>
 
 #include "core/bvh/build/build_log.h"
 #include "core/bvh/build/build_params.h"
@@ -96,6 +97,8 @@ class GpuBuildThread {
     uint64_t max_primitives_ = 0;
 };
 
+thread_local std::shared_ptr<const GpuPoolLog> t_last_pool;  // of the asking thread
+
 std::string problem() { return GpuBuildThread::get().problem(); }
 
 uint64_t max_primitives() { return GpuBuildThread::get().max_primitives(); }
@@ -123,11 +126,18 @@ std::string build(BvhBuilder builder, const BuildPrims& prims, const BvhBuildPar
         log->gpu_pool_rounds = pool.rounds;
         log->gpu_pool_tasks = pool.tasks;
     }
+    t_last_pool = builder == BvhBuilder::GpuSah && err.empty()
+                      ? std::make_shared<const GpuPoolLog>(std::move(pool))
+                      : nullptr;
     job.report(1.0);
     return err;
 }
 
 }  // namespace
+
+std::shared_ptr<const GpuPoolLog> take_gpu_pool_log() {
+    return std::exchange(t_last_pool, nullptr);
+}
 
 void register_gpu_bvh_builders() {
     GpuBvhBackend b;

@@ -164,9 +164,15 @@ std::string GpuSah::build(const BuildPrims& prims, const BinnedSahConfig& config
     std::vector<uint32_t> trace(size_t(pr.tasks) * 4), kind(nodes);
     glGetNamedBufferSubData(buf[kTrace], 0, GLsizeiptr(trace.size() * 4), trace.data());
     glGetNamedBufferSubData(buf[kKind], 0, GLsizeiptr(size_t(nodes) * 4), kind.data());
-    pr.records.resize(pr.tasks);
-    for (size_t i = 0; i < pr.tasks; ++i)
-        pr.records[i] = {trace[4 * i], trace[4 * i + 1], trace[4 * i + 2]};
+    pr.workers = P.workers;
+    pr.sequence.resize(pr.tasks);
+    pr.workgroup.resize(pr.tasks);
+    pr.phase.resize(pr.tasks);
+    for (size_t i = 0; i < pr.tasks; ++i) {
+        pr.sequence[i] = trace[4 * i];
+        pr.workgroup[i] = trace[4 * i + 1];
+        pr.phase[i] = uint8_t(trace[4 * i + 2]);
+    }
     pr.node_phase.assign(kind.begin(), kind.end());
     out.compute_parents();
     r.download_seconds = since(t_down);

@@ -13,25 +13,14 @@
 
 #include "core/bvh/build/build_prims.h"
 #include "core/bvh/build/gpu_bvh_backend.h"
+#include "core/bvh/build/gpu_pool_log.h"
 #include "core/bvh/build/top_down_config.h"
 #include "core/bvh/bvh.h"
 #include "render/gpu_lbvh.h"
 
 namespace accelscope {
 
-// One task record as the workers took it: the pop's sequence number (the pool's clock), the
-// workgroup and the phase (0: a small node in one step, 1: binning, 2: partitioning chunks).
-struct GpuTaskRecord {
-    uint32_t sequence = 0, workgroup = 0, phase = 0;
-};
-
-struct GpuPoolReport {
-    uint32_t rounds = 0;  // dispatches of the workers
-    uint32_t tasks = 0;   // task records pushed
-    uint32_t grows = 0;   // times the task buffer was found too small and the build redone
-    std::vector<GpuTaskRecord> records;  // in push order
-    std::vector<uint8_t> node_phase;     // per node: the phase that built it (0 small, 1 large)
-};
+using GpuPoolReport = GpuPoolLog;  // core/bvh/build/gpu_pool_log.h
 
 class GpuSah {
   public:

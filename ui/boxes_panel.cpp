@@ -51,10 +51,11 @@ void draw_value_legend(BoxColorMode mode, const char* count_name, const BoxValue
     }
     ImGui::Dummy(ImVec2(width, height));
     const bool real = mode == BoxColorMode::SahCost || mode == BoxColorMode::EpoShare;
-    const char* what = mode == BoxColorMode::SahCost    ? "SAH term"
-                       : mode == BoxColorMode::EpoShare ? "EPO term"
-                       : mode == BoxColorMode::Visits   ? "visits"
-                                                        : count_name;
+    const char* what = mode == BoxColorMode::SahCost      ? "SAH term"
+                       : mode == BoxColorMode::EpoShare   ? "EPO term"
+                       : mode == BoxColorMode::Visits     ? "visits"
+                       : mode == BoxColorMode::BuildPhase ? "1: one workgroup, 2: many"
+                                                          : count_name;
     if (real)
         ImGui::Text("%.3g", r.lo);
     else
@@ -127,8 +128,9 @@ void draw_boxes_panel(ViewState& view, const ViewStatus& status, const NodeTable
     // Colour by one of the values, or one colour for all boxes.
     const char* current = s.color_by_depth ? box_color_mode_name(s.mode) : "one colour";
     if (ImGui::BeginCombo("colour by", current)) {
-        for (BoxColorMode m : {BoxColorMode::Depth, BoxColorMode::SahCost, BoxColorMode::PrimCount,
-                               BoxColorMode::EpoShare, BoxColorMode::Visits})
+        for (BoxColorMode m :
+             {BoxColorMode::Depth, BoxColorMode::SahCost, BoxColorMode::PrimCount,
+              BoxColorMode::EpoShare, BoxColorMode::Visits, BoxColorMode::BuildPhase})
             if (ImGui::Selectable(box_color_mode_name(m), s.color_by_depth && s.mode == m)) {
                 s.color_by_depth = true;
                 s.mode = m;
@@ -141,10 +143,14 @@ void draw_boxes_panel(ViewState& view, const ViewStatus& status, const NodeTable
     if (!s.color_by_depth) ImGui::ColorEdit3("colour", &s.color.x);
     if (s.color_by_depth && s.mode == BoxColorMode::Depth) draw_depth_legend(s);
     const bool measured = (s.mode != BoxColorMode::EpoShare || status.epo_measured) &&
-                          (s.mode != BoxColorMode::Visits || status.visits_measured);
+                          (s.mode != BoxColorMode::Visits || status.visits_measured) &&
+                          (s.mode != BoxColorMode::BuildPhase || status.phase_known);
     if (s.color_by_depth && s.mode != BoxColorMode::Depth && !measured) {
         ImGui::PushTextWrapPos(0.0f);
-        ImGui::TextDisabled(s.mode == BoxColorMode::EpoShare && status.visits_measured
+        ImGui::TextDisabled(s.mode == BoxColorMode::BuildPhase
+                                ? "only a tree built with gpu-sah (VBHH13's task pool) has "
+                                  "build phases"
+                            : s.mode == BoxColorMode::EpoShare && status.visits_measured
                                 ? "EPO is a BVH metric: this structure has none"
                                 : "not measured yet: open View > Cost lab, which measures the "
                                   "active structure");

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/accel/accel_build.h"
+#include "core/bvh/build/gpu_pool_log.h"
 #include "core/bvh/bvh.h"
 
 namespace accelscope {
@@ -20,6 +21,8 @@ struct BuiltStructure {
     Accel accel;              // the structure, shared read-only
     AccelStats summary;       // every kind's figures (docs/algorithms.md section 1 per kind)
     double seconds = 0.0;     // build wall time
+    // gpu-sah: what its task pool did (the Statistics panel's timeline, the Boxes' "build phase").
+    std::shared_ptr<const GpuPoolLog> gpu_pool;
 
     StructureKind kind() const { return params.kind; }
     SahCost cost() const { return cost_of(params); }

@@ -68,6 +68,7 @@ struct ViewStatus {
     std::vector<float> box_histogram;
     BoxValueRange box_histogram_range;
     bool epo_measured = false, visits_measured = false;
+    bool phase_known = false;  // the active structure was built by gpu-sah (BuildPhase colours)
 };
 
 }  // namespace accelscope

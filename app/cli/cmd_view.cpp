@@ -138,9 +138,10 @@ void add_view_command(CLI::App& app, CommandResult& result) {
     cmd->add_flag("--leaves-only", e.boxes.leaves_only,
                   "draw only the leaf boxes within the depth range");
     cmd->add_option("--color-by", opts->color_by,
-                    "colour the boxes by: depth, sah, prims, epo or visits (epo, visits: the Cost "
-                    "lab's measures, with --cost-lab)")
-        ->check(CLI::IsMember({"depth", "sah", "prims", "epo", "visits"}));
+                    "colour the boxes by: depth, sah, prims, epo, visits or phase (epo, visits: "
+                    "the Cost lab's measures, with --cost-lab; phase: a gpu-sah tree's, one "
+                    "workgroup or many)")
+        ->check(CLI::IsMember({"depth", "sah", "prims", "epo", "visits", "phase"}));
     cmd->add_flag(
         "--hide-unselected", e.boxes.hide_unlit,
         "with --select-node: draw only the selected node's subtree (otherwise the rest is dimmed)");
@@ -364,8 +365,8 @@ void add_view_command(CLI::App& app, CommandResult& result) {
             e.tracer = opts->tracer;
         }
         if (!opts->color_by.empty()) {
-            const char* names[] = {"depth", "sah", "prims", "epo", "visits"};
-            for (int m = 0; m < 5; ++m)
+            const char* names[] = {"depth", "sah", "prims", "epo", "visits", "phase"};
+            for (int m = 0; m < 6; ++m)
                 if (opts->color_by == names[m]) e.boxes.mode = BoxColorMode(m);
             e.boxes.color_by_depth = true;
         }

@@ -2,6 +2,8 @@
 
 #include <chrono>
 
+#include "render/gpu_bvh_builders.h"
+
 namespace accelscope {
 
 BuiltStructure build_structure(const Scene& scene, const AccelBuildParams& params,
@@ -10,6 +12,7 @@ BuiltStructure build_structure(const Scene& scene, const AccelBuildParams& param
     BuiltStructure s;
     s.params = params;
     Accel a = build_accel(scene, params, job);
+    s.gpu_pool = take_gpu_pool_log();  // a gpu-sah build's task pool, asked from this thread
     if (!job.stop.stop_requested()) {
         s.summary = compute_accel_stats(a, cost_of(params));
         s.accel = std::move(a);

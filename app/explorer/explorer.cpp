@@ -602,7 +602,11 @@ void Explorer::apply_cost_lab_measures(SceneView& view) {
         view.boxes().set_measured(h.back().node_epo, h.back().node_visits);
         measures_shown_ = h.back().id;
     }
+    // A gpu-sah tree's build phases, again after the overlay took new nodes.
+    if (active && active->gpu_pool && !view.boxes().has_measured(BoxColorMode::BuildPhase))
+        view.boxes().set_build_phase(active->gpu_pool->node_phase);
     ViewStatus& st = state_.view_status;
+    st.phase_known = view.boxes().has_measured(BoxColorMode::BuildPhase);
     st.epo_measured = view.boxes().has_measured(BoxColorMode::EpoShare);
     st.visits_measured = view.boxes().has_measured(BoxColorMode::Visits);
     // The Boxes panel's histogram, again when the boxes or their colouring changed.

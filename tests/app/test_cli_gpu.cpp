@@ -183,3 +183,15 @@ TEST(CliGpu, GpuSahBuildsThroughTheTaskPool) {
     EXPECT_NE(bins.output.find("outside gpu-sah's range [2, 32]"), std::string::npos)
         << bins.output;
 }
+
+// The explorer on a gpu-sah tree: its task pool in the Statistics panel and the boxes coloured
+// by the phase that built each node (view --color-by phase), drawn without GL errors.
+TEST(CliGpu, TheExplorerShowsAGpuSahTreesTaskPool) {
+    const RunResult r = run_accelscope(
+        "view procedural:sphere:8000 --build gpu-sah --color-by phase --depth-max 8 --headless "
+        "--width 640 --height 400");
+    if (r.exit_code != 0 && r.output.find("EGL") != std::string::npos) GTEST_SKIP() << r.output;
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_NE(r.output.find("gpu-sah BVH of "), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("gl errors  0"), std::string::npos) << r.output;
+}

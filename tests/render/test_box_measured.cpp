@@ -54,8 +54,23 @@ TEST_F(BoxMeasuredTest, FilterAndHistogramFollowTheMeasuredValues) {
     sel.value_max = 99.0;
     overlay.select(sel);
     EXPECT_EQ(overlay.instance_count(), 100u);
-    // A new tree: no measures until the lab measures it.
+    // A gpu-sah tree's build phases (one workgroup: 1, many: 2) filter like any value.
+    std::vector<uint8_t> phase(n, 0);
+    for (size_t i = 0; i < n; i += 7) phase[i] = 1;
+    EXPECT_FALSE(overlay.has_measured(BoxColorMode::BuildPhase));
+    overlay.set_build_phase(phase);
+    EXPECT_TRUE(overlay.has_measured(BoxColorMode::BuildPhase));
+    sel.mode = BoxColorMode::BuildPhase;
+    sel.value_min = 1.5;
+    sel.value_max = 2.0;
+    overlay.select(sel);
+    EXPECT_EQ(overlay.instance_count(), (n + 6) / 7);
+    for (uint32_t i = 0; i < n; ++i)
+        EXPECT_EQ(overlay.node_value(i, BoxColorMode::BuildPhase),
+                  1.0 + phase[overlay.nodes()[i].id]);
+    // A new tree: no measures until the lab measures it, no phases until a gpu-sah build.
     overlay.set_tree(bvh);
     EXPECT_FALSE(overlay.has_measured(BoxColorMode::EpoShare));
+    EXPECT_FALSE(overlay.has_measured(BoxColorMode::BuildPhase));
     EXPECT_EQ(debug().errors(), 0u);
 }

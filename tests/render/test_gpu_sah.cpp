@@ -59,6 +59,10 @@ TEST_F(GpuSahTest, ValidTreesWithinFivePercentOfTheCpuBinnedSah) {
         EXPECT_GT(pool.rounds, 0u);
         EXPECT_EQ(pool.grows, 0u);
         ASSERT_EQ(pool.node_phase.size(), gpu.nodes.size());
+        EXPECT_EQ(pool.sequence.size(), pool.tasks);
+        EXPECT_EQ(pool.phase.size(), pool.tasks);
+        EXPECT_GE(pool.tasks, gpu.nodes.size());  // a task per node, two for a large one
+        EXPECT_EQ(pool_timeline(pool, 10).clock.size(), 10u);
         size_t large = 0;
         for (uint8_t p : pool.node_phase) large += p == 1;
         EXPECT_GT(large, 0u) << "the top nodes are split by many workgroups together";
