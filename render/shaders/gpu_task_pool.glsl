@@ -20,7 +20,8 @@ layout(local_size_x = 64) in;
 #define MAX_BINS 32
 #define BIN_WORDS 13  // count, box (6 ordered uints), centroid box (6)
 #define SLOT_BIN_WORDS (3 * MAX_BINS * BIN_WORDS)
-#define SLOT_WORDS (SLOT_BIN_WORDS + 2 * BIN_WORDS)  // a large task's bins, then its children's bounds
+// A large task's slot: its bins, then its children's bounds.
+#define SLOT_WORDS (SLOT_BIN_WORDS + 2 * BIN_WORDS)
 
 const uint INVALID = 0xffffffffu;
 const float INF = uintBitsToFloat(0x7f800000u);
@@ -96,6 +97,30 @@ void put_id(uint parity, uint i, uint v) {
         ids1[i] = v;
 }
 
+// The empty value of a bin word: count 0, box minima +inf and maxima -inf (as ordered uints).
+uint identity_word(uint f) { return f == 0u ? 0u : ((f - 1u) % 6u < 3u ? 0xffffffffu : 0u); }
+
+// A task record of node `node` over [begin, end), nothing of it done yet.
+Task new_task(uint node, uint begin, uint end, uint depth, uint parity) {
+    Task r;
+    r.node = node;
+    r.begin = begin;
+    r.end = end;
+    r.depth = depth;
+    r.parity = parity;
+    r.phase = end - begin > CHUNK ? PHASE_BIN : PHASE_SMALL;
+    r.chunks = (end - begin + CHUNK - 1u) / CHUNK;
+    r.chunk_next = 0u;
+    r.chunks_done = 0u;
+    r.bins = INVALID;
+    r.split = INVALID;
+    r.left = 0u;
+    r.cursor_l = 0u;
+    r.cursor_r = 0u;
+    r.ready = 0u;
+    return r;
+}
+
 #ifdef PASS_BOUNDS
 shared uint s_b[12];
 void main() {
@@ -130,30 +155,12 @@ void main() {
     if (gl_LocalInvocationIndex != 0u) return;
     out_node[0].bmin = vec3(unordered(rb[0]), unordered(rb[1]), unordered(rb[2]));
     out_node[0].bmax = vec3(unordered(rb[3]), unordered(rb[4]), unordered(rb[5]));
-    Task r;
-    r.node = 0u;
-    r.begin = 0u;
-    r.end = u_n;
-    r.depth = 0u;
-    r.parity = 0u;
-    r.phase = u_n > CHUNK ? PHASE_BIN : PHASE_SMALL;
-    r.chunks = (u_n + CHUNK - 1u) / CHUNK;
-    r.chunk_next = 0u;
-    r.chunks_done = 0u;
-    r.bins = INVALID;
-    r.split = INVALID;
-    r.left = 0u;
-    r.cursor_l = 0u;
-    r.cursor_r = 0u;
-    r.ready = 0u;
+    Task r = new_task(0u, 0u, u_n, 0u, 0u);
     for (int k = 0; k < 6; ++k) r.cb[k] = unordered(rb[6 + k]);
     if (r.phase == PHASE_BIN) {
         r.bins = 0u;
         bins_next = 1u;
-        for (uint w = 0u; w < SLOT_WORDS; ++w) {
-            const uint f = w % BIN_WORDS;
-            bin_pool[w] = f == 0u ? 0u : ((f - 1u) % 6u < 3u ? 0xffffffffu : 0u);
-        }
+        for (uint w = 0u; w < SLOT_WORDS; ++w) bin_pool[w] = identity_word(w % BIN_WORDS);
     }
     task[0] = r;
     memoryBarrierBuffer();
@@ -167,16 +174,15 @@ void main() {
 #ifdef PASS_WORKERS
 
 shared uint s_rec, s_chunk, s_stop, s_last, s_pair, s_slot[2];
-shared uint s_bins[SLOT_BIN_WORDS];
-shared uint s_cb[2 * BIN_WORDS];  // the children's count, box and centroid box
+// A node's bins, then (from S_CB on) its two children's count, box and centroid box.
+shared uint s_bins[SLOT_WORDS];
+#define S_CB SLOT_BIN_WORDS
 shared uint s_scan[WG];
 shared float s_cost[WG];
 shared uint s_q[WG];
 shared uint s_base_l, s_base_r;
 
 uint bin_index(uint a, uint b, uint w) { return (a * MAX_BINS + b) * BIN_WORDS + w; }
-uint identity_word(uint f) { return f == 0u ? 0u : ((f - 1u) % 6u < 3u ? 0xffffffffu : 0u); }
-
 // The centroid's bin on axis a (build_binned_sah.cpp's mapping).
 uint bin_of(float c, float lo, float ext) {
     if (!(ext > 0.0)) return 0u;
@@ -184,7 +190,7 @@ uint bin_of(float c, float lo, float ext) {
     return uint(clamp(int((c - lo) * scale), 0, int(u_bins) - 1));
 }
 
-// Merges primitive p into a 13-word record of `words` at `at` (shared).
+// Merges primitive p (centroid c) into the 13-word record at s_bins[at]: a bin or a child.
 void grow_shared_bins(uint at, uint p, vec3 c) {
     const Box b = prim_box[p];
     atomicAdd(s_bins[at], 1u);
@@ -193,17 +199,6 @@ void grow_shared_bins(uint at, uint p, vec3 c) {
         atomicMax(s_bins[at + 4u + x], ordered(b.hi[x]));
         atomicMin(s_bins[at + 7u + x], ordered(c[x]));
         atomicMax(s_bins[at + 10u + x], ordered(c[x]));
-    }
-}
-void grow_shared_child(uint side, uint p, vec3 c) {
-    const Box b = prim_box[p];
-    const uint at = side * BIN_WORDS;
-    atomicAdd(s_cb[at], 1u);
-    for (uint x = 0u; x < 3u; ++x) {
-        atomicMin(s_cb[at + 1u + x], ordered(b.lo[x]));
-        atomicMax(s_cb[at + 4u + x], ordered(b.hi[x]));
-        atomicMin(s_cb[at + 7u + x], ordered(c[x]));
-        atomicMax(s_cb[at + 10u + x], ordered(c[x]));
     }
 }
 void merge_word(uint g, uint f, uint v) {  // into the bin pool
@@ -220,7 +215,8 @@ void clear_bins_and_children() {  // the bins in use only (u_bins of MAX_BINS pe
     for (uint w = gl_LocalInvocationIndex; w < SLOT_BIN_WORDS; w += WG)
         if ((w / BIN_WORDS) % MAX_BINS < u_bins) s_bins[w] = identity_word(w % BIN_WORDS);
     if (gl_LocalInvocationIndex < 2u * BIN_WORDS)
-        s_cb[gl_LocalInvocationIndex] = identity_word(gl_LocalInvocationIndex % BIN_WORDS);
+        s_bins[S_CB + gl_LocalInvocationIndex] =
+            identity_word(gl_LocalInvocationIndex % BIN_WORDS);
 }
 
 // The SAH over the shared bins: s_q[0] = the best plane (axis * (bins - 1) + plane - 1, the CPU's
@@ -334,31 +330,17 @@ bool push_task(Task r) {
 }
 
 Task child_task(Task tk, uint node, uint begin, uint end, uint side) {
-    Task c;
-    c.node = node;
-    c.begin = begin;
-    c.end = end;
-    c.depth = tk.depth + 1u;
-    c.parity = tk.parity ^ 1u;
-    c.phase = end - begin > CHUNK ? PHASE_BIN : PHASE_SMALL;
-    c.chunks = (end - begin + CHUNK - 1u) / CHUNK;
-    c.chunk_next = 0u;
-    c.chunks_done = 0u;
-    c.bins = INVALID;
-    c.split = INVALID;
-    c.left = 0u;
-    c.cursor_l = 0u;
-    c.cursor_r = 0u;
-    c.ready = 0u;
-    for (uint k = 0u; k < 6u; ++k) c.cb[k] = unordered(s_cb[side * BIN_WORDS + 7u + k]);
+    Task c = new_task(node, begin, end, tk.depth + 1u, tk.parity ^ 1u);
+    for (uint k = 0u; k < 6u; ++k)
+        c.cb[k] = unordered(s_bins[S_CB + side * BIN_WORDS + 7u + k]);
     return c;
 }
 
 // The children of an inner node whose ids are in place in the other parity, with their bounds
-// in s_cb: the node pair, their boxes, a task each (a large child with a cleared bin slot).
+// at s_bins[S_CB]: the node pair, their boxes, a task each (a large child with a cleared slot).
 void push_children(Task tk, uint axis, uint kind) {
     const uint t = gl_LocalInvocationIndex;
-    const uint nl = s_cb[0];
+    const uint nl = s_bins[S_CB + 0];
     if (t == 0u) {
         s_pair = atomicAdd(node_count, 2u);
         for (uint side = 0u; side < 2u; ++side) {
@@ -383,10 +365,11 @@ void push_children(Task tk, uint axis, uint kind) {
     if (t == 0u) {
         for (uint side = 0u; side < 2u; ++side) {
             const uint at = side * BIN_WORDS;
-            out_node[s_pair + side].bmin = vec3(unordered(s_cb[at + 1u]),
-                                                unordered(s_cb[at + 2u]), unordered(s_cb[at + 3u]));
-            out_node[s_pair + side].bmax = vec3(unordered(s_cb[at + 4u]),
-                                                unordered(s_cb[at + 5u]), unordered(s_cb[at + 6u]));
+            const uint c = S_CB + at;
+            for (uint x = 0u; x < 3u; ++x) {
+                out_node[s_pair + side].bmin[x] = unordered(s_bins[c + 1u + x]);
+                out_node[s_pair + side].bmax[x] = unordered(s_bins[c + 4u + x]);
+            }
         }
         out_node[tk.node].first = s_pair;
         out_node[tk.node].count_axis = axis;
@@ -417,7 +400,7 @@ void make_leaf(Task tk, uint kind) {
 }
 
 // Which of this invocation's ids (at positions first + k) go left (bit k), growing the
-// children's bounds in s_cb; nl: how many.
+// children's bounds at s_bins[S_CB]; nl: how many.
 uint mark_sides(Task sp, uint first, uint ids[PER], out uint nl) {
     uint bits = 0u;
     nl = 0u;
@@ -426,7 +409,7 @@ uint mark_sides(Task sp, uint first, uint ids[PER], out uint nl) {
         const bool left = goes_left(sp, first + k, ids[k]);
         bits |= left ? 1u << k : 0u;
         nl += left ? 1u : 0u;
-        grow_shared_child(left ? 0u : 1u, ids[k], centroid_of(ids[k]));
+        grow_shared_bins(S_CB + (left ? 0u : BIN_WORDS), ids[k], centroid_of(ids[k]));
     }
     return bits;
 }
@@ -542,11 +525,12 @@ void bin_chunk(uint rec, Task tk, uint chunk) {
 
 void partition_chunk(uint rec, Task tk, uint chunk) {
     const uint t = gl_LocalInvocationIndex;
-    if (t < 2u * BIN_WORDS) s_cb[t] = identity_word(t % BIN_WORDS);
+    if (t < 2u * BIN_WORDS) s_bins[S_CB + t] = identity_word(t % BIN_WORDS);
     barrier();
     uint ids[PER];
     const uint first = tk.begin + chunk * CHUNK + t * PER;
-    for (uint k = 0u; k < PER; ++k) ids[k] = first + k < tk.end ? get_id(tk.parity, first + k) : INVALID;
+    for (uint k = 0u; k < PER; ++k)
+        ids[k] = first + k < tk.end ? get_id(tk.parity, first + k) : INVALID;
     uint nl;
     const uint bits = mark_sides(tk, first, ids, nl);
     const uint before_l = exclusive_scan(nl);
@@ -562,9 +546,9 @@ void partition_chunk(uint rec, Task tk, uint chunk) {
                   tk.begin + tk.left + s_base_r + (mine_before - before_l));
     barrier();
     const uint area_at = tk.bins * SLOT_WORDS + SLOT_BIN_WORDS;
-    if (t < 2u * BIN_WORDS) merge_word(area_at + t, t % BIN_WORDS, s_cb[t]);
+    if (t < 2u * BIN_WORDS) merge_word(area_at + t, t % BIN_WORDS, s_bins[S_CB + t]);
     if (!last_chunk(rec, tk)) return;
-    if (t < 2u * BIN_WORDS) s_cb[t] = bin_pool[area_at + t];
+    if (t < 2u * BIN_WORDS) s_bins[S_CB + t] = bin_pool[area_at + t];
     barrier();
     push_children(tk, split_axis(tk), PHASE_BIN);
 }
