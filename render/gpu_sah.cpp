@@ -5,22 +5,25 @@
 
 #include "render/compute_shader.h"
 #include "render/gl.h"
-#include "render/shaders/gpu_task_pool.glsl.h"
+#include "render/gpu_task_pool.h"
+#include "render/shaders/gpu_sah.glsl.h"
+#include "render/shaders/task_pool.glsl.h"
 
 namespace accelscope {
 
 namespace {
 
-constexpr const char* kFile = "render/shaders/gpu_task_pool.glsl";
-constexpr uint32_t kChunk = 1024;                        // CHUNK of the shader
-constexpr uint32_t kSlotWords = 3 * 32 * 13 + 2 * 13;    // SLOT_WORDS
-constexpr size_t kTaskBytes = 21 * 4, kTraceBytes = 16;  // Task, uvec4
-constexpr uint32_t kWorkers = 1024, kBudget = 100;       // workgroups, items per dispatch
-constexpr uint32_t kStallRounds = 2000;  // rounds without any counter moving: a bug, not a build
+constexpr const char* kFile = "render/shaders/gpu_sah.glsl";
+constexpr const char* kPoolFile = "render/shaders/task_pool.glsl";
+constexpr uint32_t kChunk = 1024;                      // CHUNK of the shader
+constexpr uint32_t kSlotWords = 3 * 32 * 13 + 2 * 13;  // SLOT_WORDS
+constexpr size_t kTaskBytes = 17 * 4;                  // Task
+constexpr uint32_t kBudget = 100;                      // work items per dispatch
 
 enum Pass { kBounds, kInit, kWorkersPass, kPassCount };
 constexpr const char* kDefine[kPassCount] = {"PASS_BOUNDS", "PASS_INIT", "PASS_WORKERS"};
-enum Binding { kPrims, kGlobals, kIds0, kIds1, kFinal, kTasks, kBins, kOut, kTrace, kKind, kCount };
+enum Binding { kPrims, kGlobals, kIds0, kIds1, kFinal, kTasks, kBins, kOut, kKind, kCount };
+constexpr uint32_t kPoolBinding = kCount;  // the pool's three buffers after ours
 
 double since(std::chrono::steady_clock::time_point t) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
@@ -32,6 +35,7 @@ struct GpuSah::Passes {
     uint32_t workers = 1024;  // persistent workgroups: about what the GL runs at once
     GLuint program[kPassCount] = {};
     GLuint buffer[kCount] = {};
+    GpuTaskPool pool;
     ~Passes() {
         for (GLuint p : program)
             if (p) glDeleteProgram(p);
@@ -43,19 +47,16 @@ std::unique_ptr<GpuSah> GpuSah::create(std::string& error) {
     std::unique_ptr<GpuSah> g(new GpuSah);
     g->passes_ = std::make_unique<Passes>();
     for (int p = 0; p < kPassCount; ++p) {
-        g->passes_->program[p] = compile_compute(std::string("#define ") + kDefine[p] + " 1\n", "",
-                                                 kFile, shaders::k_gpu_task_pool, kFile, error);
+        g->passes_->program[p] = compile_compute(
+            std::string("#define ") + kDefine[p] + " 1\n" + GpuTaskPool::defines(kPoolBinding),
+            {{kPoolFile, shaders::k_task_pool}, {kFile, shaders::k_gpu_sah}}, error);
         if (!g->passes_->program[p]) {
             error = std::string("GPU SAH pass ") + kDefine[p] + ": " + error;
             return nullptr;
         }
     }
     glCreateBuffers(kCount, g->passes_->buffer);
-    // Workers beyond what runs at once only spin and leave: on llvmpipe a few run at once (one
-    // per thread), on a large GPU about a thousand groups of 64 (an H100: 132 SMs x 8).
-    const auto* renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
-    if (renderer && std::string(renderer).find("llvmpipe") != std::string::npos)
-        g->passes_->workers = 16;
+    g->passes_->workers = GpuTaskPool::default_workers();  // more only spin and leave
     return g;
 }
 
@@ -78,7 +79,7 @@ std::string GpuSah::build(const BuildPrims& prims, const BinnedSahConfig& config
     if (n > GpuLbvh::max_primitives())
         return std::to_string(n) + " triangles are more than one GPU build takes here (" +
                std::to_string(GpuLbvh::max_primitives()) + ")";
-    const Passes& P = *passes_;
+    Passes& P = *passes_;
     const GLuint* buf = P.buffer;
     const auto t_up = std::chrono::steady_clock::now();
     glNamedBufferData(buf[kPrims], GLsizeiptr(n * sizeof(Aabb)), prims.boxes.data(),
@@ -97,7 +98,6 @@ std::string GpuSah::build(const BuildPrims& prims, const BinnedSahConfig& config
     for (int p = 0; p < kPassCount; ++p) {
         const GLuint id = P.program[p];
         glProgramUniform1ui(id, glGetUniformLocation(id, "u_n"), uint32_t(n));
-        glProgramUniform1ui(id, glGetUniformLocation(id, "u_budget"), kBudget);
         glProgramUniform1ui(id, glGetUniformLocation(id, "u_bins"), config.bins);
         glProgramUniform1ui(id, glGetUniformLocation(id, "u_max_leaf"), config.max_leaf);
         glProgramUniform1ui(id, glGetUniformLocation(id, "u_min_leaf"), config.min_leaf);
@@ -105,19 +105,17 @@ std::string GpuSah::build(const BuildPrims& prims, const BinnedSahConfig& config
         glProgramUniform1f(id, glGetUniformLocation(id, "u_kt"), config.cost.kt);
         glProgramUniform1f(id, glGetUniformLocation(id, "u_ki"), config.cost.ki);
     }
-    uint32_t g[20] = {};
+    uint32_t nodes = 0;
     double gpu = 0.0;
     for (;;) {  // redone with a larger task buffer when one overflowed
         const GLuint workers = P.program[kWorkersPass];
-        glProgramUniform1ui(workers, glGetUniformLocation(workers, "u_capacity"), uint32_t(cap));
+        P.pool.reset(uint32_t(cap), kPoolBinding);
+        P.pool.set_uniforms(workers, kBudget);
         glProgramUniform1ui(workers, glGetUniformLocation(workers, "u_bin_slots"), uint32_t(slots));
         glNamedBufferData(buf[kTasks], GLsizeiptr(cap * kTaskBytes), nullptr, GL_DYNAMIC_COPY);
-        const uint32_t zero = 0;
-        glClearNamedBufferData(buf[kTasks], GL_R32UI, GL_RED_INTEGER, GL_UNSIGNED_INT, &zero);
-        glNamedBufferData(buf[kTrace], GLsizeiptr(cap * kTraceBytes), nullptr, GL_DYNAMIC_READ);
         glNamedBufferData(buf[kBins], GLsizeiptr(slots * kSlotWords * 4), nullptr, GL_DYNAMIC_COPY);
-        uint32_t init[20] = {};
-        for (int k = 0; k < 12; ++k) init[8 + k] = (k % 6) < 3 ? 0xffffffffu : 0u;
+        uint32_t init[14] = {};
+        for (int k = 0; k < 12; ++k) init[2 + k] = (k % 6) < 3 ? 0xffffffffu : 0u;
         glNamedBufferData(buf[kGlobals], sizeof init, init, GL_DYNAMIC_COPY);
         for (int b = 0; b < kCount; ++b) glBindBufferBase(GL_SHADER_STORAGE_BUFFER, b, buf[b]);
         const auto t0 = std::chrono::steady_clock::now();
@@ -129,24 +127,12 @@ std::string GpuSah::build(const BuildPrims& prims, const BinnedSahConfig& config
         };
         run(kBounds, uint32_t((n + kChunk - 1) / kChunk));
         run(kInit, 1);
-        uint32_t last[4] = {~0u, ~0u, ~0u, ~0u};
-        uint32_t stalled = 0;
-        for (;;) {
-            run(kWorkersPass, P.workers);
-            ++pr.rounds;
-            glGetNamedBufferSubData(buf[kGlobals], 0, sizeof g, g);
-            const uint32_t head = g[0], tail = g[1], active = g[2];
-            if (active == 0 && head >= std::min<uint64_t>(tail, cap)) break;
-            const uint32_t now[4] = {g[0], g[1], g[2], g[3]};
-            stalled = std::equal(now, now + 4, last) ? stalled + 1 : 0;
-            std::copy(now, now + 4, last);
-            if (stalled > kStallRounds)
-                return "the task pool stopped making progress (head " + std::to_string(head) +
-                       ", tail " + std::to_string(tail) + ", active " + std::to_string(active) +
-                       ")";
-        }
+        if (std::string err = P.pool.drain(workers, P.workers, pr.rounds, r.dispatches);
+            !err.empty())
+            return err;
         gpu += since(t0);
-        if (g[5] == 0) break;  // no overflow
+        glGetNamedBufferSubData(buf[kGlobals], 0, 4, &nodes);
+        if (!P.pool.overflowed()) break;
         ++pr.grows;
         if (pr.grows > 16) return "the task pool overflowed 16 times";
         cap *= 2;
@@ -155,24 +141,14 @@ std::string GpuSah::build(const BuildPrims& prims, const BinnedSahConfig& config
     r.gpu_seconds = gpu;  // dispatches to the last counter read (each round waits for the GPU)
     r.timer_used = false;
     const auto t_down = std::chrono::steady_clock::now();
-    const uint32_t nodes = g[3];
-    pr.tasks = uint32_t(std::min<uint64_t>(g[1], cap));
+    P.pool.read_trace(pr);
     out.nodes.resize(nodes);
     glGetNamedBufferSubData(buf[kOut], 0, GLsizeiptr(size_t(nodes) * 32), out.nodes.data());
     out.prim_index.resize(n);
     glGetNamedBufferSubData(buf[kFinal], 0, GLsizeiptr(n * 4), out.prim_index.data());
-    std::vector<uint32_t> trace(size_t(pr.tasks) * 4), kind(nodes);
-    glGetNamedBufferSubData(buf[kTrace], 0, GLsizeiptr(trace.size() * 4), trace.data());
+    std::vector<uint32_t> kind(nodes);
     glGetNamedBufferSubData(buf[kKind], 0, GLsizeiptr(size_t(nodes) * 4), kind.data());
     pr.workers = P.workers;
-    pr.sequence.resize(pr.tasks);
-    pr.workgroup.resize(pr.tasks);
-    pr.phase.resize(pr.tasks);
-    for (size_t i = 0; i < pr.tasks; ++i) {
-        pr.sequence[i] = trace[4 * i];
-        pr.workgroup[i] = trace[4 * i + 1];
-        pr.phase[i] = uint8_t(trace[4 * i + 2]);
-    }
     pr.node_phase.assign(kind.begin(), kind.end());
     out.compute_parents();
     r.download_seconds = since(t_down);

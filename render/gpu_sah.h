@@ -1,6 +1,7 @@
 #pragma once
 // VBHH13's GPU binned-SAH build through a task pool (issue 18; Vinkler et al. 2013;
-// docs/algorithms.md section 10): render/shaders/gpu_task_pool.glsl. Persistent workgroups take
+// docs/algorithms.md section 10): render/shaders/gpu_sah.glsl over task_pool.glsl (the pool
+// shared with DACRT, render/gpu_task_pool.h). Persistent workgroups take
 // tasks (a node in a phase) and work chunks from a queue with atomic head, tail and active
 // counters; large nodes are binned and partitioned by many workgroups at once, small ones by one
 // workgroup in one step, and phases of different nodes overlap. The CPU only re-dispatches the

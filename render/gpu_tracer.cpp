@@ -246,6 +246,33 @@ std::string GpuTracer::kernel_names() {
     return names;
 }
 
+std::string GpuTracer::upload_triangles(const Scene& scene) {
+    scene_uploaded_ = false;
+    const size_t bytes = scene.triangles.size() * sizeof(Triangle);
+    GLint64 limit = 0;
+    glGetInteger64v(GL_MAX_SHADER_STORAGE_BLOCK_SIZE, &limit);
+    if (GLint64(bytes) > limit)
+        return "the triangles array (" + std::to_string(bytes) +
+               " bytes) exceeds this GPU's GL_MAX_SHADER_STORAGE_BLOCK_SIZE (" +
+               std::to_string(limit) + " bytes)";
+    glNamedBufferData(buffers_[kTris], GLsizeiptr(std::max<size_t>(bytes, 16)),
+                      bytes ? scene.triangles.data() : nullptr, GL_STATIC_DRAW);
+    triangles_ = uint32_t(scene.triangles.size());
+    bounds_ = scene.bounds;
+    scene_uploaded_ = true;
+    return {};
+}
+
+std::string GpuTracer::upload_scene(const Scene& scene, double* seconds) {
+    const auto start = std::chrono::steady_clock::now();
+    structure_ = Accel{};
+    if (std::string err = upload_triangles(scene); !err.empty()) return err;
+    glFinish();
+    if (seconds)
+        *seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return {};
+}
+
 std::string GpuTracer::upload(const Scene& scene, const Accel& accel, double* seconds) {
     const auto start = std::chrono::steady_clock::now();
     structure_ = Accel{};
@@ -273,8 +300,7 @@ std::string GpuTracer::upload(const Scene& scene, const Accel& accel, double* se
         size_t bytes;
         Buffer to;
     };
-    std::vector<Upload> uploads = {
-        {"triangles", scene.triangles.data(), scene.triangles.size() * sizeof(Triangle), kTris}};
+    std::vector<Upload> uploads;
     if (!accel.empty())
         for (const GpuArray& a : adapter_of(accel.kind()).gpu_arrays(accel)) {
             const std::string n = a.name;
@@ -289,6 +315,7 @@ std::string GpuTracer::upload(const Scene& scene, const Accel& accel, double* se
             return std::string("the ") + u.name + " array (" + std::to_string(u.bytes) +
                    " bytes) exceeds this GPU's GL_MAX_SHADER_STORAGE_BLOCK_SIZE (" +
                    std::to_string(limit) + " bytes)";
+    if (std::string err = upload_triangles(scene); !err.empty()) return err;
     for (const Upload& u : uploads)  // a zero-sized store is not allowed: keep 16 bytes
         glNamedBufferData(buffers_[u.to], GLsizeiptr(std::max<size_t>(u.bytes, 16)),
                           u.bytes ? u.data : nullptr, GL_STATIC_DRAW);
@@ -335,8 +362,97 @@ std::string GpuTracer::run_pool(size_t n, uint32_t groups, std::vector<uint32_t>
     }
 }
 
+void GpuTracer::stage_chunk(std::span<const Ray> rays) {
+    const size_t n = rays.size();
+    std::vector<GpuRay> packed(n);
+    for (size_t i = 0; i < n; ++i) packed[i] = pack(rays[i]);
+    glNamedBufferData(buffers_[kRays], GLsizeiptr(n * sizeof(GpuRay)), packed.data(),
+                      GL_STREAM_DRAW);
+    glNamedBufferData(buffers_[kHits], GLsizeiptr(n * 16), nullptr, GL_STREAM_READ);
+    glNamedBufferData(buffers_[kCounts], GLsizeiptr(n * 8), nullptr, GL_STREAM_READ);
+}
+
+std::string GpuTracer::take_results(size_t first, size_t n, const std::vector<uint32_t>& hits,
+                                    GpuTraceResult& out) {
+    std::vector<uint32_t> counts(n * 2);
+    glGetNamedBufferSubData(buffers_[kCounts], 0, GLsizeiptr(n * 8), counts.data());
+    for (size_t i = 0; i < n; ++i) {
+        const uint32_t* h = &hits[4 * i];
+        if (h[3] == kCutLoop)
+            return "ray " + std::to_string(first + i) +
+                   ": the GPU traversal ran out of its step budget, or a shader loop was cut "
+                   "(llvmpipe's loop budget)";
+        if (h[3] == kStackFull)
+            return "ray " + std::to_string(first + i) + ": the GPU kernel's stack overflowed";
+        Hit& o = out.hits[first + i];
+        if (h[3] != kInvalidId) {
+            std::memcpy(&o.t, &h[0], 4);
+            std::memcpy(&o.u, &h[1], 4);
+            std::memcpy(&o.v, &h[2], 4);
+            o.prim = h[3];
+        }
+        out.box_tests[first + i] = counts[2 * i];
+        out.prim_tests[first + i] = counts[2 * i + 1];
+    }
+    return {};
+}
+
+// DACRT over the uploaded triangles, kChunk rays per run of render/gpu_dacrt.h; its hits come
+// back as the kernels' do (a ray its recomputation rejects is marked as a cut loop).
+std::string GpuTracer::trace_dacrt(std::span<const Ray> rays, const GpuTraceRequest& request,
+                                   GpuTraceResult& out) {
+    const auto start = std::chrono::steady_clock::now();
+    if (!scene_uploaded_) return "nothing uploaded to the GPU tracer";
+    if (!dacrt_) {
+        std::string error;
+        dacrt_ = GpuDacrt::create(error);
+        if (!dacrt_) return error;
+    }
+    out = GpuTraceResult{};
+    out.hits.assign(rays.size(), Hit{});
+    out.box_tests.assign(rays.size(), 0);
+    out.prim_tests.assign(rays.size(), 0);
+    std::vector<uint32_t> hits;
+    for (size_t first = 0; first < rays.size(); first += kChunk) {
+        const size_t n = std::min(kChunk, rays.size() - first);
+        stage_chunk(rays.subspan(first, n));
+        const uint32_t zero = 0;
+        glClearNamedBufferData(buffers_[kCounts], GL_R32UI, GL_RED_INTEGER, GL_UNSIGNED_INT, &zero);
+        for (Buffer b : {kRays, kTris, kHits, kCounts})
+            glBindBufferBase(GL_SHADER_STORAGE_BUFFER, GLuint(b), buffers_[b]);
+        glFinish();  // the uploads are not timed
+        GpuDacrtReport report;
+        if (std::string err = dacrt_->trace(uint32_t(n), triangles_, bounds_,
+                                            request.dacrt_counts ? buffers_[kCounts] : 0u, report,
+                                            request.dacrt_batch, request.dacrt_records);
+            !err.empty())
+            return err;
+        out.dispatch_seconds += report.gpu_seconds;
+        GpuDacrtReport& total = out.dacrt;  // summed over the chunks; the last one's pool
+        total.gpu_seconds += report.gpu_seconds;
+        total.batches += report.batches;
+        total.batch_rays = report.batch_rays;
+        total.rounds += report.rounds;
+        total.dispatches += report.dispatches;
+        total.grows += report.grows;
+        total.tasks += report.tasks;
+        total.box_tests += report.box_tests;
+        total.prim_tests += report.prim_tests;
+        total.id_slots = std::max(total.id_slots, report.id_slots);
+        total.pool = std::move(report.pool);
+        hits.resize(n * 4);
+        glGetNamedBufferSubData(buffers_[kHits], 0, GLsizeiptr(n * 16), hits.data());
+        if (std::string err = take_results(first, n, hits, out); !err.empty()) return err;
+    }
+    out.timer_used = false;
+    out.wall_seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return {};
+}
+
 std::string GpuTracer::trace(std::span<const Ray> rays, const GpuTraceRequest& request,
                              GpuTraceResult& out) {
+    if (request.method == GpuMethod::Dacrt) return trace_dacrt(rays, request, out);
     const auto start = std::chrono::steady_clock::now();
     if (!structure_.has_data()) return "nothing uploaded to the GPU tracer";
     const KernelRow* k = row_of(request.traversal);
@@ -399,16 +515,10 @@ std::string GpuTracer::trace(std::span<const Ray> rays, const GpuTraceRequest& r
         }
         for (int b = 0; b < kBufferCount; ++b)
             glBindBufferBase(GL_SHADER_STORAGE_BUFFER, GLuint(b), buffers_[b]);
-        std::vector<GpuRay> packed;
-        std::vector<uint32_t> hits, counts;
+        std::vector<uint32_t> hits;
         for (size_t first = 0; first < rays.size(); first += kChunk) {
             const size_t n = std::min(kChunk, rays.size() - first);
-            packed.resize(n);
-            for (size_t i = 0; i < n; ++i) packed[i] = pack(rays[first + i]);
-            glNamedBufferData(buffers_[kRays], GLsizeiptr(n * sizeof(GpuRay)), packed.data(),
-                              GL_STREAM_DRAW);
-            glNamedBufferData(buffers_[kHits], GLsizeiptr(n * 16), nullptr, GL_STREAM_READ);
-            glNamedBufferData(buffers_[kCounts], GLsizeiptr(n * 8), nullptr, GL_STREAM_READ);
+            stage_chunk(rays.subspan(first, n));
             // One dispatch of `groups` workgroups over `count` rays (or pool entries).
             const auto dispatch = [&](GLuint groups, size_t count) {
                 glUniform1ui(p.count, GLuint(count));
@@ -434,27 +544,7 @@ std::string GpuTracer::trace(std::span<const Ray> rays, const GpuTraceRequest& r
                        !err.empty()) {
                 return "ray " + std::to_string(first) + " + " + err;
             }
-            counts.resize(n * 2);
-            glGetNamedBufferSubData(buffers_[kCounts], 0, GLsizeiptr(n * 8), counts.data());
-            for (size_t i = 0; i < n; ++i) {
-                const uint32_t* h = &hits[4 * i];
-                if (h[3] == kCutLoop)
-                    return "ray " + std::to_string(first + i) +
-                           ": the GPU traversal ran out of its step budget, or a shader loop was "
-                           "cut (llvmpipe's loop budget)";
-                if (h[3] == kStackFull)
-                    return "ray " + std::to_string(first + i) +
-                           ": the GPU kernel's stack overflowed";
-                Hit& o = out.hits[first + i];
-                if (h[3] != kInvalidId) {
-                    std::memcpy(&o.t, &h[0], 4);
-                    std::memcpy(&o.u, &h[1], 4);
-                    std::memcpy(&o.v, &h[2], 4);
-                    o.prim = h[3];
-                }
-                out.box_tests[first + i] = counts[2 * i];
-                out.prim_tests[first + i] = counts[2 * i + 1];
-            }
+            if (std::string err = take_results(first, n, hits, out); !err.empty()) return err;
         }
         glUseProgram(0);
     }

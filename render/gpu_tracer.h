@@ -17,6 +17,7 @@
 #include "core/accel/traversals.h"
 #include "core/geometry/ray.h"
 #include "core/scene/scene.h"
+#include "render/gpu_dacrt.h"
 
 namespace accelscope {
 
@@ -26,12 +27,23 @@ namespace accelscope {
 // rays from a global counter until none are left.
 enum class GpuSchedule : uint8_t { Rows, Tiles, Persistent };
 
+// What traces the rays: the uploaded structure's kernel for `traversal`, or divide-and-conquer ray
+// tracing (Mora 2011 through VBHH13's task pool, render/gpu_dacrt.h), which needs only the
+// scene's triangles and partitions them with the rays, no structure stored.
+enum class GpuMethod : uint8_t { Traversal, Dacrt };
+
 struct GpuTraceRequest {
     Traversal traversal = Traversal::Stack;
     bool any_hit = false;  // any hit: hits[i].prim is the first primitive found, or none
     GpuSchedule schedule = GpuSchedule::Rows;
-    uint32_t image_width = 0;        // Tiles: the rays are an image this wide, row-major
-    uint32_t persistent_groups = 0;  // Persistent: workgroups of 64 (0: kPersistentGroups)
+    uint32_t image_width = 0;                 // Tiles: the rays are an image this wide, row-major
+    uint32_t persistent_groups = 0;           // Persistent: workgroups of 64 (0: kPersistentGroups)
+    GpuMethod method = GpuMethod::Traversal;  // Dacrt: the schedule and traversal do not apply
+    // Dacrt: each ray's tests counted (atomics; off, the counts are 0 and only the totals of
+    // GpuTraceResult::dacrt are kept), and the rays per pool run to start with (0: the most).
+    bool dacrt_counts = true;
+    uint32_t dacrt_batch = 0;
+    uint32_t dacrt_records = 0;  // tests: task records to start with (0: enough for most)
 };
 
 const char* gpu_schedule_name(GpuSchedule s);  // "rows", "tiles", "persistent"
@@ -47,6 +59,7 @@ struct GpuTraceResult {
     // (llvmpipe's time-elapsed queries do not cover its compute threads), then the dispatch's.
     bool timer_used = false;
     uint32_t persistent_rounds = 0;  // Persistent: the most dispatches a chunk of rays took
+    GpuDacrtReport dacrt;            // Dacrt: its pool runs and test totals (the last chunk's)
     double gpu_seconds() const { return timer_used ? timer_seconds : dispatch_seconds; }
 };
 
@@ -75,10 +88,12 @@ class GpuTracer {
     // the kind has no GPU kernel yet or an array exceeds GL_MAX_SHADER_STORAGE_BLOCK_SIZE (the
     // message names the array, its size and the limit). Returns the seconds the upload took.
     std::string upload(const Scene& scene, const Accel& accel, double* seconds = nullptr);
+    // Only the scene's triangles: enough for GpuMethod::Dacrt.
+    std::string upload_scene(const Scene& scene, double* seconds = nullptr);
 
-    // Traces the rays (in dispatches of kChunk) with the requested kernel. An error when nothing
-    // is uploaded, the traversal has no kernel or is not of the uploaded kind, or a ray's loop
-    // ran out of steps (the shader marks it; never a silently missing hit).
+    // Traces the rays (in dispatches of kChunk) with the requested kernel, or by DACRT. An error
+    // when nothing is uploaded, the traversal has no kernel or is not of the uploaded kind, or a
+    // ray's loop ran out of steps (the shader marks it; never a silently missing hit).
     std::string trace(std::span<const Ray> rays, const GpuTraceRequest& request,
                       GpuTraceResult& out);
 
@@ -94,6 +109,13 @@ class GpuTracer {
     template <class Dispatch>
     std::string run_pool(size_t n, uint32_t groups, std::vector<uint32_t>& hits,
                          Dispatch&& dispatch);
+    std::string upload_triangles(const Scene& scene);
+    void stage_chunk(std::span<const Ray> rays);  // packed rays up; hits and counts sized
+    std::string trace_dacrt(std::span<const Ray> rays, const GpuTraceRequest& request,
+                            GpuTraceResult& out);
+    // Copies the chunk's hits and counts (n from `first` on) into `out`; an error for a marked ray.
+    std::string take_results(size_t first, size_t n, const std::vector<uint32_t>& hits,
+                             GpuTraceResult& out);
 
     std::vector<std::unique_ptr<Program>> programs_;    // one per kernel row
     std::vector<std::unique_ptr<Program>> persistent_;  // their persistent variants, on first use
@@ -102,6 +124,10 @@ class GpuTracer {
     unsigned buffers_[9] = {};  // gpu_tracer.cpp's Buffer: rays, tris, nodes, ... voxels, pool
     unsigned query_ = 0;
     Accel structure_;
+    uint32_t triangles_ = 0;  // uploaded, with their bounds
+    bool scene_uploaded_ = false;
+    Aabb bounds_;
+    std::unique_ptr<GpuDacrt> dacrt_;  // on first use
 };
 
 }  // namespace accelscope

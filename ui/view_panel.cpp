@@ -96,7 +96,11 @@ void draw_view_panel(ViewState& v, const ViewStatus& status, bool has_selection,
             for (const std::string& name : status.external_tracers) {
                 if (ImGui::Selectable(name.c_str(), v.raytrace_traversal == name))
                     v.raytrace_traversal = name;
-                tooltip(name.rfind("gpu-", 0) == 0
+                tooltip(name == "gpu-dacrt"
+                            ? "divide-and-conquer ray tracing (Mora 2011) through VBHH13's task "
+                              "pool on this window's GPU: rays and triangles split together, "
+                              "cell by cell; no structure traversed"
+                        : name.rfind("gpu-", 0) == 0
                             ? "GLSL compute kernel on this window's GPU, one invocation per pixel"
                         : name == "embree8" ? "Embree 3, rtcIntersect8 on 8 pixels of a tile row"
                                             : "Embree 3, rtcIntersect1 per pixel");

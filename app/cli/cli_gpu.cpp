@@ -2,6 +2,7 @@
 
 #include <iostream>
 
+#include "app/cli/cli_common.h"
 #include "core/accel/structure_kinds.h"
 #include "render/gl.h"
 
@@ -27,7 +28,29 @@ void add_device_options(CLI::App& cmd, DeviceOptions& o) {
 }
 
 GpuTraceRequest DeviceOptions::request(Traversal traversal, uint32_t width) const {
-    return {traversal, false, *parse_gpu_schedule(schedule), width, workers};
+    GpuTraceRequest r{traversal, false, *parse_gpu_schedule(schedule), width, workers};
+    if (dacrt) r.method = GpuMethod::Dacrt;
+    return r;
+}
+
+std::string DeviceOptions::check(StructureKind kind, Traversal traversal) const {
+    return dacrt ? std::string() : check_gpu_traversal(kind, traversal);
+}
+
+int take_dacrt_traversal(StructureOptions& structure, DeviceOptions& device) {
+    if (structure.traversal != kDacrtName) return kExitOk;
+    if (!device.gpu()) {
+        std::cerr << "--traversal dacrt runs on the GPU: add --device gpu\n";
+        return kExitUsage;
+    }
+    if (device.schedule != "rows") {
+        std::cerr << "--gpu-schedule " << device.schedule
+                  << ": DACRT hands out cells, not rays; it takes no schedule\n";
+        return kExitUsage;
+    }
+    structure.traversal.clear();
+    device.dacrt = true;
+    return kExitOk;
 }
 
 std::string check_gpu_traversal(StructureKind kind, Traversal traversal) {
@@ -41,10 +64,16 @@ GpuSession::~GpuSession() {
     tracer.reset();  // its GL objects go while the context is current
 }
 
-std::optional<GpuSession> open_gpu_or_report(const Scene& scene, const Accel& accel) {
+std::optional<GpuSession> open_gpu_or_report(const Scene& scene, const Accel& accel,
+                                             bool scene_only_ok) {
     std::optional<GpuSession> s = open_gpu_context_or_report();
     if (!s) return std::nullopt;
-    if (const std::string err = s->tracer->upload(scene, accel, &s->upload_seconds); !err.empty()) {
+    bool has_kernel = false;
+    for (Traversal t : GpuTracer::traversals()) has_kernel |= structure_of(t) == accel.kind();
+    const std::string err = scene_only_ok && !has_kernel
+                                ? s->tracer->upload_scene(scene, &s->upload_seconds)
+                                : s->tracer->upload(scene, accel, &s->upload_seconds);
+    if (!err.empty()) {
         std::cerr << "--device gpu: " << err << "\n";
         return std::nullopt;
     }

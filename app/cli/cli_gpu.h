@@ -6,6 +6,7 @@
 #include <optional>
 #include <string>
 
+#include "app/cli/cli_structure.h"
 #include "core/accel/accel.h"
 #include "core/accel/traversals.h"
 #include "core/scene/scene.h"
@@ -19,11 +20,21 @@ struct DeviceOptions {
     std::string device = "cpu";
     std::string schedule = "rows";
     uint32_t workers = 0;  // persistent: workgroups (0: GpuTracer::kPersistentGroups)
+    bool dacrt = false;    // `--traversal dacrt` (take_dacrt_traversal)
     bool gpu() const { return device == "gpu"; }
-    // The request for `traversal` over an image `width` rays wide (the tiles need it).
+    // The request for `traversal` over an image `width` rays wide (the tiles need it); with
+    // dacrt, DACRT's.
     GpuTraceRequest request(Traversal traversal, uint32_t width) const;
+    // Empty when the request can run: DACRT, or `traversal` of `kind` has a GPU kernel;
+    // otherwise the usage message naming the kernels.
+    std::string check(StructureKind kind, Traversal traversal) const;
 };
 void add_device_options(CLI::App& cmd, DeviceOptions& options);
+
+// `--traversal dacrt` of bench and render: moved from `structure` (whose kind is still built,
+// for the CPU's rows) into `device`. kExitUsage (and the message) without --device gpu, or
+// with a --gpu-schedule other than rows (DACRT hands out no rays).
+int take_dacrt_traversal(StructureOptions& structure, DeviceOptions& device);
 
 // Empty when `traversal` of `kind` has a GPU kernel; otherwise the usage message naming them.
 std::string check_gpu_traversal(StructureKind kind, Traversal traversal);
@@ -39,7 +50,9 @@ struct GpuSession {
 };
 
 // The context, the compiled kernels and the upload; prints what failed and returns nothing.
-std::optional<GpuSession> open_gpu_or_report(const Scene& scene, const Accel& accel);
+// With `scene_only_ok` (DACRT), a kind without GPU kernels uploads just the triangles.
+std::optional<GpuSession> open_gpu_or_report(const Scene& scene, const Accel& accel,
+                                             bool scene_only_ok = false);
 // The context and the kernels, nothing uploaded (`sweep --device gpu` uploads every setting).
 std::optional<GpuSession> open_gpu_context_or_report();
 

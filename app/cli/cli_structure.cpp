@@ -19,10 +19,14 @@ void add_structure_options(CLI::App& cmd, StructureOptions& o, bool with_travers
         for (Traversal t : all_traversals())
             if (std::find(names.begin(), names.end(), traversal_name(t)) == names.end())
                 names.emplace_back(traversal_name(t));
+        names.emplace_back(kDacrtName);
         std::string help = "traversal (default: the structure's default):";
         for (StructureKind k : structure_kinds())
             help += std::string(" ") + structure_name(k) + ": " + traversal_names(k) +
                     " (default " + traversal_name(default_traversal(k)) + ");";
+        help +=
+            " any kind: dacrt (bench and render with --device gpu: divide-and-conquer ray "
+            "tracing through the GPU task pool, no structure traversed)";
         cmd.add_option("--traversal", o.traversal, help)->check(CLI::IsMember(names));
     }
     // The other kinds' rows (the BVH's come from add_build_options).
@@ -49,6 +53,11 @@ int resolve_structure_options(const StructureOptions& o, const BuildOptions& bvh
     }
     if (!traversal) return kExitOk;
     *traversal = default_traversal(out.kind);
+    if (o.traversal == kDacrtName) {
+        std::cerr << "--traversal dacrt: divide-and-conquer ray tracing runs on the GPU and "
+                     "traverses no structure; bench and render take it with --device gpu\n";
+        return kExitUsage;
+    }
     if (!o.traversal.empty()) {
         const Traversal t = parse_traversal(out.kind, o.traversal)
                                 .value_or(parse_any_traversal(o.traversal).value_or(*traversal));

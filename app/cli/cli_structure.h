@@ -12,6 +12,10 @@
 
 namespace accelscope {
 
+// `--traversal dacrt`: divide-and-conquer ray tracing on the GPU (render/gpu_dacrt.h), which
+// traverses no structure; bench and render take it with --device gpu (take_dacrt_traversal).
+inline constexpr const char* kDacrtName = "dacrt";
+
 struct StructureOptions {
     std::string structure = "bvh";
     std::string traversal;      // "" = the structure's default

@@ -5,7 +5,9 @@
 // Traces one batch of rays (the benchmark camera's primary rays, or one diffuse bounce from their
 // hits) through the chosen structure and optionally through Embree, under the same scheduling: a
 // warm-up pass, then the best of R timed passes. Before anything is compared the two are checked
-// against each other ray by ray (agreement), as tinybvh's speed test does.
+// against each other ray by ray (agreement), as tinybvh's speed test does. `--traversal dacrt
+// --device gpu`: the rays by divide-and-conquer ray tracing on the GPU (no structure traversed),
+// against the CPU's default traversal of the structure and the structure's GPU kernel.
 #include <tbb/combinable.h>
 
 #include <algorithm>
@@ -160,12 +162,13 @@ int run_bench(const BenchOptions& o) {
     BenchOptions opts = o;
     AccelBuildParams params;
     Traversal traversal = Traversal::Stack;
+    if (const int rc = take_dacrt_traversal(opts.structure, opts.device)) return rc;
     if (const int rc =
             resolve_tracing_options(opts.build, opts.structure, opts.ray, params, traversal))
         return rc;
     const bool gpu = opts.device.gpu();
     if (gpu) {
-        if (const std::string err = check_gpu_traversal(params.kind, traversal); !err.empty()) {
+        if (const std::string err = opts.device.check(params.kind, traversal); !err.empty()) {
             std::cerr << err << "\n";
             return kExitUsage;
         }
@@ -267,20 +270,30 @@ int run_bench(const BenchOptions& o) {
     double compared_mrays = ours.mrays_per_s;
     if (gpu) {
         note_stage("GPU tracing");
-        std::optional<GpuSession> session = open_gpu_or_report(*scene, built.accel);
+        std::optional<GpuSession> session =
+            open_gpu_or_report(*scene, built.accel, opts.device.dacrt);
         if (!session) return kExitFailure;
-        GpuTraceResult out;
-        double best_gpu = std::numeric_limits<double>::infinity(), best_wall = best_gpu;
-        for (uint32_t i = 0; i <= opts.repeat && !interrupted(); ++i) {  // 0: the warm-up
-            const GpuTraceRequest request = opts.device.request(traversal, opts.width);
-            if (const std::string err = session->tracer->trace(rays, request, out); !err.empty()) {
-                std::cerr << "--device gpu: " << err << "\n";
-                return kExitFailure;
+        // One untimed warm-up, then the best of --repeat, as the CPU's rows.
+        const auto time_gpu = [&](const GpuTraceRequest& request, GpuTraceResult& out,
+                                  double& best_gpu, double& best_wall) {
+            best_gpu = best_wall = std::numeric_limits<double>::infinity();
+            for (uint32_t i = 0; i <= opts.repeat && !interrupted(); ++i) {
+                if (const std::string err = session->tracer->trace(rays, request, out);
+                    !err.empty()) {
+                    std::cerr << "--device gpu: " << err << "\n";
+                    return false;
+                }
+                if (i == 0) continue;
+                best_gpu = std::min(best_gpu, out.gpu_seconds());
+                best_wall = std::min(best_wall, out.wall_seconds);
             }
-            if (i == 0) continue;
-            best_gpu = std::min(best_gpu, out.gpu_seconds());
-            best_wall = std::min(best_wall, out.wall_seconds);
-        }
+            return true;
+        };
+        GpuTraceResult out;
+        GpuTraceRequest request = opts.device.request(traversal, opts.width);
+        request.dacrt_counts = false;  // DACRT: the totals only, no per-ray atomics timed
+        double best_gpu = 0.0, best_wall = 0.0;
+        if (!time_gpu(request, out, best_gpu, best_wall)) return kExitFailure;
         if (interrupted()) return kExitInterrupted;
         gpu_hits = std::move(out.hits);
         TraceSummary g;
@@ -290,25 +303,73 @@ int run_bench(const BenchOptions& o) {
             if (h.valid()) ++g.hits, g.checksum_t += double(h.t);
         const double agree = agreement(ours_hits, gpu_hits);
         uint64_t counts_equal = 0, gpu_box = 0, gpu_prim = 0;
-        for (size_t i = 0; i < n; ++i) gpu_box += out.box_tests[i], gpu_prim += out.prim_tests[i];
-        // Counts of the GPU pass against the CPU counting pass of the same traversal.
-        for (size_t i = 0; i < n; ++i)
-            counts_equal +=
-                out.box_tests[i] == cpu_counts.box[i] && out.prim_tests[i] == cpu_counts.prim[i];
-        print_row("accelscope gpu", g, -1.0);
+        if (opts.device.dacrt) {
+            gpu_box = out.dacrt.box_tests;
+            gpu_prim = out.dacrt.prim_tests;
+        } else {
+            for (size_t i = 0; i < n; ++i)
+                gpu_box += out.box_tests[i], gpu_prim += out.prim_tests[i];
+            // Counts of the GPU pass against the CPU counting pass of the same traversal.
+            for (size_t i = 0; i < n; ++i)
+                counts_equal += out.box_tests[i] == cpu_counts.box[i] &&
+                                out.prim_tests[i] == cpu_counts.prim[i];
+        }
+        print_row(opts.device.dacrt ? "gpu dacrt" : "accelscope gpu", g, -1.0);
+        // DACRT against the structure's GPU kernel on the same rays, where it has one.
+        TraceSummary kernel;
+        const bool with_kernel =
+            opts.device.dacrt && check_gpu_traversal(params.kind, traversal).empty();
+        if (with_kernel) {
+            GpuTraceResult k;
+            GpuTraceRequest kernel_request = opts.device.request(traversal, opts.width);
+            kernel_request.method = GpuMethod::Traversal;
+            double kernel_wall = 0.0;
+            if (!time_gpu(kernel_request, k, kernel.seconds_best, kernel_wall)) return kExitFailure;
+            kernel.mrays_per_s = double(n) / kernel.seconds_best * 1e-6;
+            for (const Hit& h : k.hits)
+                if (h.valid()) ++kernel.hits, kernel.checksum_t += double(h.t);
+            print_row((std::string("gpu ") + traversal_name(traversal)).c_str(), kernel, -1.0);
+        }
         std::printf(
             "gpu                %s, upload %.4f s, timed by %s; wall %.3f Mrays/s "
             "(rays up, results down)\n",
             session->renderer.c_str(), session->upload_seconds,
             out.timer_used ? "GL timer queries" : "glFinish (no timer for compute)",
             best_wall > 0.0 ? double(n) / best_wall * 1e-6 : 0.0);
-        std::printf(
-            "gpu agreement      %.6f with the cpu (same nearest triangle, or both miss), "
-            "counts equal on %.6f\n",
-            agree, n ? double(counts_equal) / double(n) : 1.0);
-        std::printf("gpu per ray        %.2f box tests, %.2f triangle tests; schedule %s\n",
-                    double(gpu_box) * per_ray, double(gpu_prim) * per_ray,
-                    opts.device.schedule.c_str());
+        if (opts.device.dacrt) {
+            const GpuDacrtReport& d = out.dacrt;
+            std::printf(
+                "gpu agreement      %.6f with the cpu (same nearest triangle, or both miss)\n",
+                agree);
+            std::printf("gpu per ray        %.2f cell tests, %.2f triangle tests (dacrt)\n",
+                        double(gpu_box) * per_ray, double(gpu_prim) * per_ray);
+            std::printf(
+                "dacrt              %u batches of up to %u rays, %u cells (task records), %u "
+                "dispatch rounds, %u redone; %.1f M id slots at most\n",
+                d.batches, d.batch_rays, d.tasks, d.rounds, d.grows, double(d.id_slots) * 1e-6);
+            if (with_kernel)
+                std::printf("dacrt / kernel     %.3f (dacrt Mrays/s / gpu %s Mrays/s)\n",
+                            g.mrays_per_s / kernel.mrays_per_s, traversal_name(traversal));
+            j["gpu_method"] = "dacrt";
+            j["dacrt"] = {{"batches", d.batches},     {"batch_rays", d.batch_rays},
+                          {"tasks", d.tasks},         {"rounds", d.rounds},
+                          {"grows", d.grows},         {"id_slots", d.id_slots},
+                          {"box_tests", d.box_tests}, {"prim_tests", d.prim_tests}};
+            if (with_kernel) {
+                j["gpu_kernel"] = summary_to_json(kernel);
+                j["gpu_kernel"]["traversal"] = traversal_name(traversal);
+                j["dacrt_over_kernel"] = g.mrays_per_s / kernel.mrays_per_s;
+            }
+        } else {
+            std::printf(
+                "gpu agreement      %.6f with the cpu (same nearest triangle, or both miss), "
+                "counts equal on %.6f\n",
+                agree, n ? double(counts_equal) / double(n) : 1.0);
+            std::printf("gpu per ray        %.2f box tests, %.2f triangle tests; schedule %s\n",
+                        double(gpu_box) * per_ray, double(gpu_prim) * per_ray,
+                        opts.device.schedule.c_str());
+            j["gpu_method"] = "traversal";
+        }
         if (out.persistent_rounds > 1)
             std::printf(
                 "gpu pool           %u dispatch rounds (the rest after llvmpipe's loop "
@@ -331,7 +392,8 @@ int run_bench(const BenchOptions& o) {
         j["hits"] = g.hits;
         j["checksum_t"] = g.checksum_t;
         j["agreement_cpu"] = agree;
-        j["counts_agreement_cpu"] = n ? double(counts_equal) / double(n) : 1.0;
+        if (!opts.device.dacrt)
+            j["counts_agreement_cpu"] = n ? double(counts_equal) / double(n) : 1.0;
         j["gpu_box_tests_per_ray"] = double(gpu_box) * per_ray;
         j["gpu_prim_tests_per_ray"] = double(gpu_prim) * per_ray;
         compared = &gpu_hits;

@@ -45,8 +45,10 @@ void print_render_report(const RenderCommandOptions& o, const Scene& scene, cons
                 scene.size());
     std::printf("structure  %s, built in %.4f s\n", structure.c_str(), build_seconds);
     if (o.device.gpu())
-        std::printf("render     %s %u x %u, %s traversal, gpu\n", render_mode_name(s.mode), s.width,
-                    s.height, traversal_name(s.traversal));
+        std::printf("render     %s %u x %u, %s, gpu\n", render_mode_name(s.mode), s.width, s.height,
+                    o.device.dacrt
+                        ? "dacrt (no structure traversed)"
+                        : (traversal_name(s.traversal) + std::string(" traversal")).c_str());
     else
         std::printf("render     %s %u x %u, %s traversal, %u threads\n", render_mode_name(s.mode),
                     s.width, s.height, traversal_name(s.traversal), effective_threads());
@@ -102,7 +104,7 @@ bool check_render_cost(const RenderSettings& s) {
 // shades (render_samples), heatmaps from the kernel's own counts.
 std::optional<RenderResult> render_on_gpu(const Scene& scene, const Accel& accel,
                                           const RenderSettings& s, const DeviceOptions& device) {
-    std::optional<GpuSession> session = open_gpu_or_report(scene, accel);
+    std::optional<GpuSession> session = open_gpu_or_report(scene, accel, device.dacrt);
     if (!session) return std::nullopt;
     const std::vector<Ray> rays = make_primary_rays(s.camera, s.width, s.height);
     GpuTraceResult out;
@@ -157,6 +159,7 @@ void add_render_command(CLI::App& app, CommandResult& result) {
         AccelBuildParams params;
         RenderSettings& settings = opts->settings;
         int rc = resolve_build_options(opts->build);
+        if (rc == kExitOk) rc = take_dacrt_traversal(opts->structure, opts->device);
         if (rc == kExitOk)
             rc = resolve_structure_options(opts->structure, opts->build, params,
                                            &settings.traversal);
@@ -171,7 +174,7 @@ void add_render_command(CLI::App& app, CommandResult& result) {
             return;
         }
         if (opts->device.gpu()) {
-            if (const std::string err = check_gpu_traversal(params.kind, settings.traversal);
+            if (const std::string err = opts->device.check(params.kind, settings.traversal);
                 !err.empty()) {
                 std::cerr << err << "\n";
                 result.exit_code = kExitUsage;

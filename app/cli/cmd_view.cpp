@@ -157,8 +157,9 @@ void add_view_command(CLI::App& app, CommandResult& result) {
                     "the ray-traced view's tracer: a traversal of --structure's kind (default: "
                     "the kind's default), gpu-NAME (traversal NAME's GLSL compute kernel: " +
                         GpuTracer::kernel_names() +
-                        ") or embree / embree8 (Embree 3's rtcIntersect1 / rtcIntersect8, in a "
-                        "build with Embree)");
+                        "), gpu-dacrt (any kind: divide-and-conquer ray tracing through the GPU "
+                        "task pool, no structure traversed) or embree / embree8 (Embree 3's "
+                        "rtcIntersect1 / rtcIntersect8, in a build with Embree)");
     cmd->add_flag("--difference", e.difference,
                   "with a gpu-* --tracer: the difference view, the GPU's hits against the CPU's "
                   "per pixel");
@@ -352,7 +353,7 @@ void add_view_command(CLI::App& app, CommandResult& result) {
             if (EmbreeTracers::is_name(opts->tracer))
                 err = EmbreeTracers::unavailable(opts->tracer);
             else if (!parse_traversal(structure.kind, opts->tracer) &&
-                     !GpuView::traversal_of(structure.kind, opts->tracer))
+                     !GpuView::request_of(structure.kind, opts->tracer))
                 err = "'" + opts->tracer + "' is not a tracer of --structure " +
                       structure_name(structure.kind) +
                       " (valid: " + traversal_names(structure.kind) + gpu_names +
@@ -410,7 +411,7 @@ void add_view_command(CLI::App& app, CommandResult& result) {
             result.exit_code = kExitUsage;
             return;
         }
-        if (e.difference && !GpuView::traversal_of(structure.kind, opts->tracer)) {
+        if (e.difference && !GpuView::request_of(structure.kind, opts->tracer)) {
             std::cerr << "--difference needs a GPU --tracer of --structure "
                       << structure_name(structure.kind) << " (";
             const std::vector<std::string> names = GpuView::names(structure.kind);

@@ -7,6 +7,7 @@
 #include <cstdio>
 
 #include "core/render/ray_gen.h"
+#include "core/render/render_modes.h"
 #include "core/render/renderer.h"
 #include "render/gl.h"
 
@@ -22,12 +23,22 @@ std::vector<std::string> GpuView::names(StructureKind kind) {
     std::vector<std::string> v;
     for (Traversal t : GpuTracer::traversals())
         if (structure_of(t) == kind) v.push_back(kPrefix + std::string(traversal_name(t)));
+    v.emplace_back(kDacrt);
     return v;
 }
 
-std::optional<Traversal> GpuView::traversal_of(StructureKind kind, const std::string& name) {
+std::optional<GpuTraceRequest> GpuView::request_of(StructureKind kind, const std::string& name) {
+    GpuTraceRequest r;
+    if (name == kDacrt) {
+        r.traversal = default_traversal(kind);
+        r.method = GpuMethod::Dacrt;
+        return r;
+    }
     for (Traversal t : GpuTracer::traversals())
-        if (structure_of(t) == kind && name == kPrefix + std::string(traversal_name(t))) return t;
+        if (structure_of(t) == kind && name == kPrefix + std::string(traversal_name(t))) {
+            r.traversal = t;
+            return r;
+        }
     return std::nullopt;
 }
 
@@ -46,7 +57,8 @@ bool GpuView::mismatch_at(uint32_t x, uint32_t y, uint32_t w, uint32_t h) const 
 bool GpuView::done() const { return last_ && next_pass_ >= std::size(RaytraceJob::kPassScales); }
 
 std::optional<RaytracePass> GpuView::update(const Accel& accel, const RenderSettings& settings,
-                                            bool full_now, MessageLog& log, std::string& error) {
+                                            const GpuTraceRequest& request, bool full_now,
+                                            MessageLog& log, std::string& error) {
     if (!tracer_ && create_error_.empty()) {
         tracer_ = GpuTracer::create(create_error_);
         if (!tracer_) log.error("GPU tracer: " + create_error_);
@@ -55,22 +67,27 @@ std::optional<RaytracePass> GpuView::update(const Accel& accel, const RenderSett
         error = "GPU tracer unavailable: " + create_error_;
         return std::nullopt;
     }
-    if (uploaded_ != accel.data()) {
-        if (const std::string err = tracer_->upload(scene_, accel, &upload_seconds_);
-            !err.empty()) {
+    const bool dacrt = request.method == GpuMethod::Dacrt;
+    if (dacrt ? !scene_uploaded_ : uploaded_ != accel.data()) {
+        const std::string err = dacrt ? tracer_->upload_scene(scene_, &upload_seconds_)
+                                      : tracer_->upload(scene_, accel, &upload_seconds_);
+        uploaded_ = nullptr;
+        scene_uploaded_ = false;
+        if (!err.empty()) {
             error = err;
-            uploaded_ = nullptr;
             return std::nullopt;
         }
-        uploaded_ = accel.data();
+        uploaded_ = dacrt ? nullptr : accel.data();
+        scene_uploaded_ = true;  // a structure's upload has the triangles too
         last_.reset();
         char line[96];
-        std::snprintf(line, sizeof line, "uploaded the structure to the GPU in %.4f s",
-                      upload_seconds_);
+        std::snprintf(line, sizeof line, "uploaded the %s to the GPU in %.4f s",
+                      dacrt ? "triangles" : "structure", upload_seconds_);
         log.info(line);
     }
-    if (!last_ || !same_image(*last_, settings)) {
+    if (!last_ || !same_image(*last_, settings) || last_method_ != request.method) {
         last_ = settings;
+        last_method_ = request.method;
         next_pass_ = 0;
         diff_.reset();
     }
@@ -87,8 +104,9 @@ std::optional<RaytracePass> GpuView::update(const Accel& accel, const RenderSett
     pass.height = std::max(1u, settings.height / scale);
     const std::vector<Ray> rays = make_primary_rays(pass.camera, pass.width, pass.height);
     GpuTraceResult out;
-    if (const std::string err = tracer_->trace(rays, {settings.traversal, false}, out);
-        !err.empty()) {
+    GpuTraceRequest req = request;
+    req.dacrt_counts = is_heatmap(settings.mode);  // DACRT counts each ray's tests with atomics
+    if (const std::string err = tracer_->trace(rays, req, out); !err.empty()) {
         error = err;
         return std::nullopt;
     }
@@ -96,8 +114,19 @@ std::optional<RaytracePass> GpuView::update(const Accel& accel, const RenderSett
     for (size_t i = 0; i < rays.size(); ++i)
         samples[i] = {out.hits[i].t, out.hits[i].prim, out.box_tests[i], out.prim_tests[i]};
     const auto* renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
-    kernel_ = std::string("gpu ") + traversal_name(settings.traversal) + " on " +
+    kernel_ = std::string("gpu ") + (dacrt ? "dacrt" : traversal_name(request.traversal)) + " on " +
               (renderer ? renderer : "the GPU");
+    char info[200];
+    if (dacrt)
+        std::snprintf(info, sizeof info,
+                      "dacrt: %u cells in %u batches, %.1f cell and %.1f triangle tests per ray, "
+                      "no structure traversed",
+                      out.dacrt.tasks, out.dacrt.batches,
+                      double(out.dacrt.box_tests) / double(std::max<size_t>(rays.size(), 1)),
+                      double(out.dacrt.prim_tests) / double(std::max<size_t>(rays.size(), 1)));
+    else
+        std::snprintf(info, sizeof info, "structure uploaded in %.4f s", upload_seconds_);
+    info_ = info;
     // Mrays/s of the View panel: the tracing itself (timer queries or glFinish).
     RaytracePass done{render_samples(scene_, pass, samples, out.gpu_seconds()), scale};
     if (difference_ && scale == 1) {

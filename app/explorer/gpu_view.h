@@ -4,6 +4,8 @@
 // UI thread, one progressive pass per frame (1/8, 1/2, then full resolution, as the CPU job
 // does), shaded as the CPU shades (render_samples), heatmaps from the kernel's counts. The
 // active structure is uploaded again whenever it changes, and the upload's cost is reported.
+// "gpu-dacrt" (issue 18) traces by divide-and-conquer through the task pool for every kind:
+// only the scene's triangles are uploaded, no structure is traversed.
 #include <memory>
 #include <optional>
 #include <string>
@@ -25,20 +27,24 @@ class GpuView {
 
     // The tracer names offered for a structure of `kind` ("gpu-stack", "gpu-stackless" for a
     // BVH, "gpu-scalar" for BVH4/8: the wide reference traversal; none for kinds without
-    // kernels) and the traversal a name runs on that kind.
+    // kernels; "gpu-dacrt" for every kind) and the request a name runs on that kind.
+    static constexpr const char* kDacrt = "gpu-dacrt";
     static std::vector<std::string> names(StructureKind kind);
-    static std::optional<Traversal> traversal_of(StructureKind kind, const std::string& name);
+    static std::optional<GpuTraceRequest> request_of(StructureKind kind, const std::string& name);
 
     // Traces the next pass of `settings` over `accel` (a new request starts at the coarsest;
     // `full_now`: the full-resolution pass at once, for headless screenshots). Returns the pass
     // finished in this call. On failure returns nothing and sets error (the kernels do not
     // compile, the context has no compute, the upload is refused); messages go to `log`.
     std::optional<RaytracePass> update(const Accel& accel, const RenderSettings& settings,
-                                       bool full_now, MessageLog& log, std::string& error);
+                                       const GpuTraceRequest& request, bool full_now,
+                                       MessageLog& log, std::string& error);
     void reset() { last_.reset(); }
     // What the last pass ran on: "gpu stack on llvmpipe (LLVM 15.0.6, 256 bits)".
     const std::string& kernel() const { return kernel_; }
     double upload_seconds() const { return upload_seconds_; }
+    // The View panel's line about the last pass: the upload, or DACRT's cells and tests.
+    const std::string& info() const { return info_; }
     bool done() const;  // the full-resolution pass of the current request is shown
 
     // The difference view: the full-resolution pass also traced by the CPU's default traversal
@@ -53,10 +59,13 @@ class GpuView {
   private:
     const Scene& scene_;
     std::unique_ptr<GpuTracer> tracer_;
-    std::string create_error_;  // kept: the kernels are compiled once
-    const void* uploaded_ = nullptr;
+    std::string create_error_;        // kept: the kernels are compiled once
+    const void* uploaded_ = nullptr;  // the structure uploaded (nullptr: none, or DACRT's scene)
+    bool scene_uploaded_ = false;
     double upload_seconds_ = 0.0;
     std::optional<RenderSettings> last_;
+    GpuMethod last_method_ = GpuMethod::Traversal;
+    std::string info_;
     size_t next_pass_ = 0;  // index into RaytraceJob::kPassScales
     std::string kernel_;
     bool difference_ = false;

@@ -78,7 +78,7 @@ void Inspection::update(ExplorerState& state, SceneView& view, uint32_t width, u
     status.raytrace_gpu = false;
     status.raytrace_difference.clear();
     status.gpu_upload_seconds = -1.0;
-    if (const std::optional<Traversal> gpu = GpuView::traversal_of(kind, tracer)) {
+    if (const std::optional<GpuTraceRequest> gpu = GpuView::request_of(kind, tracer)) {
         if (update_gpu(state, settings, *gpu, wait_for_image)) return;
     } else {
         gpu_.reset();
@@ -175,14 +175,14 @@ void Inspection::follow_speeds(ExplorerState& state, const RenderSettings& setti
     status.tracers_to_time = to_time_.size();
 }
 
-bool Inspection::update_gpu(ExplorerState& state, RenderSettings settings, Traversal traversal,
-                            bool wait_for_image) {
+bool Inspection::update_gpu(ExplorerState& state, RenderSettings settings,
+                            const GpuTraceRequest& request, bool wait_for_image) {
     ViewStatus& status = state.view_status;
-    settings.traversal = traversal;
+    settings.traversal = request.traversal;
     gpu_.set_difference(state.view.raytrace_difference);
     std::string error;
     std::optional<RaytracePass> pass =
-        gpu_.update(state.active.accel, settings, wait_for_image, state.log, error);
+        gpu_.update(state.active.accel, settings, request, wait_for_image, state.log, error);
     if (!error.empty()) {
         // The CPU traces instead; the panel and the log say why (the log once).
         status.raytrace_note = error + "; traced on the CPU instead";
@@ -193,9 +193,7 @@ bool Inspection::update_gpu(ExplorerState& state, RenderSettings settings, Trave
     }
     job_.cancel();  // a CPU render of an earlier request must not replace the GPU's image
     if (pass) show(state, std::move(*pass), gpu_.kernel(), state.view.raytrace_traversal);
-    char upload[64];
-    std::snprintf(upload, sizeof upload, "structure uploaded in %.4f s", gpu_.upload_seconds());
-    status.raytrace_info = upload;
+    status.raytrace_info = gpu_.info();
     status.raytrace_gpu = true;
     status.gpu_upload_seconds = gpu_.upload_seconds();
     if (const HitDifference* d = gpu_.difference()) {

@@ -43,7 +43,7 @@ class Inspection {
   private:
     // The GPU tracers' frame: false when they cannot trace (the CPU then traces, and the note
     // says why).
-    bool update_gpu(ExplorerState& state, RenderSettings settings, Traversal traversal,
+    bool update_gpu(ExplorerState& state, RenderSettings settings, const GpuTraceRequest& request,
                     bool wait_for_image);
     void show(ExplorerState& state, RaytracePass pass, const std::string& kernel,
               const std::string& tracer);

@@ -234,7 +234,11 @@ bool budget_left() {
     return k == 4u;
 }
 
-#ifndef PERSISTENT
+#if defined(NO_RAY_MAIN)
+
+// The including program has its own main() (gpu_dacrt.glsl: the rays through a task pool).
+
+#elif !defined(PERSISTENT)
 
 // One invocation per ray, in the order of the ray array (rows of the image, or 8 x 8 tiles).
 void main() {

@@ -2,7 +2,9 @@
 // skipped where no context can be made): the GPU render's PNG is byte for byte the CPU's in every
 // mode, heatmaps included, for every GPU kernel (BVH stack, stackless, BVH4 and BVH8); bench
 // reports the GPU's figures with full agreement with the CPU on hits and counts; structures and
-// traversals without a kernel are usage errors naming the kernels there are.
+// traversals without a kernel are usage errors naming the kernels there are. `--traversal dacrt`
+// (issue 18): divide-and-conquer ray tracing through the task pool renders the CPU's picture
+// modes byte for byte and benches against the structure's GPU kernel with full agreement.
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -194,4 +196,59 @@ TEST(CliGpu, TheExplorerShowsAGpuSahTreesTaskPool) {
     ASSERT_EQ(r.exit_code, 0) << r.output;
     EXPECT_NE(r.output.find("gpu-sah BVH of "), std::string::npos) << r.output;
     EXPECT_NE(r.output.find("gl errors  0"), std::string::npos) << r.output;
+}
+
+// DACRT traverses no structure: whatever kind is built, its hits are the CPU's, so the picture
+// modes are the CPU's images byte for byte (its heatmaps count cells and pairs instead).
+TEST(CliGpu, DacrtRendersTheCpusImageAndBenchesAgainstTheKernel) {
+    const TempDir dir;
+    for (const char* structure : {"bvh", "kdtree"})
+        for (const char* mode : {"shaded", "depth", "prim-id"}) {
+            SCOPED_TRACE(std::string(structure) + " " + mode);
+            const std::string common = std::string("render --width 96 --height 64 --mode ") + mode +
+                                       " --structure " + structure + " --out ";
+            const RunResult g =
+                run_accelscope(common + quoted(dir / "g.png") + " --device gpu --traversal dacrt");
+            if (no_gpu(g)) GTEST_SKIP() << g.output;
+            ASSERT_EQ(g.exit_code, 0) << g.output;
+            EXPECT_NE(g.output.find("dacrt (no structure traversed), gpu"), std::string::npos)
+                << g.output;
+            const RunResult c = run_accelscope(common + quoted(dir / "c.png"));
+            ASSERT_EQ(c.exit_code, 0) << c.output;
+            EXPECT_EQ(bytes(dir / "g.png"), bytes(dir / "c.png"));
+        }
+    const auto out = dir / "b.json";
+    const RunResult b = run_accelscope(
+        "bench --width 80 --height 50 --repeat 1 --rays diffuse --traversal dacrt --device gpu "
+        "--json " +
+        quoted(out));
+    ASSERT_EQ(b.exit_code, 0) << b.output;
+    EXPECT_NE(b.output.find("dacrt / kernel"), std::string::npos) << b.output;
+    const nlohmann::json j = read_json(out);
+    EXPECT_EQ(j["gpu_method"], "dacrt");
+    EXPECT_EQ(j["agreement_cpu"].get<double>(), 1.0);
+    EXPECT_EQ(j["hits"], j["cpu"]["hits"]);
+    EXPECT_EQ(j["checksum_t"].get<double>(), j["cpu"]["checksum_t"].get<double>());
+    EXPECT_EQ(j["gpu_kernel"]["traversal"], "stack");
+    EXPECT_EQ(j["gpu_kernel"]["hits"], j["hits"]);
+    EXPECT_GT(j["dacrt"]["tasks"].get<int>(), 10);
+    EXPECT_GT(j["dacrt"]["prim_tests"].get<double>(), 0.0);
+    EXPECT_GT(j["dacrt_over_kernel"].get<double>(), 0.0);
+    // It needs the GPU and hands out no rays; other commands refuse it.
+    for (const auto& [args, says] :
+         {std::pair{"bench --traversal dacrt", "add --device gpu"},
+          std::pair{"bench --traversal dacrt --device gpu --gpu-schedule tiles", "no schedule"},
+          std::pair{"trace --traversal dacrt", "bench and render take it"}}) {
+        const RunResult r = run_accelscope(args);
+        EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.output;
+        EXPECT_NE(r.output.find(says), std::string::npos) << args << "\n" << r.output;
+    }
+    const RunResult v = run_accelscope(
+        "view --headless --width 240 --height 150 --raytrace prim-id --structure grid --tracer "
+        "gpu-dacrt --difference --screenshot " +
+        quoted(dir / "v.png"));
+    ASSERT_EQ(v.exit_code, 0) << v.output;
+    EXPECT_NE(v.output.find("kernel gpu dacrt"), std::string::npos) << v.output;
+    EXPECT_NE(v.output.find(": 0 of "), std::string::npos) << v.output;
+    EXPECT_NE(v.output.find(", 0 differ in t"), std::string::npos) << v.output;
 }

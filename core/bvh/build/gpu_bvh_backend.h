@@ -29,7 +29,7 @@ struct GpuBvhBackend {
                          const JobControl& job, Bvh& out, BvhBuildLog* log) = nullptr;
 };
 
-// gpu-sah's bins sit in a workgroup's shared memory (render/shaders/gpu_task_pool.glsl MAX_BINS).
+// gpu-sah's bins sit in a workgroup's shared memory (render/shaders/gpu_sah.glsl MAX_BINS).
 constexpr uint32_t kGpuSahMaxBins = 32;
 
 void register_gpu_bvh_backend(const GpuBvhBackend& backend);

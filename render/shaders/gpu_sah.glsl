@@ -1,20 +1,13 @@
-// VBHH13's task pool (Vinkler, Bittner, Havran, Hapala 2013; docs/algorithms.md section 10)
-// applied to a top-down binned-SAH BVH build (render/gpu_sah.cpp). Task records sit in a buffer
-// with atomic head, tail and active_tasks counters; persistent workgroups pop work and push child
-// tasks, and the CPU only re-dispatches the workers until the counters say the build is done.
+// VBHH13's top-down binned-SAH BVH build (Vinkler, Bittner, Havran, Hapala 2013; docs/algorithms.md
+// section 10) through the task pool (task_pool.glsl, compiled before this part; render/gpu_sah.cpp).
 //
 // A task is one node of the tree in one phase. A small node (at most CHUNK primitives) is one
 // step for one workgroup: bin, choose the split, partition, push both children. A large node
 // has two phases of CHUNK-primitive work chunks that any workgroups take at once: BIN (each chunk
 // bins its primitives into the task's bins with atomics) and PARTITION (each chunk moves its
 // primitives to their side); the workgroup finishing a phase's last chunk runs the phase's
-// serial step (choose the split and push the PARTITION task; push the children), so phases of
-// different nodes overlap and no workgroup ever waits for another to start. Waits are bounded
-// (a worker that finds nothing ends its dispatch) and each workgroup takes at most u_budget work
-// items per dispatch, so llvmpipe's per-invocation loop budget is never reached.
+// serial step (choose the split and push the PARTITION task; push the children).
 
-layout(local_size_x = 64) in;
-#define WG 64
 #define PER 16
 #define CHUNK (WG * PER)
 #define MAX_BINS 32
@@ -23,7 +16,7 @@ layout(local_size_x = 64) in;
 // A large task's slot: its bins, then its children's bounds.
 #define SLOT_WORDS (SLOT_BIN_WORDS + 2 * BIN_WORDS)
 
-const uint INVALID = 0xffffffffu;
+const uint INVALID = POOL_INVALID;
 const float INF = uintBitsToFloat(0x7f800000u);
 const uint PHASE_SMALL = 0u, PHASE_BIN = 1u, PHASE_PARTITION = 2u;
 
@@ -32,15 +25,15 @@ struct Box {
     float hi[3];
 };
 
+// A task record's payload (the pool's record holds its phase and chunks).
 struct Task {
     uint node, begin, end, depth;
     uint parity;  // the ids of [begin, end) are in ids[parity]
-    uint phase, chunks, chunk_next, chunks_done;
-    uint bins;     // the slot of a large task's bins
-    uint split;    // axis << 16 | plane (PARTITION), or INVALID: split in half by index
-    uint left;     // primitives going left (PARTITION)
+    uint phase;   // PHASE_*, as published
+    uint bins;    // the slot of a large task's bins
+    uint split;   // axis << 16 | plane (PARTITION), or INVALID: split in half by index
+    uint left;    // primitives going left (PARTITION)
     uint cursor_l, cursor_r;
-    uint ready;  // set last by the pusher: the fields above are written
     float cb[6];  // centroid bounds
 };
 
@@ -53,8 +46,7 @@ struct OutNode {  // BvhNode (core/bvh/bvh.h)
 
 layout(std430, binding = 0) readonly buffer PrimBoxes { Box prim_box[]; };
 layout(std430, binding = 1) coherent buffer Globals {
-    uint head, tail, active_tasks, node_count;
-    uint bins_next, overflow, pops, done_flag;
+    uint node_count, bins_next;
     uint rb[12];  // the root's box and centroid box (ordered uints), PASS_BOUNDS
 };
 layout(std430, binding = 2) coherent buffer Ids0 { uint ids0[]; };
@@ -63,15 +55,11 @@ layout(std430, binding = 4) coherent buffer Final { uint prim_index[]; };
 layout(std430, binding = 5) coherent buffer Tasks { Task task[]; };
 layout(std430, binding = 6) coherent buffer Bins { uint bin_pool[]; };
 layout(std430, binding = 7) coherent buffer Out { OutNode out_node[]; };
-// Per task record: the pop sequence number, the workgroup, the phase (the task-pool view).
-layout(std430, binding = 8) coherent buffer Trace { uvec4 trace[]; };
 // Per node: the phase kind that built it (PHASE_SMALL or PHASE_BIN).
-layout(std430, binding = 9) coherent buffer NodeKind { uint node_kind[]; };
+layout(std430, binding = 8) coherent buffer NodeKind { uint node_kind[]; };
 
 uniform uint u_n;
-uniform uint u_capacity;  // task records
 uniform uint u_bin_slots;
-uniform uint u_budget;  // work items per workgroup per dispatch
 uniform uint u_bins;
 uniform uint u_max_leaf, u_min_leaf, u_max_depth;
 uniform float u_kt, u_ki;
@@ -109,17 +97,16 @@ Task new_task(uint node, uint begin, uint end, uint depth, uint parity) {
     r.depth = depth;
     r.parity = parity;
     r.phase = end - begin > CHUNK ? PHASE_BIN : PHASE_SMALL;
-    r.chunks = (end - begin + CHUNK - 1u) / CHUNK;
-    r.chunk_next = 0u;
-    r.chunks_done = 0u;
     r.bins = INVALID;
     r.split = INVALID;
     r.left = 0u;
     r.cursor_l = 0u;
     r.cursor_r = 0u;
-    r.ready = 0u;
     return r;
 }
+
+// A small task is one chunk; a large one has one per CHUNK primitives.
+uint chunks_of(Task r) { return r.phase == PHASE_SMALL ? 1u : (r.end - r.begin + CHUNK - 1u) / CHUNK; }
 
 #ifdef PASS_BOUNDS
 shared uint s_b[12];
@@ -163,17 +150,16 @@ void main() {
         for (uint w = 0u; w < SLOT_WORDS; ++w) bin_pool[w] = identity_word(w % BIN_WORDS);
     }
     task[0] = r;
-    memoryBarrierBuffer();
-    task[0].ready = 1u;
+    node_count = 1u;
     tail = 1u;
     active_tasks = 1u;
-    node_count = 1u;
+    pool_publish(0u, r.phase, chunks_of(r));
 }
 #endif
 
 #ifdef PASS_WORKERS
 
-shared uint s_rec, s_chunk, s_stop, s_last, s_pair, s_slot[2];
+shared uint s_pair, s_slot[2];
 // A node's bins, then (from S_CB on) its two children's count, box and centroid box.
 shared uint s_bins[SLOT_WORDS];
 #define S_CB SLOT_BIN_WORDS
@@ -312,20 +298,12 @@ uint split_axis(Task sp) {
     return uint(longest(vec3(sp.cb[3], sp.cb[4], sp.cb[5]) - vec3(sp.cb[0], sp.cb[1], sp.cb[2])));
 }
 
-void retire() { atomicAdd(active_tasks, 0xffffffffu); }
-
 // Writes a task record (invocation 0); false on overflow (the build is redone larger).
 bool push_task(Task r) {
-    const uint rec = atomicAdd(tail, 1u);
-    if (rec >= u_capacity) {
-        atomicExchange(overflow, 1u);
-        return false;
-    }
-    atomicAdd(active_tasks, 1u);
-    r.ready = 0u;
+    const uint rec = pool_reserve();
+    if (rec == POOL_INVALID) return false;
     task[rec] = r;
-    memoryBarrierBuffer();
-    atomicExchange(task[rec].ready, 1u);
+    pool_publish(rec, r.phase, chunks_of(r));
     return true;
 }
 
@@ -349,7 +327,7 @@ void push_children(Task tk, uint axis, uint kind) {
             if (cnt > CHUNK) {
                 s_slot[side] = atomicAdd(bins_next, 1u);
                 if (s_slot[side] >= u_bin_slots) {
-                    atomicExchange(overflow, 1u);
+                    atomicExchange(pool_overflow, 1u);
                     s_slot[side] = INVALID;
                 }
             }
@@ -383,7 +361,7 @@ void push_children(Task tk, uint axis, uint kind) {
             c.bins = s_slot[side];
             push_task(c);
         }
-        retire();
+        pool_retire();
     }
 }
 
@@ -396,7 +374,7 @@ void make_leaf(Task tk, uint kind) {
     // The ids into the final order (a leaf at the depth limit may be larger than a chunk).
     for (uint i = tk.begin + gl_LocalInvocationIndex; i < tk.end; i += WG)
         prim_index[i] = get_id(tk.parity, i);
-    if (gl_LocalInvocationIndex == 0u) retire();
+    if (gl_LocalInvocationIndex == 0u) pool_retire();
 }
 
 // Which of this invocation's ids (at positions first + k) go left (bit k), growing the
@@ -474,17 +452,6 @@ void small_step(Task tk) {
     push_children(tk, split_axis(sp), PHASE_SMALL);
 }
 
-// Whether this workgroup took the phase's last chunk (after its own chunk's work is visible).
-bool last_chunk(uint rec, Task tk) {
-    memoryBarrierBuffer();
-    barrier();
-    if (gl_LocalInvocationIndex == 0u)
-        s_last = atomicAdd(task[rec].chunks_done, 1u) + 1u == tk.chunks ? 1u : 0u;
-    barrier();
-    memoryBarrierBuffer();
-    return s_last != 0u;
-}
-
 void bin_chunk(uint rec, Task tk, uint chunk) {
     const uint t = gl_LocalInvocationIndex;
     clear_bins_and_children();
@@ -502,7 +469,7 @@ void bin_chunk(uint rec, Task tk, uint chunk) {
     const uint slot = tk.bins * SLOT_WORDS;
     for (uint w = t; w < SLOT_BIN_WORDS; w += WG)
         merge_word(slot + w, w % BIN_WORDS, s_bins[w]);
-    if (!last_chunk(rec, tk)) return;
+    if (!pool_last_chunk(rec)) return;
     // The serial step: the split from every chunk's bins, then the PARTITION task.
     for (uint w = t; w < SLOT_BIN_WORDS; w += WG) s_bins[w] = bin_pool[slot + w];
     barrier();
@@ -514,12 +481,10 @@ void bin_chunk(uint rec, Task tk, uint chunk) {
     if (t == 0u) {
         Task p = tk;
         p.phase = PHASE_PARTITION;
-        p.chunk_next = 0u;
-        p.chunks_done = 0u;
         p.split = fate == 1u ? s_q[0] : INVALID;
         p.left = fate == 1u ? left_of_plane() : (tk.end - tk.begin) / 2u;
         push_task(p);
-        retire();
+        pool_retire();
     }
 }
 
@@ -547,63 +512,21 @@ void partition_chunk(uint rec, Task tk, uint chunk) {
     barrier();
     const uint area_at = tk.bins * SLOT_WORDS + SLOT_BIN_WORDS;
     if (t < 2u * BIN_WORDS) merge_word(area_at + t, t % BIN_WORDS, s_bins[S_CB + t]);
-    if (!last_chunk(rec, tk)) return;
+    if (!pool_last_chunk(rec)) return;
     if (t < 2u * BIN_WORDS) s_bins[S_CB + t] = bin_pool[area_at + t];
     barrier();
     push_children(tk, split_axis(tk), PHASE_BIN);
 }
 
-// Invocation 0 finds work: the record at head, a chunk of it, or nothing after u_spin tries
-// (s_stop: end this dispatch; with no task active_tasks and none queued, the build is done).
-void pick() {
-    s_stop = 1u;
-    for (uint spin = 0u; spin < 256u; ++spin) {
-        const uint h = atomicAdd(head, 0u);
-        const uint tl = min(atomicAdd(tail, 0u), u_capacity);
-        if (h >= tl) {
-            if (atomicAdd(active_tasks, 0u) == 0u) {
-                atomicExchange(done_flag, 1u);
-                return;
-            }
-            continue;
-        }
-        if (atomicAdd(task[h].ready, 0u) == 0u) continue;  // a running workgroup writes it
-        const uint phase = task[h].phase;
-        if (phase == PHASE_SMALL) {
-            if (atomicCompSwap(head, h, h + 1u) != h) continue;
-            s_rec = h;
-            s_chunk = 0u;
-            s_stop = 0u;
-        } else {
-            const uint c = atomicAdd(task[h].chunk_next, 1u);
-            if (c >= task[h].chunks) {
-                atomicCompSwap(head, h, h + 1u);  // every chunk is taken: the next record
-                continue;
-            }
-            s_rec = h;
-            s_chunk = c;
-            s_stop = 0u;
-        }
-        if (s_chunk == 0u) trace[s_rec] = uvec4(atomicAdd(pops, 1u), gl_WorkGroupID.x, phase, 0u);
-        return;
-    }
+void run_task(uint rec, uint chunk, uint phase) {
+    const Task tk = task[rec];
+    if (phase == PHASE_SMALL)
+        small_step(tk);
+    else if (phase == PHASE_BIN)
+        bin_chunk(rec, tk, chunk);
+    else
+        partition_chunk(rec, tk, chunk);
 }
 
-void main() {
-    for (uint unit = 0u; unit < u_budget; ++unit) {
-        if (gl_LocalInvocationIndex == 0u) pick();
-        barrier();
-        if (s_stop != 0u) return;
-        memoryBarrierBuffer();
-        const uint rec = s_rec, chunk = s_chunk;
-        const Task tk = task[rec];
-        if (tk.phase == PHASE_SMALL)
-            small_step(tk);
-        else if (tk.phase == PHASE_BIN)
-            bin_chunk(rec, tk, chunk);
-        else
-            partition_chunk(rec, tk, chunk);
-        barrier();
-    }
-}
+void main() { pool_main(); }
 #endif
