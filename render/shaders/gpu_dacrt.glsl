@@ -19,7 +19,7 @@
 
 #define PER 16
 #define CHUNK (WG * PER)
-#define LEAF_FACTOR 8.0
+#define LEAF_FACTOR 16.0  // llvmpipe and the default scene: 8 was 1.4x slower, 32 1.1x
 #define MAX_DEPTH 64u
 #define MAX_STALE 3u  // levels in a row where neither count fell: the cell is a leaf
 const uint PHASE_SPLIT = 0u, PHASE_LEAF = 1u;
@@ -127,21 +127,13 @@ void main() {
 
 #ifdef PASS_WORKERS
 
-shared uint s_count[4], s_base[4], s_tests[2];
+shared uint s_count[4], s_base[4];
 
-void add_tests(uint which, uint v) {  // into the 64-bit total
+// An invocation's tests of one kind into the 64-bit total (no barrier: a chunk's own cost).
+void add_tests(uint which, uint v) {
     if (v == 0u) return;
     const uint old = atomicAdd(tests[2u * which], v);
     if (old + v < old) atomicAdd(tests[2u * which + 1u], 1u);
-}
-
-// This workgroup's tests of one kind (every invocation calls it) into the total.
-void sum_tests(uint which, uint mine) {
-    if (gl_LocalInvocationIndex == 0u) s_tests[which] = 0u;
-    barrier();
-    if (mine != 0u) atomicAdd(s_tests[which], mine);
-    barrier();
-    if (gl_LocalInvocationIndex == 0u) add_tests(which, s_tests[which]);
 }
 
 int longest_axis(Cell c) {
@@ -210,7 +202,7 @@ void split_chunk(uint rec, uint chunk) {
             if (r != NO_SIDE) tri_ids[c.child_tris + c.nt + s_base[3] + r] = id[k];
         }
     }
-    sum_tests(0u, box_tests);
+    add_tests(0u, box_tests);
     if (!pool_last_chunk(rec)) return;
     if (t != 0u) return;
     for (uint side = 0u; side < 2u; ++side) {
@@ -259,7 +251,7 @@ void leaf_chunk(uint rec, uint chunk) {
         else
             atomicExchange(mem_overflow, 1u);
     }
-    sum_tests(1u, tri_tests);
+    add_tests(1u, tri_tests);
     if (pool_last_chunk(rec) && t == 0u) pool_retire();
 }
 
