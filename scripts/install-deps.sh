@@ -4,7 +4,7 @@ set -euo pipefail
 SUDO=""
 if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
 PACKAGES=(cmake g++ pkg-config make
-  libimgui-dev libglfw3-dev libglm-dev libtinygltf-dev libopenmesh-dev libstb-dev
+  libimgui-dev libglfw3-dev libglm-dev libtinygltf-dev libopenmesh-dev libstb-dev libgif-dev
   libepoxy-dev libegl-dev libgl-dev libgl1-mesa-dri libegl-mesa0
   xvfb xauth mesa-utils
   libgtest-dev libbenchmark-dev libcli11-dev nlohmann-json3-dev libtbb-dev)

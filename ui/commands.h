@@ -21,6 +21,9 @@ enum class CommandKind : uint8_t {
     FrameSelection,      // fit the selected node's box
     SelectNode,          // index: select this node of the active structure (tree view, links)
     StepperTypedRay,     // trace the typed ray
+    OpenLesson,          // text: the lesson file to open (app/explorer/lesson.h)
+    SaveLesson,          // text: the file to save the explorer's state to as a lesson
+    ExportSteps,         // text: a .gif or a PNG folder; the range and view: the stepper's fields
     StepperSecondary,    // trace the bounce of the current ray's hit
     StepperRetrace,      // the traversals or any-hit changed: record again
     ReplayRecord,        // record the replay's source

@@ -25,6 +25,7 @@ constexpr PanelInfo kPanels[] = {
     {PanelId::Hybrid, "Hybrid", Region::Right, false, 440.0f},
     {PanelId::FileBrowser, "Open scene", Region::Window, false},
     {PanelId::CostLab, "Cost lab", Region::Right, false, 460.0f},
+    {PanelId::Diagram, "Ray diagram", Region::Bottom, false, 340.0f, 4.0f},
 };
 static_assert(std::size(kPanels) == kPanelCount);
 
@@ -158,9 +159,11 @@ LayoutRects layout_rects(const LayoutState& s, float width, float height, float 
     // pixels); none when no panel of it is open.
     r.bottom_folded = s.bottom_folded.value_or(height < LayoutState::kTallWindow);
     if (any_open(s, Region::Bottom))
-        r.bottom = r.bottom_folded ? LayoutState::kFoldedSize
-                                   : std::clamp(s.bottom, LayoutState::kMinBottom,
-                                                std::max(LayoutState::kMinBottom, avail_h - 80.0f));
+        r.bottom = r.bottom_folded
+                       ? LayoutState::kFoldedSize
+                       : std::clamp(std::max(s.bottom, open_min_size(s, Region::Bottom)),
+                                    LayoutState::kMinBottom,
+                                    std::max(LayoutState::kMinBottom, avail_h - 80.0f));
     // Columns above it: as set, widened for the panels that need it, never more than leaves the
     // view 80 pixels; a column with no open panel takes no space.
     const auto column = [&](Region reg, float set, bool folded) {

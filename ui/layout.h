@@ -27,8 +27,9 @@ enum class PanelId : uint8_t {
     Hybrid,
     FileBrowser,
     CostLab,
+    Diagram,
 };
-inline constexpr size_t kPanelCount = 13;
+inline constexpr size_t kPanelCount = 14;
 
 enum class Region : uint8_t { Left, Right, Bottom, Window };  // Window: a floating window
 
@@ -37,7 +38,7 @@ struct PanelInfo {
     const char* title;  // the header, the View menu's entry and the settings' key
     Region region;
     bool open_by_default;
-    float min_region_size = 0.0f;  // while open, its column is at least this wide
+    float min_region_size = 0.0f;  // while open, its column is at least this wide (bottom: tall)
     float bottom_weight = 1.0f;    // its share of the bottom strip's width
 };
 std::span<const PanelInfo> panel_infos();

@@ -1,11 +1,13 @@
-// The main menu bar: File (Open... shows the file browser, Recent, Screenshot as F12, Quit) and
+// The main menu bar: File (Open... shows the file browser, Recent, Open / Save lesson, Screenshot
+// as F12, Quit) and
 // View (shows and hides each panel; Tab hides them all). The app acts on the commands it pushes.
 #include "ui/imgui_include.h"
 #include "ui/panels.h"
 
 namespace accelscope {
 
-float draw_menu_bar(const SceneInfo& scene, LayoutState& layout, Commands& out) {
+float draw_menu_bar(const SceneInfo& scene, LayoutState& layout, LessonState& lesson,
+                    Commands& out) {
     if (layout.hidden || !ImGui::BeginMainMenuBar()) return 0.0f;
     if (ImGui::BeginMenu("File")) {
         if (ImGui::MenuItem("Open...", nullptr, false)) layout.set_open(PanelId::FileBrowser, true);
@@ -14,6 +16,9 @@ float draw_menu_bar(const SceneInfo& scene, LayoutState& layout, Commands& out) 
                 if (ImGui::MenuItem(spec.c_str())) out.push(CommandKind::OpenScene, 0, spec);
             ImGui::EndMenu();
         }
+        ImGui::Separator();
+        if (ImGui::MenuItem("Open lesson...")) lesson.dialog = LessonState::Dialog::Open;
+        if (ImGui::MenuItem("Save lesson...")) lesson.dialog = LessonState::Dialog::Save;
         ImGui::Separator();
         if (ImGui::MenuItem("Screenshot", "F12")) out.push(CommandKind::Screenshot);
         ImGui::Separator();

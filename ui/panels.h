@@ -10,6 +10,7 @@
 #include "ui/cost_lab_state.h"
 #include "ui/hybrid_state.h"
 #include "ui/layout.h"
+#include "ui/lesson_notes.h"
 #include "ui/message_log.h"
 #include "ui/replay_state.h"
 #include "ui/scene_info.h"
@@ -39,6 +40,8 @@ void draw_node_inspector_panel(const NodeTable* nodes, Selection& selection,
                                const AccelBuildParams& settings);
 // The traversal stepper (ui/stepper_state.h). `bvh_active`: the active structure is a BVH.
 void draw_stepper_panel(StepperState& s, bool has_structure, bool bvh_active, Commands& out);
+// The stepper's step in the plane through the ray (ui/ray_diagram.h).
+void draw_ray_diagram_panel(StepperState& s, Commands& out);
 // The BHH13 / BHH15 replay (ui/replay_state.h); `params`: what it records with.
 void draw_replay_panel(ReplayState& s, BvhBuildParams& params, const BuiltStructure* active,
                        Commands& out);
@@ -50,7 +53,13 @@ void draw_hybrid_panel(HybridPanelState& s, Commands& out);
 void draw_cost_lab_panel(CostLabState& s, BuildSettings& build, const BuiltStructure* active,
                          Commands& out);
 // File (open, recent, screenshot, quit), View (panels, Tab); returns the bar's height.
-float draw_menu_bar(const SceneInfo& scene, LayoutState& layout, Commands& out);
+float draw_menu_bar(const SceneInfo& scene, LayoutState& layout, LessonState& lesson,
+                    Commands& out);
+// File > Open / Save lesson: the path dialog (pushes OpenLesson / SaveLesson).
+void draw_lesson_dialog(LessonState& lesson, Commands& out);
+// Under the stepper's or the replay's explanation: the teacher's note of this step, and the editor
+// that attaches one to it or removes it.
+void draw_lesson_note(LessonState& lesson, LessonNote::On on, size_t position);
 // "Open scene": folders, supported files, procedural scenes, recent ones.
 void draw_file_browser_panel(const SceneInfo& scene, Commands& out);
 

@@ -403,6 +403,20 @@ void draw_replay_panel(ReplayState& s, BvhBuildParams& params, const BuiltStruct
     } else {
         ImGui::TextDisabled("at the start: the initial tree");
     }
+    if (ImGui::Checkbox("predict", &s.predict.on)) {
+        s.playing = false;
+        s.predict.question.reset();
+        s.predict.chosen = -1;
+    }
+    tooltip(
+        "stop before each insertion and choose beside which candidate of its search the node "
+        "goes; keeps a score");
+    if (s.predict.on) {
+        s.playing = false;
+        s.position = draw_predict(
+            s.predict, s.position, [&](size_t p) { return next_replay_decision(r.events, p); },
+            [&](size_t e) { return explain_insertion_event(r, e); });
+    }
     ImGui::Separator();
     cost_curve(s);
 }

@@ -8,6 +8,7 @@
 
 #include "core/bvh/replay/incremental_recording.h"
 #include "core/bvh/replay/insertion_replay.h"
+#include "ui/predict_state.h"
 
 namespace accelscope {
 
@@ -40,7 +41,8 @@ struct ReplayState {
     int tree_depth = 5;
     static constexpr int kMaxTreeDepth = 16;
 
-    InsertionStep step;  // at the position (app)
+    InsertionStep step;    // at the position (app)
+    PredictState predict;  // predict mode: where the next node is inserted, asked first
 
     // Streaming preview (BHH15, docs/algorithms.md section 6): the scene inserted on a background
     // job in chunks nearest the camera first, as geometry arriving over time, and the ray-traced

@@ -264,6 +264,25 @@ void draw_stepper_panel(StepperState& s, bool has_structure, bool bvh_active, Co
                        "%.1f /s", ImGuiSliderFlags_Logarithmic);
     legend();
     ImGui::Checkbox("hide the structure's boxes", &s.hide_structure_boxes);
+    if (ImGui::Checkbox("predict", &s.predict.on)) {
+        s.playing = false;
+        s.predict.question.reset();
+        s.predict.chosen = -1;
+    }
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip(
+            "stop at each decision (the next node, what is pushed, the HDW11 state, "
+            "the TA_B^rec case) and choose before it is shown; keeps a score");
+    if (s.predict.on && s.side_by_side && s.b) {
+        ImGui::TextDisabled("predict steps one traversal: turn side by side off");
+    } else if (s.predict.on) {
+        const TraceRecording& rec = *s.a;
+        s.playing = false;
+        s.position = draw_predict(
+            s.predict, s.position,
+            [&](size_t p) { return next_traversal_decision(rec.events, p, rec.traversal, s.ray); },
+            [&](size_t e) { return explain_event(rec.traversal, rec.events[e]); });
+    }
     ImGui::Separator();
     if (s.side_by_side && s.b) {
         const SequenceComparison& c = s.comparison;

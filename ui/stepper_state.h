@@ -4,6 +4,7 @@
 // (app/explorer/stepper_controller.h) records the traversals of the ray on the active structure,
 // replays the events up to the position, advances auto-play and draws the 3D overlay.
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -14,6 +15,8 @@
 #include "core/render/ray_gen.h"
 #include "core/stepper/test_sequence.h"
 #include "core/stepper/trace_replay.h"
+#include "ui/predict_state.h"
+#include "ui/ray_diagram.h"
 
 namespace accelscope {
 
@@ -35,6 +38,7 @@ struct StepperState {
     uint32_t pixel_x = 0, pixel_y = 0;  // source == Pixel
     bool pick_armed = false;
     glm::vec3 typed_origin{0.0f}, typed_dir{0.0f, 0.0f, 1.0f};
+    float typed_tmin = 0.0f, typed_tmax = std::numeric_limits<float>::infinity();  // a lesson's
     Bounce bounce = Bounce::Mirror;
     uint32_t bounce_index = 0;  // the diffuse sample number
 
@@ -61,6 +65,24 @@ struct StepperState {
     // The replayed states at the position and the comparison of the two test sequences (app).
     TraceState state_a, state_b;
     SequenceComparison comparison;
+
+    PredictState predict;  // predict mode: the next decision asked before it is shown
+
+    // The ray-plane diagram (ui/ray_diagram.h): the plane holds the ray and `diagram_up` (the
+    // camera's, set by the app) turned by diagram_angle degrees about the ray; made by the app at
+    // each position, zoomed and panned by the panel, exported as SVG.
+    float diagram_angle = 0.0f;
+    glm::vec3 diagram_up{0.0f, 1.0f, 0.0f};
+    RayDiagram diagram;
+    float diagram_zoom = 1.0f;
+    glm::vec2 diagram_pan{0.0f};
+    std::string diagram_svg = "diagram.svg";  // the export's path
+    std::string diagram_note;                 // what the last export did
+    glm::vec4 diagram_canvas{0.0f};  // the figure's window rectangle (x, y, w, h), by the panel
+    // Exporting steps from .. to (the panel's fields; app/explorer/step_export.h): of the view
+    // (0), the diagram (1) or both (2), to a .gif or a PNG folder.
+    int export_from = 0, export_to = 0, export_of = 0;
+    std::string export_path = "steps.gif";
 
     static constexpr float kMinSpeed = 0.5f, kMaxSpeed = 500.0f;
 

@@ -138,4 +138,103 @@ nlohmann::json params_json(std::span<const ParamSection> sections, const void* o
     return j;
 }
 
+nlohmann::json params_json_all(std::span<const ParamSection> sections, const void* owner) {
+    nlohmann::json j = nlohmann::json::object();
+    for (const ParamSection& s : sections) {
+        nlohmann::json& target = s.json_object ? j[s.json_object] : j;
+        const void* sub = section_owner(s, owner);
+        for (const ParamRow& row : s.rows) put(target, row, sub);
+    }
+    return j;
+}
+
+namespace {
+
+// One value into its row's field; an error (without the name) when its type is not the row's.
+std::string take(const ParamRow& row, void* owner, const nlohmann::json& v) {
+    switch (row.type) {
+        case ParamType::Bool:
+            if (!v.is_boolean()) return "is not true or false";
+            field<bool>(row, owner) = v.get<bool>();
+            return {};
+        case ParamType::Choice: {
+            if (!v.is_string()) return "is not a name";
+            const std::string name = v.get<std::string>();
+            std::string valid;
+            const std::span<const char* const> names = row.choices();
+            for (size_t i = 0; i < names.size(); ++i) {
+                if (name == names[i]) {
+                    field<uint8_t>(row, owner) = uint8_t(i);
+                    return {};
+                }
+                valid += std::string(valid.empty() ? "" : ", ") + names[i];
+            }
+            return "'" + name + "' is not a known choice; valid: " + valid;
+        }
+        case ParamType::U32:
+        case ParamType::U64:
+            if (!v.is_number_unsigned()) return "is not a non-negative integer";
+            if (row.type == ParamType::U32) {
+                if (v.get<uint64_t>() > UINT32_MAX) return "is larger than 4294967295";
+                field<uint32_t>(row, owner) = v.get<uint32_t>();
+            } else {
+                field<uint64_t>(row, owner) = v.get<uint64_t>();
+            }
+            return {};
+        case ParamType::Float:
+        case ParamType::Double:
+            if (!v.is_number()) return "is not a number";
+            if (row.type == ParamType::Float)
+                field<float>(row, owner) = v.get<float>();
+            else
+                field<double>(row, owner) = v.get<double>();
+            return {};
+    }
+    return "has an unknown type";
+}
+
+}  // namespace
+
+std::string params_from_json(std::span<const ParamSection> sections, void* owner,
+                             const nlohmann::json& j, const std::string& where) {
+    if (!j.is_object()) return where + ": is not an object";
+    // Which object each key may sit in: the top level or a section's json_object.
+    const auto known = [&](const std::string& object, const std::string& key) {
+        for (const ParamSection& s : sections)
+            if ((s.json_object ? s.json_object : "") == object)
+                for (const ParamRow& row : s.rows)
+                    if (key == row.key) return true;
+        return false;
+    };
+    const auto is_object_name = [&](const std::string& key) {
+        for (const ParamSection& s : sections)
+            if (s.json_object && key == s.json_object) return true;
+        return false;
+    };
+    for (const auto& [key, value] : j.items()) {
+        if (is_object_name(key)) {
+            if (!value.is_object()) return where + "." + key + ": is not an object";
+            for (const auto& [k, v] : value.items())
+                if (!known(key, k)) return where + "." + key + "." + k + ": is not a parameter";
+        } else if (!known("", key)) {
+            return where + "." + key + ": is not a parameter";
+        }
+    }
+    for (const ParamSection& s : sections) {
+        const nlohmann::json* from = &j;
+        std::string at = where;
+        if (s.json_object) {
+            if (!j.contains(s.json_object)) continue;
+            from = &j[s.json_object];
+            at += std::string(".") + s.json_object;
+        }
+        void* sub = section_owner(s, owner);
+        for (const ParamRow& row : s.rows)
+            if (from->contains(row.key))
+                if (std::string err = take(row, sub, (*from)[row.key]); !err.empty())
+                    return at + "." + row.key + ": " + err;
+    }
+    return {};
+}
+
 }  // namespace accelscope

@@ -23,4 +23,13 @@ void add_param_options(CLI::App& cmd, std::span<const ParamSection> sections, vo
 // build uses them).
 nlohmann::json params_json(std::span<const ParamSection> sections, const void* owner);
 
+// Every row of every section, used by the build or not, nested as params_json nests them: the
+// whole settings, as a lesson file keeps them.
+nlohmann::json params_json_all(std::span<const ParamSection> sections, const void* owner);
+// Reads such an object into `owner` (rows it does not name keep their values). An unknown key, a
+// value of the wrong type or an unknown choice is an error naming it from `where` on
+// ("structure.params.max_leaf: ..."); the ranges are validate()'s to check.
+std::string params_from_json(std::span<const ParamSection> sections, void* owner,
+                             const nlohmann::json& j, const std::string& where);
+
 }  // namespace accelscope

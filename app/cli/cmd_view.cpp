@@ -22,6 +22,7 @@
 #include "app/explorer/embree_tracers.h"
 #include "app/explorer/explorer.h"
 #include "app/explorer/gpu_view.h"
+#include "app/explorer/lesson.h"
 #include "core/accel/structure_kinds.h"
 #include "ui/hybrid_state.h"
 #include "ui/replay_state.h"
@@ -49,6 +50,8 @@ struct ViewCommandOptions {
     std::string stepper_position;  // a number or "end"
     std::string replay_position;   // a number or "end"
     std::string replay_source = "optimisation";
+    std::string lesson;  // --lesson FILE
+    std::string export_of = "view";
 };
 
 // --replay-position into e.replay; prints the problem and returns false when it is bad.
@@ -173,6 +176,19 @@ void add_view_command(CLI::App& app, CommandResult& result) {
                         "the window (y = 0 at the top; it must lie in the 3D view)");
     std::vector<std::string> traversals;
     for (Traversal t : all_traversals()) traversals.emplace_back(traversal_name(t));
+    cmd->add_flag("--predict", e.predict,
+                  "predict mode in the Stepper and Replay panels: each decision is asked (with "
+                  "its choices) before it is shown, and scored");
+    cmd->add_flag("--stepper-diagram", e.stepper.diagram,
+                  "with --stepper-pixel: open the Ray diagram panel (the step in the plane through "
+                  "the ray)");
+    cmd->add_option("--diagram-angle", e.stepper.diagram_angle,
+                    "the diagram's plane turned about the ray, in degrees (0: it holds the "
+                    "camera's up vector)")
+        ->check(CLI::Range(-180.0f, 180.0f));
+    cmd->add_option(
+        "--diagram-svg", e.stepper.diagram_svg,
+        "with --stepper-pixel: write the diagram of the final step as SVG to this file");
     cmd->add_option("--stepper-traversal", opts->stepper_traversal,
                     "stepper: the traversal stepped through (" + all_traversal_names() +
                         "; kd-tree and grid ones run on a kd-tree / grid built for the scene)")
@@ -275,24 +291,58 @@ void add_view_command(CLI::App& app, CommandResult& result) {
         "measure: turn auto-rebuild on, change K_T at the second frame, print the time until the "
         "rebuilt structure is on screen and exit (--frames bounds the wait; headless default " +
             std::to_string(ExplorerOptions::kMeasureRebuildFrames) + ")");
-    cmd->add_option("--width", e.width, "window / image width in pixels")
-        ->check(CLI::Range(1u, kMaxViewSize))
+    CLI::Option* width = cmd->add_option("--width", e.width, "window / image width in pixels")
+                             ->check(CLI::Range(1u, kMaxViewSize))
+                             ->capture_default_str();
+    CLI::Option* height = cmd->add_option("--height", e.height, "window / image height in pixels")
+                              ->check(CLI::Range(1u, kMaxViewSize))
+                              ->capture_default_str();
+    CLI::Option* lesson = cmd->add_option(
+        "--lesson", opts->lesson,
+        "open this lesson (README \"Lessons\"): its scene, structure, camera, stepper ray, "
+        "traversals and position, replay, view, panels and notes; other options set the rest");
+    cmd->add_option("--export", e.export_steps.outputs,
+                    "export the stepper's positions (without a ray: the replay's events) "
+                    "--export-from N --export-to M, one frame each: a path ending in .gif gives an "
+                    "animated GIF, any "
+                    "other a folder of numbered PNGs (step-0012.png); repeatable; headless, then "
+                    "exit");
+    // Not --from / --to: --from is BHH13's starting builder.
+    cmd->add_option("--export-from", e.export_steps.from, "with --export: the first position")
         ->capture_default_str();
-    cmd->add_option("--height", e.height, "window / image height in pixels")
-        ->check(CLI::Range(1u, kMaxViewSize))
+    cmd->add_option("--export-to", e.export_steps.to,
+                    "with --export: the last position (default: the end)");
+    cmd->add_option("--export-of", opts->export_of,
+                    "with --export: the 3D view, the ray-plane diagram or both side by side")
+        ->check(CLI::IsMember({"view", "diagram", "both"}))
         ->capture_default_str();
+    cmd->add_option("--export-delay", e.export_steps.delay_cs,
+                    "with --export to a GIF: each frame's time in hundredths of a second")
+        ->check(CLI::Range(1, 1000))
+        ->capture_default_str();
+    cmd->add_option("--save-lesson", e.save_lesson,
+                    "write the state the other options set up as a lesson file, without a window "
+                    "(headless), and exit");
     cmd->add_flag(
         "--no-settings", e.no_settings,
         "neither read nor write the settings in the config folder ($XDG_CONFIG_HOME/accelscope)");
     cmd->add_flag("--headless", e.headless,
                   "no window: render into an offscreen framebuffer with EGL (no display needed)");
 
-    cmd->callback([opts, &result] {
+    cmd->callback([opts, &result, width, height, lesson] {
         if (const int rc = resolve_build_options(opts->build)) {
             result.exit_code = rc;
             return;
         }
         ExplorerOptions& e = opts->explorer;
+        e.size_given = width->count() + height->count() > 0;
+        if (!e.save_lesson.empty() || !e.export_steps.outputs.empty()) e.headless = true;
+        e.export_steps.of = *parse_export_of(opts->export_of);
+        if (lesson->count() && !opts->scene.empty()) {
+            std::cerr << "--lesson: the scene comes from the lesson; drop " << opts->scene << "\n";
+            result.exit_code = kExitUsage;
+            return;
+        }
         if (e.boxes.depth_min > e.boxes.depth_max) {
             std::cerr << "depth-min = " << e.boxes.depth_min
                       << " is greater than depth-max = " << e.boxes.depth_max << "\n";
@@ -435,6 +485,16 @@ void add_view_command(CLI::App& app, CommandResult& result) {
             BvhBuildParams p = e.params;
             p.builder = *b;
             e.builds.push_back(p);
+        }
+        if (!opts->lesson.empty()) {
+            std::string err;
+            const std::optional<Lesson> l = read_lesson(opts->lesson, err);
+            if (l) err = lesson_to_options(*l, opts->lesson, e);
+            if (!err.empty()) {
+                std::cerr << "--lesson: " << err << "\n";
+                result.exit_code = kExitUsage;
+                return;
+            }
         }
         e.stop = interrupt_token();
         note_stage("the explorer's frame loop");

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -16,6 +17,7 @@
 #include "app/explorer/explorer_panels.h"
 #include "app/explorer/explorer_state.h"
 #include "app/explorer/key_latch.h"
+#include "app/explorer/lesson.h"
 #include "app/explorer/scene_loader.h"
 #include "app/explorer/session.h"
 #include "app/explorer/settings.h"
@@ -119,6 +121,15 @@ class Explorer {
     bool frame(uint32_t index);
     void shortcuts(bool& screenshot);
     void take_scene_load();
+    // The session over a newly loaded scene (what refers to the old one goes first); false when
+    // it could not start (the run ends).
+    bool install_scene(std::unique_ptr<Scene> next);
+    // File > Open / Save lesson (app/explorer/lesson.h); errors go to the log.
+    void take_lesson_commands();
+    void open_lesson(const std::string& file);
+    Lesson capture_lesson() const;
+    // `view --export` once the stepper's ray (or the replay) is set up, and the panel's export.
+    void start_exports();
     void start_options_after_build();
     void draw_view(const ViewRect& rect);
     void report() const;
@@ -127,7 +138,7 @@ class Explorer {
     void apply_cost_lab_measures(SceneView& view);
     void save_settings();
 
-    const ExplorerOptions& o_;
+    ExplorerOptions o_;  // a copy: an opened lesson replaces the start options
     std::filesystem::path settings_folder_;
     ExplorerSettings settings_;
     std::string spec_;
@@ -148,6 +159,8 @@ class Explorer {
     bool write_failed_ = false;
     bool stepper_pending_ = false, stepper_position_pending_ = false, replay_pending_ = false;
     bool quit_ = false;
+    StepExport export_;
+    bool export_pending_ = false, export_done_ = false;  // `view --export`
     ViewRect view_rect_;
     // --measure-rebuild: when K_T changed, to what, and the time until the rebuild was shown.
     std::optional<Clock::time_point> rebuild_t0_;
@@ -158,7 +171,7 @@ class Explorer {
 std::unique_ptr<Scene> Explorer::load_first_scene() {
     // With no SCENE, the last scene shown, when it still loads (else the default).
     spec_ = o_.scene;
-    if (spec_.empty() && !settings_.last_scene.empty()) {
+    if (spec_.empty() && o_.lesson.empty() && !settings_.last_scene.empty()) {
         LoadResult last = load_scene(settings_.last_scene);
         if (last && last.scene->size() > 0) {
             spec_ = settings_.last_scene;
@@ -234,6 +247,10 @@ void Explorer::init_state(const Scene& scene) {
     if (l.right_folded) s.layout.right_folded = *l.right_folded;
     s.layout.bottom_folded = l.bottom_folded;
     s.layout.hidden = o_.hide_panels;
+    s.lesson.file = o_.lesson;
+    s.lesson.title = o_.lesson_title;
+    s.lesson.notes = o_.notes;
+    if (!o_.lesson.empty()) s.lesson.path_input = o_.lesson;
     s.view.raytrace_isa = forced_isa();  // `view --isa`: the View panel shows what was forced
     s.view.raytrace_traversal = o_.tracer;
     s.view.raytrace_difference = o_.difference;
@@ -307,6 +324,7 @@ void Explorer::apply_start_options() {
         for (PanelId p : {PanelId::Statistics, PanelId::NodeInspector}) s.layout.set_open(p, false);
     }
     if (o_.replay.enabled || o_.replay.stream) s.layout.set_open(PanelId::Replay, true);
+    s.replay.predict.on = o_.predict;
     if (o_.replay.stream) {
         s.replay.stream.chunks = o_.replay.stream_chunks;
         s.replay.stream.delay_ms = o_.replay.stream_delay_ms;
@@ -320,11 +338,17 @@ void Explorer::apply_start_options() {
         s.stepper.side_by_side = o_.stepper.compare.has_value();
         if (o_.stepper.compare) s.stepper.traversal_b = *o_.stepper.compare;
         s.stepper.any_hit = o_.stepper.any_hit;
+        s.stepper.diagram_angle = o_.stepper.diagram_angle;
+        s.stepper.predict.on = o_.predict;
+        if (o_.stepper.diagram) s.layout.set_open(PanelId::Diagram, true);
     }
     if (o_.raytrace) {
         s.view.raytrace = true;
         s.view.raytrace_mode = *o_.raytrace;
     }
+    for (const auto& [title, open] : o_.panels)  // a lesson's panels, last
+        for (const PanelInfo& p : panel_infos())
+            if (title == p.title) s.layout.set_open(p.id, open);
 }
 
 int Explorer::start() {
@@ -356,7 +380,30 @@ int Explorer::start() {
     }
     build_first_structures();
     apply_start_options();
+    export_pending_ = !o_.export_steps.outputs.empty();
     return kExitOk;
+}
+
+void Explorer::start_exports() {
+    StepperState& st = state_.stepper;
+    for (Command& c : state_.commands.take(CommandKind::ExportSteps)) {
+        StepExportRequest r;
+        r.outputs = {c.text};
+        r.from = size_t(std::max(st.export_from, 0));
+        r.to = size_t(std::max(st.export_to, 0));
+        r.of = StepExportRequest::Of(std::clamp(st.export_of, 0, 2));
+        if (!export_.active()) export_.start(state_, r);
+    }
+    // The command line's, once what it exports is there (the stepper's position set, or the
+    // replay recorded).
+    const bool stepper_ready = st.has_trace() && !stepper_pending_ && !stepper_position_pending_;
+    const bool replay_ready =
+        !st.has_trace() && !stepper_pending_ && !replay_pending_ && state_.replay.has_recording();
+    if (export_pending_ &&
+        (stepper_ready || replay_ready || (!o_.stepper.enabled && !o_.replay.enabled))) {
+        export_pending_ = false;
+        if (!export_.start(state_, o_.export_steps)) export_done_ = true;
+    }
 }
 
 // File > Quit, F12, Tab, and the stepper's and replay's keys (left / right step back / forward,
@@ -402,19 +449,7 @@ void Explorer::take_scene_load() {
     if (!loaded) return;
     state_.scene.loading = false;
     std::unique_ptr<Scene> next = apply_load(state_, loader_.spec(), std::move(*loaded));
-    if (!next) return;
-    session_.reset();
-    state_.hybrid = HybridPanelState{};  // its decision was for the old scene
-    state_.stepper = StepperState{};     // its ray and recordings belong to the old scene
-    state_.replay = ReplayState{};       // its recording too
-    gpu_.view->mesh().upload(*next);
-    gpu_.view->camera().reset(next->bounds);
-    session_ = std::make_unique<Session>(std::move(next), kInvalidId);
-    if (const std::string err = session_->init(); !err.empty()) {
-        std::cerr << "accelscope view: " << err << "\n";
-        quit_ = true;
-        return;
-    }
+    if (!next || !install_scene(std::move(next))) return;
     ExplorerSettings add;
     add.recent = state_.scene.recent;
     add.add_recent(remembered_spec(state_.scene.spec));
@@ -426,9 +461,113 @@ void Explorer::take_scene_load() {
         glfwSetWindowTitle(gpu_.window->window(), ("accelscope - " + state_.scene.name).c_str());
 }
 
+bool Explorer::install_scene(std::unique_ptr<Scene> next) {
+    session_.reset();
+    state_.hybrid = HybridPanelState{};  // its decision was for the old scene
+    state_.stepper = StepperState{};     // its ray and recordings belong to the old scene
+    state_.replay = ReplayState{};       // its recording too
+    gpu_.view->mesh().upload(*next);
+    gpu_.view->camera().reset(next->bounds);
+    session_ = std::make_unique<Session>(std::move(next), kInvalidId);
+    if (const std::string err = session_->init(); !err.empty()) {
+        std::cerr << "accelscope view: " << err << "\n";
+        quit_ = true;
+        return false;
+    }
+    return true;
+}
+
+void Explorer::take_lesson_commands() {
+    for (Command& c : state_.commands.take(CommandKind::SaveLesson)) {
+        if (const std::string err = write_lesson(c.text, capture_lesson()); !err.empty()) {
+            state_.log.error("Save lesson: " + err);
+        } else {
+            state_.lesson.file = c.text;
+            state_.log.info("saved the lesson to " + c.text);
+        }
+    }
+    for (Command& c : state_.commands.take(CommandKind::OpenLesson)) open_lesson(c.text);
+}
+
+// The lesson's scene is loaded here (the frame waits: a lesson is opened once, before a class),
+// then the session starts over with its options; a lesson that cannot be read or whose scene
+// does not load leaves everything as it was and says why.
+void Explorer::open_lesson(const std::string& file) {
+    std::string err;
+    std::optional<Lesson> lesson = read_lesson(file, err);
+    ExplorerOptions next = o_;
+    next.headless = o_.headless;
+    if (lesson) err = lesson_to_options(*lesson, file, next);
+    LoadResult loaded;
+    if (err.empty()) {
+        loaded = load_scene(next.scene);
+        if (!loaded)
+            err = file + ": scene: " + loaded.error;
+        else if (loaded.scene->size() == 0)
+            err = file + ": scene: " + scene_display_name(next.scene) + " has no triangles";
+    }
+    if (!err.empty()) {
+        state_.log.error("Open lesson: " + err);
+        return;
+    }
+    std::unique_ptr<Scene> scene = apply_load(state_, next.scene, std::move(loaded));
+    o_ = std::move(next);
+    spec_ = o_.scene;
+    init_state(*scene);
+    if (!install_scene(std::move(scene))) return;
+    if (o_.camera) gpu_.view->camera().set_camera(*o_.camera);
+    build_first_structures();
+    apply_start_options();
+    state_.log.info("opened the lesson " + file);
+}
+
+Lesson Explorer::capture_lesson() const {
+    const ExplorerState& s = state_;
+    Lesson l;
+    l.title = s.lesson.title;
+    l.scene = s.scene.spec;
+    if (const BuiltStructure* a = s.structures.active()) l.structure = a->params;
+    l.camera = gpu_.view->camera().camera();
+    l.width = o_.width;
+    l.height = o_.height;
+    const StepperState& st = s.stepper;
+    if (st.has_trace()) {
+        Lesson::Stepper p;
+        p.source = st.source == StepperRaySource::Pixel       ? "pixel"
+                   : st.source == StepperRaySource::Secondary ? "secondary"
+                                                              : "typed";
+        p.pixel_x = st.pixel_x;
+        p.pixel_y = st.pixel_y;
+        p.ray = st.ray;
+        p.traversal = st.traversal;
+        if (st.side_by_side) p.compare = st.traversal_b;
+        p.any_hit = st.any_hit;
+        p.position = st.position;
+        l.stepper = p;
+    }
+    if (s.replay.rec) l.replay = Lesson::Replay{s.replay.rec->kind, s.replay.position};
+    if (s.view.raytrace) l.raytrace = s.view.raytrace_mode;
+    l.tracer = s.view.raytrace_traversal;
+    for (const PanelInfo& p : panel_infos()) l.panels.emplace_back(p.title, s.layout.is_open(p.id));
+    l.hide_panels = s.layout.hidden;
+    l.notes = s.lesson.notes;
+    return l;
+}
+
 // The start options that need the first structure (and the first frame's view size).
 void Explorer::start_options_after_build() {
     const uint32_t w = view_rect_.width, h = view_rect_.height;
+    if (stepper_pending_ && !state_.active.accel.empty() && o_.stepper.ray) {
+        // A lesson's ray, exactly as saved.
+        stepper_pending_ = false;
+        StepperState& st = state_.stepper;
+        st.typed_origin = o_.stepper.ray->origin;
+        st.typed_dir = o_.stepper.ray->dir;
+        st.typed_tmin = o_.stepper.ray->tmin;
+        st.typed_tmax = o_.stepper.ray->tmax;
+        state_.commands.push(CommandKind::StepperTypedRay);
+        stepper_position_pending_ = true;
+    }
     if (stepper_pending_ && !state_.active.accel.empty()) {
         stepper_pending_ = false;
         // A window pixel, as a screenshot shows it; it must fall in the 3D view.
@@ -485,6 +624,11 @@ bool Explorer::frame(uint32_t index) {
 
     // Panels: they edit their slices and push commands; the view's rectangle is what is left.
     view_rect_ = draw_explorer_panels(state_);
+    // A finished scene load or an opened lesson replaces the session: before anything below
+    // takes a reference to it.
+    take_scene_load();
+    take_lesson_commands();
+    if (!session_) return false;
     const uint32_t w = view_rect_.width, h = view_rect_.height;
     Session& ses = *session_;
     SceneView& view = *gpu_.view;
@@ -504,8 +648,6 @@ bool Explorer::frame(uint32_t index) {
     bool screenshot = false;
     shortcuts(screenshot);
     if (quit_ && gpu_.window) glfwSetWindowShouldClose(gpu_.window->window(), 1);
-    take_scene_load();
-    if (!session_) return false;
 
     if (o_.measure_rebuild && index == 1) {
         state_.build.auto_rebuild = true;
@@ -539,11 +681,25 @@ bool Explorer::frame(uint32_t index) {
     state_.view_status.box_range = view.boxes().value_range();
     start_options_after_build();
     const double dt = ImGui::GetIO().DeltaTime;
+    state_.stepper.diagram_up = view.camera().camera().up;  // the diagram's plane holds it
+    start_exports();
+    export_.before_update(state_);
     ses.stepper().update(state_, dt, wait);
     // The start position, once the recording exists (a kd-tree / grid may be built first).
     if (stepper_position_pending_ && state_.stepper.has_trace()) {
         stepper_position_pending_ = false;
-        state_.stepper.position = std::min(o_.stepper.position, state_.stepper.end_position());
+        if (o_.stepper.ray) {  // a lesson's: what the ray was made from
+            StepperState& st = state_.stepper;
+            st.source = o_.stepper.ray_source == "pixel"       ? StepperRaySource::Pixel
+                        : o_.stepper.ray_source == "secondary" ? StepperRaySource::Secondary
+                                                               : StepperRaySource::Typed;
+            st.pixel_x = o_.stepper.pixel_x;
+            st.pixel_y = o_.stepper.pixel_y;
+        }
+        // Predicting starts at the first decision unless a position was given.
+        const size_t start =
+            o_.predict && o_.stepper.position == ~size_t(0) ? 0 : o_.stepper.position;
+        state_.stepper.position = std::min(start, state_.stepper.end_position());
     }
     ses.replay().update(state_, view, w, h, dt, wait);
     ses.hybrid().update(state_.hybrid, state_.commands, wait);
@@ -578,6 +734,8 @@ bool Explorer::frame(uint32_t index) {
     const bool timing_done =
         o_.time_tracers && o_.headless && o_.frames == 0 && frames_after_timing_ >= 2;
     const bool final_frame = (frames_ != 0 && index + 1 == frames_) || timing_done;
+    if (export_.after_frame(state_, view_rect_, win_w, win_h) && !o_.export_steps.outputs.empty())
+        export_done_ = true;
     if (final_frame && !o_.screenshot.empty())
         write_failed_ |= !save_screenshot(o_.screenshot, win_w, win_h);
     if (screenshot)
@@ -588,6 +746,7 @@ bool Explorer::frame(uint32_t index) {
     times_.add(ms);
     if (o_.measure_rebuild && rebuild_seconds_ >= 0.0) return false;
     if (timing_done) return false;
+    if (export_done_) return false;  // `view --export`: done
     return !quit_ || !gpu_.window;
 }
 
@@ -667,6 +826,7 @@ void Explorer::report() const {
             std::chrono::duration<double, std::milli>(BuildController::kAutoRebuildDelay).count());
     session_->inspection().report(s);
     session_->stepper().report(s);
+    if (!export_.summary().empty()) std::printf("export     %s\n", export_.summary().c_str());
     session_->replay().report(s);
     session_->hybrid().report(s.hybrid);
     if (s.layout.is_open(PanelId::CostLab)) session_->cost_lab().report(s.cost_lab);
@@ -698,15 +858,38 @@ int Explorer::run() {
     if (const int rc = start(); rc != kExitOk) return rc;
     // --measure-rebuild without --frames in a headless run: until the rebuilt structure is shown
     // (the loop ends there), at most kMeasureRebuildFrames.
-    const uint32_t headless_frames = o_.measure_rebuild || o_.time_tracers
-                                         ? ExplorerOptions::kMeasureRebuildFrames
-                                         : ExplorerOptions::kHeadlessFrames;
+    const uint32_t headless_frames =
+        o_.measure_rebuild || o_.time_tracers || !o_.export_steps.outputs.empty()
+            ? ExplorerOptions::kMeasureRebuildFrames
+            : ExplorerOptions::kHeadlessFrames;
     frames_ = o_.frames ? o_.frames : (o_.headless ? headless_frames : 0);
     for (uint32_t i = 0; frames_ == 0 || i < frames_; ++i)
         if (o_.stop.stop_requested() || !frame(i)) break;
     if (!session_) return kExitFailure;
+    if (!o_.stepper.diagram_svg.empty()) {
+        const RayDiagram& d = state_.stepper.diagram;
+        std::ofstream out(o_.stepper.diagram_svg);
+        out << ray_diagram_svg(d, 900, 480, "accelscope ray diagram");
+        if (!out) {
+            std::cerr << "--diagram-svg: " << o_.stepper.diagram_svg << ": cannot be written\n";
+            write_failed_ = true;
+        } else {
+            std::printf("diagram    %zu sections, %zu shapes, written to %s\n", d.sections,
+                        d.shapes.size(), o_.stepper.diagram_svg.c_str());
+        }
+    }
+    if (!o_.save_lesson.empty()) {
+        if (const std::string err = write_lesson(o_.save_lesson, capture_lesson()); !err.empty()) {
+            std::cerr << "--save-lesson: " << err << "\n";
+            write_failed_ = true;
+        } else {
+            std::printf("lesson     written to %s\n", o_.save_lesson.c_str());
+        }
+    }
     report();
     save_settings();
+    if (export_.failed() || (!o_.export_steps.outputs.empty() && export_.summary().empty()))
+        return kExitFailure;
     return write_failed_ ? kExitFailure : kExitOk;
 }
 

@@ -5,8 +5,10 @@
 #include <optional>
 #include <stop_token>
 #include <string>
+#include <utility>
 #include <vector>
 
+#include "app/explorer/step_export.h"
 #include "core/accel/accel_build.h"
 #include "core/accel/traversals.h"
 #include "core/bvh/build/build_params.h"
@@ -16,6 +18,7 @@
 #include "core/render/render_modes.h"
 #include "render/box_overlay.h"
 #include "render/scene_view.h"
+#include "ui/lesson_notes.h"
 
 namespace accelscope {
 
@@ -30,6 +33,16 @@ struct StepperStart {
     size_t position = ~size_t(0);  // events (side by side: tests) applied; ~0 = the end
     float orbit_degrees =
         0.0f;  // then turn the camera about its target, to see the ray from the side
+    // A lesson's ray, exactly (instead of the pixel's): traced as a typed ray, then labelled with
+    // what it was made from (a pixel: the 3D view's pixel_x, pixel_y).
+    std::optional<Ray> ray;
+    std::string ray_source = "typed";
+    uint32_t pixel_x = 0, pixel_y = 0;
+    // `--stepper-diagram [--diagram-angle DEG] [--diagram-svg FILE]`: open the Ray diagram panel,
+    // its plane turned so about the ray, and write its SVG at the end of the run.
+    bool diagram = false;
+    float diagram_angle = 0.0f;
+    std::string diagram_svg;
 };
 
 // The replay at start (`view --replay [--replay-source incremental]`): opens the Replay panel and
@@ -100,6 +113,17 @@ struct ExplorerOptions {
     bool no_settings = false;
     bool hide_panels = false;      // `view --hide-panels`: start as after Tab, the window all view
     std::optional<Camera> camera;  // `view --camera`: the first scene's camera (else benchmark)
+    // A lesson's (app/explorer/lesson.h): the panels it opens and closes, and its notes.
+    std::vector<std::pair<std::string, bool>> panels;
+    std::vector<LessonNote> notes;
+    std::string lesson;  // `view --lesson FILE`: the file it came from (File > Save lesson)
+    std::string lesson_title;
+    bool size_given = false;  // --width / --height given: a lesson's window size does not apply
+    std::string save_lesson;  // `view --save-lesson FILE`: write the set-up state there, exit
+    bool predict = false;     // `view --predict`: predict mode on in the Stepper and Replay panels
+    // `view --export OUT.gif|DIR --from N --to M --export-of view|diagram|both`: export the
+    // stepper's (or the replay's) positions once set up, then exit (headless).
+    StepExportRequest export_steps;
     // A stop request (Ctrl-C in the terminal: app/cli/interrupt.h) ends the frame loop as File >
     // Quit does: settings saved, background jobs stopped, no screenshot of an unfinished run.
     std::stop_token stop;

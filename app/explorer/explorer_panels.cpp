@@ -17,7 +17,8 @@ std::string bottom_summary(const ExplorerState& s) {
 }  // namespace
 
 ViewRect draw_explorer_panels(ExplorerState& s) {
-    const float menu = draw_menu_bar(s.scene, s.layout, s.commands);
+    const float menu = draw_menu_bar(s.scene, s.layout, s.lesson, s.commands);
+    draw_lesson_dialog(s.lesson, s.commands);
     const BuiltStructure* active = s.structures.active();
     const NodeTable* nodes = s.active.nodes.get();
     const bool bvh_active = s.active.accel.get<Bvh>() != nullptr;
@@ -51,15 +52,22 @@ ViewRect draw_explorer_panels(ExplorerState& s) {
                 break;
             case PanelId::Stepper:
                 draw_stepper_panel(s.stepper, !s.active.accel.empty(), bvh_active, s.commands);
+                if (s.stepper.has_trace())
+                    draw_lesson_note(s.lesson, LessonNote::On::Stepper, s.stepper.position);
                 break;
             case PanelId::Replay:
                 draw_replay_panel(s.replay, s.build.next.bvh, active, s.commands);
+                if (s.replay.has_recording())
+                    draw_lesson_note(s.lesson, LessonNote::On::Replay, s.replay.position);
                 break;
             case PanelId::Hybrid:
                 draw_hybrid_panel(s.hybrid, s.commands);
                 break;
             case PanelId::FileBrowser:
                 draw_file_browser_panel(s.scene, s.commands);
+                break;
+            case PanelId::Diagram:
+                draw_ray_diagram_panel(s.stepper, s.commands);
                 break;
             case PanelId::CostLab:
                 draw_cost_lab_panel(s.cost_lab, s.build, active, s.commands);

@@ -8,6 +8,7 @@
 #include "ui/cost_lab_state.h"
 #include "ui/hybrid_state.h"
 #include "ui/layout.h"
+#include "ui/lesson_notes.h"
 #include "ui/message_log.h"
 #include "ui/replay_state.h"
 #include "ui/scene_info.h"
@@ -32,7 +33,8 @@ struct ExplorerState {
     CostLabState cost_lab;
     MessageLog log;
     LayoutState layout;
-    Commands commands;  // pushed by this frame's panels and shortcuts
+    LessonState lesson;  // File > Open / Save lesson, the teacher's notes
+    Commands commands;   // pushed by this frame's panels and shortcuts
 };
 
 // The stepper's overlay is shown: its panel is open (Tab may hide it while presenting) and it

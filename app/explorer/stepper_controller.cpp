@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <memory>
 
+#include "app/explorer/ray_diagram_builder.h"
 #include "core/accel/accel_build.h"
 #include "core/accel/structure_kinds.h"
 #include "core/accel/traversals.h"
@@ -175,6 +176,8 @@ void StepperController::update(ExplorerState& state, double dt, bool wait) {
         s.ray = Ray{};
         s.ray.origin = s.typed_origin;
         s.ray.dir = s.typed_dir;
+        s.ray.tmin = s.typed_tmin;
+        s.ray.tmax = s.typed_tmax;
         s.position = 0;
         record(state);
     }
@@ -201,19 +204,22 @@ void StepperController::update(ExplorerState& state, double dt, bool wait) {
     advance_auto_play(s.playing, s.play_clock, s.speed, dt, s.position, s.end_position());
     // Replayed from the start whenever the position moves: a state is a function of the prefix.
     const size_t ea = stepper_events_a(s), eb = stepper_events_b(s);
-    if (ea != shown_a_ || eb != shown_b_ || shown_rec_ != s.a.get()) {
+    if (ea != shown_a_ || eb != shown_b_ || shown_rec_ != s.a.get() ||
+        s.diagram_angle != shown_angle_ || s.diagram_up != shown_up_) {
         shown_a_ = ea;
         shown_b_ = eb;
         shown_rec_ = s.a.get();
+        shown_angle_ = s.diagram_angle;
+        shown_up_ = s.diagram_up;
         s.state_a = replay_trace(s.a->events, ea, s.ray);
         s.state_b = s.b ? replay_trace(s.b->events, eb, s.ray) : TraceState{};
         rebuild_overlay(state);
     }
 }
 
-void StepperController::rebuild_overlay(const ExplorerState& state) {
+void StepperController::rebuild_overlay(ExplorerState& state) {
     using namespace stepper_colors;
-    const StepperState& s = state.stepper;
+    StepperState& s = state.stepper;
     std::vector<BoxInstance> boxes;
     const auto box_of = [&](const TraceRecording& rec, uint32_t node, Rgba8 c) {
         if (const NodeTable* t = nodes_of(rec))
@@ -247,6 +253,7 @@ void StepperController::rebuild_overlay(const ExplorerState& state) {
     lines_.clear();
     const Ray& r = s.ray;
     const float t_end = s.a->hit.valid() ? s.a->hit.t : far_end(r, scene_.bounds);
+    s.diagram = make_ray_diagram(s, boxes, t_end, far_end(r, scene_.bounds));
     const float t0 = std::max(r.tmin, 0.0f);
     lines_.add(r.origin + t0 * r.dir, r.origin + t_end * r.dir, kRay);
     const float seg_hi = std::isfinite(st.t_max) ? st.t_max : far_end(r, scene_.bounds);
@@ -280,6 +287,20 @@ void StepperController::report(const ExplorerState& state) const {
     if (st.hit_prim != kInvalidId)
         std::printf(", hit prim %u t %.6g", st.hit_prim, double(st.hit_t));
     std::printf("\n");
+    // The recorded streams, to compare runs (a lesson reopened records the same events).
+    const auto checksum = [](const std::vector<Event>& events) {
+        uint64_t h = 1469598103934665603ull;  // FNV-1a over the events' bytes
+        for (const Event& e : events) {
+            const auto* b = reinterpret_cast<const unsigned char*>(&e);
+            for (size_t i = 0; i < sizeof e; ++i) h = (h ^ b[i]) * 1099511628211ull;
+        }
+        return static_cast<unsigned long long>(h);
+    };
+    std::printf("recording  %zu events, checksum %016llx", s.a->events.size(),
+                checksum(s.a->events));
+    if (s.b) std::printf("; %zu, checksum %016llx", s.b->events.size(), checksum(s.b->events));
+    std::printf("; ray (%.9g, %.9g, %.9g) dir (%.9g, %.9g, %.9g)\n", s.ray.origin.x, s.ray.origin.y,
+                s.ray.origin.z, s.ray.dir.x, s.ray.dir.y, s.ray.dir.z);
     if (s.b)
         std::printf(
             "compare    %s vs %s: test sequences %s (%zu / %zu tests), steps %llu vs %llu\n",

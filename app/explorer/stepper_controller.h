@@ -51,7 +51,8 @@ class StepperController {
     void record(ExplorerState& state);
     // The ray, its current [t_min, t_max] segment, the closest hit and the boxes of the current,
     // visited, culled and stacked nodes.
-    void rebuild_overlay(const ExplorerState& state);
+    // And the ray-plane diagram of the same boxes (ui/ray_diagram.h).
+    void rebuild_overlay(ExplorerState& state);
     // The structure a traversal of kind k runs on: the active structure when it is of kind k,
     // else (kd-tree, grid) the stepper's own, built in the background the first time one is
     // chosen and kept for the scene, empty while it is not built yet; a BVH traversal needs the
@@ -78,6 +79,8 @@ class StepperController {
     LineBatch lines_;
     size_t shown_a_ = ~size_t(0), shown_b_ = ~size_t(0);  // replayed positions the overlay shows
     const void* shown_rec_ = nullptr;
+    float shown_angle_ = 0.0f;  // the diagram's plane the overlay was made for
+    glm::vec3 shown_up_{0.0f};
 };
 
 }  // namespace accelscope

@@ -22,7 +22,9 @@ namespace {
 // The input session, run inside xvfb-run: waits for the window, then for each screenshot file
 // before the next step, so it does not depend on the frame rate; the explorer is killed at the end
 // (it runs until its window closes).
-constexpr const char* kScript = R"(#!/bin/bash
+// The session's start: the explorer on a sphere, its window found, and the helpers (at: move the
+// mouse, shot N: F12 and wait for screenshot N, fail: stop with a message).
+constexpr const char* kSessionStart = R"(#!/bin/bash
 LD_PRELOAD="$PRELOAD" "$1" view procedural:sphere:3000 --no-settings --width 1280 --height 800 > app.log 2>&1 &
 app=$!
 fail() { echo "$1"; kill $app 2> /dev/null; exit 3; }
@@ -34,7 +36,30 @@ shot() {  # F12, then wait for the numbered screenshot
     for i in $(seq 1 300); do [ -s "accelscope-screenshot-$1.png" ] && return 0; sleep 0.1; done
     fail "screenshot $1 not written"
 }
-at 640 500
+)";
+// Its end: File > Quit, and the explorer's exit status.
+constexpr const char* kSessionQuit = R"(at 25 10; xdotool click 1; sleep 0.5  # File
+at 25 131; xdotool click 1  # File > Quit
+for i in $(seq 1 300); do kill -0 $app 2> /dev/null || break; sleep 0.1; done
+kill -0 $app 2> /dev/null && fail "File > Quit did not end the explorer"
+wait $app
+echo "explorer exit $?"
+echo "input session done"
+)";
+
+// Runs the session script in `dir` under xvfb-run; the explorer's output goes to `log`.
+RunResult run_session(const TempDir& dir, const std::string& script, std::string& log) {
+    { std::ofstream(dir / "session.sh") << script; }
+    const RunResult r = run_shell(
+        args("cd", quoted(dir.path()),
+             "&& PRELOAD=" + quoted(std::filesystem::path(preload_value())), "timeout 180",
+             xvfb_run("-screen 0 1280x800x24"), "bash session.sh", quoted(accelscope_exe())));
+    std::ifstream in(dir / "app.log");
+    log.assign(std::istreambuf_iterator<char>(in), {});
+    return r;
+}
+
+const std::string kScript = std::string(kSessionStart) + R"(at 640 500
 shot 1
 shot 2
 xdotool mousedown 1; sleep 0.2
@@ -47,30 +72,15 @@ xdotool key ctrl+a; xdotool type --delay 50 "2.5"; xdotool key Return; sleep 0.3
 at 640 500
 shot 4  # F12 reaches the explorer only once Enter has closed the field
 at 29 283; xdotool click 1; sleep 2  # Structure > Build
-at 25 10; xdotool click 1; sleep 0.5  # File
-at 25 92; xdotool click 1  # File > Quit
-for i in $(seq 1 300); do kill -0 $app 2> /dev/null || break; sleep 0.1; done
-kill -0 $app 2> /dev/null && fail "File > Quit did not end the explorer"
-wait $app
-echo "explorer exit $?"
-echo "input session done"
-)";
+)" + kSessionQuit;
 
 TEST(CliViewXInput, KeysTypingAndMouseReachTheExplorer) {
     if (!have_program("xvfb-run")) GTEST_SKIP() << "xvfb-run is not installed";
     if (!have_program("xdotool"))
         GTEST_SKIP() << "xdotool is not installed: real X input is not tested";
     TempDir dir;
-    { std::ofstream(dir / "session.sh") << kScript; }
-    const RunResult r = run_shell(
-        args("cd", quoted(dir.path()),
-             "&& PRELOAD=" + quoted(std::filesystem::path(preload_value())), "timeout 180",
-             xvfb_run("-screen 0 1280x800x24"), "bash session.sh", quoted(accelscope_exe())));
     std::string log;
-    {
-        std::ifstream in(dir / "app.log");
-        log.assign(std::istreambuf_iterator<char>(in), {});
-    }
+    const RunResult r = run_session(dir, kScript, log);
     ASSERT_NE(r.output.find("input session done"), std::string::npos) << r.output << "\napp:\n"
                                                                       << log;
     const Png a = load_png(dir / "accelscope-screenshot-1.png");
@@ -98,3 +108,44 @@ TEST(CliViewXInput, KeysTypingAndMouseReachTheExplorer) {
 }
 
 }  // namespace
+
+// A teacher's lesson by hand (issue 19): File > Open lesson..., the path typed into the dialog and
+// Enter; the explorer starts over on the lesson's scene, structure, ray and position with its
+// note shown (F12); then File > Save lesson... writes it again to another file, which holds the
+// same scene, structure, ray, traversals, position and notes.
+const std::string kLessonScript = std::string(kSessionStart) + R"(sleep 1
+at 25 10; xdotool click 1; sleep 0.5  # File
+at 40 72; xdotool click 1; sleep 0.5  # File > Open lesson...
+xdotool key ctrl+a; xdotool type --delay 20 "$PWD/given.json"; xdotool key Return; sleep 3
+at 640 500
+shot 1
+at 25 10; xdotool click 1; sleep 0.5  # File
+at 40 89; xdotool click 1; sleep 0.5  # File > Save lesson...
+xdotool key ctrl+a; xdotool type --delay 20 "$PWD/saved.json"; xdotool key Return
+for i in $(seq 1 100); do [ -s saved.json ] && break; sleep 0.1; done
+[ -s saved.json ] || fail "Save lesson wrote nothing"
+)" + kSessionQuit;
+
+TEST(CliViewXInput, ATeacherOpensAndSavesALessonThroughTheFileMenu) {
+    if (!have_program("xvfb-run")) GTEST_SKIP() << "xvfb-run is not installed";
+    if (!have_program("xdotool"))
+        GTEST_SKIP() << "xdotool is not installed: real X input is not tested";
+    TempDir dir;
+    std::filesystem::copy_file(ACCELSCOPE_SOURCE_DIR "/docs/lessons/stack-vs-stackless.json",
+                               dir / "given.json");
+    std::string log;
+    const RunResult r = run_session(dir, kLessonScript, log);
+    ASSERT_NE(r.output.find("input session done"), std::string::npos) << r.output << "\napp:\n"
+                                                                      << log;
+    EXPECT_NE(r.output.find("explorer exit 0"), std::string::npos) << r.output << "\n" << log;
+    // The lesson's scene (the default) and its stepper replaced the sphere.
+    EXPECT_NE(log.find("view       default (58284 triangles)"), std::string::npos) << log;
+    EXPECT_NE(log.find("compare    stack vs stackless"), std::string::npos) << log;
+    EXPECT_NE(log.find("stepper    stack, event 10 of 36"), std::string::npos) << log;
+    const Png shot = load_png(dir / "accelscope-screenshot-1.png");
+    EXPECT_EQ(shot.w, 1280);
+    const nlohmann::json given = read_json(dir / "given.json"),
+                         saved = read_json(dir / "saved.json");
+    for (const char* key : {"scene", "structure", "stepper", "notes", "camera", "title"})
+        EXPECT_EQ(saved[key], given[key]) << key;
+}

@@ -1,0 +1,88 @@
+// Lessons in the explorer (issue 19, app/explorer/lesson.h): File > Open / Save lesson's path
+// dialog, and the teacher's notes: shown under the built-in explanation when their step is
+// reached, attached to the current step or removed here.
+#include <algorithm>
+#include <cstring>
+
+#include "ui/imgui_include.h"
+#include "ui/panels.h"
+
+namespace accelscope {
+
+namespace {
+
+// An ImGui text field over a std::string (ImGui 1.86 has no std::string binding of its own).
+bool input_text(const char* label, std::string& text, size_t capacity,
+                ImGuiInputTextFlags flags = 0) {
+    std::vector<char> buf(capacity, '\0');
+    std::memcpy(buf.data(), text.data(), std::min(text.size(), capacity - 1));
+    const bool changed = ImGui::InputText(label, buf.data(), buf.size(), flags);
+    text = buf.data();
+    return changed;
+}
+
+}  // namespace
+
+void draw_lesson_dialog(LessonState& lesson, Commands& out) {
+    if (lesson.dialog == LessonState::Dialog::None) return;
+    const bool open = lesson.dialog == LessonState::Dialog::Open;
+    const char* title = open ? "Open lesson" : "Save lesson";
+    ImGui::OpenPopup(title);
+    if (!ImGui::BeginPopupModal(title, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
+    ImGui::TextUnformatted(open ? "a lesson file (JSON, README \"Lessons\"):"
+                                : "the scene, structure, camera, stepper ray and position, replay,"
+                                  "\nview, panels and notes, to this file:");
+    if (!lesson.file.empty()) ImGui::TextDisabled("current lesson: %s", lesson.file.c_str());
+    ImGui::SetNextItemWidth(420.0f);
+    if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();  // type the path at once
+    const bool enter =
+        input_text("##lesson path", lesson.path_input, 1024, ImGuiInputTextFlags_EnterReturnsTrue);
+    if (!open) {
+        ImGui::SetNextItemWidth(420.0f);
+        input_text("title", lesson.title, 256);
+    }
+    const bool go = ImGui::Button(open ? "Open" : "Save") || enter;
+    ImGui::SameLine();
+    const bool cancel = ImGui::Button("Cancel");
+    if (go && !lesson.path_input.empty())
+        out.push(open ? CommandKind::OpenLesson : CommandKind::SaveLesson, 0, lesson.path_input);
+    if ((go && !lesson.path_input.empty()) || cancel) {
+        lesson.dialog = LessonState::Dialog::None;
+        ImGui::CloseCurrentPopup();
+    }
+    ImGui::EndPopup();
+}
+
+void draw_lesson_note(LessonState& lesson, LessonNote::On on, size_t position) {
+    ImGui::Separator();
+    const auto it =
+        std::find_if(lesson.notes.begin(), lesson.notes.end(),
+                     [&](const LessonNote& n) { return n.on == on && n.position == position; });
+    if (it != lesson.notes.end()) {
+        ImGui::TextColored(ImVec4(1.0f, 0.85f, 0.35f, 1.0f),
+                           "teacher's note (step %zu):", position);
+        ImGui::PushTextWrapPos(0.0f);
+        ImGui::TextUnformatted(it->text.c_str());
+        ImGui::PopTextWrapPos();
+        if (ImGui::SmallButton("remove note")) lesson.notes.erase(it);
+        return;
+    }
+    size_t count = 0;
+    for (const LessonNote& n : lesson.notes) count += n.on == on;
+    ImGui::SetNextItemWidth(-80.0f);
+    const bool enter =
+        input_text("##note", lesson.note_input, 2048, ImGuiInputTextFlags_EnterReturnsTrue);
+    ImGui::SameLine();
+    if ((ImGui::Button("add note") || enter) && !lesson.note_input.empty()) {
+        lesson.notes.push_back({on, position, lesson.note_input});
+        lesson.note_input.clear();
+    }
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip(
+            "attach this text to step %zu: shown here when the step is reached, "
+            "saved with File > Save lesson",
+            position);
+    if (count) ImGui::TextDisabled("%zu notes on other steps", count);
+}
+
+}  // namespace accelscope
