@@ -98,7 +98,11 @@ bool StepExport::start(ExplorerState& state, const StepExportRequest& request) {
     failed_ = false;
     active_ = true;
     t0_ = std::chrono::steady_clock::now();
-    if (request.of != StepExportRequest::Of::View) state.layout.set_open(PanelId::Diagram, true);
+    if (request.of != StepExportRequest::Of::View) {  // the diagram on screen, to be captured
+        state.layout.set_open(PanelId::Diagram, true);
+        state.layout.bottom_folded = false;
+        state.layout.hidden = false;
+    }
     state.stepper.playing = state.replay.playing = false;
     return true;
 }
