@@ -349,6 +349,9 @@ void Explorer::apply_start_options() {
     for (const auto& [title, open] : o_.panels)  // a lesson's panels, last
         for (const PanelInfo& p : panel_infos())
             if (title == p.title) s.layout.set_open(p.id, open);
+    if (o_.left) s.layout.left = *o_.left;
+    if (o_.right) s.layout.right = *o_.right;
+    if (o_.bottom) s.layout.bottom = *o_.bottom;
 }
 
 int Explorer::start() {
@@ -550,6 +553,9 @@ Lesson Explorer::capture_lesson() const {
     l.tracer = s.view.raytrace_traversal;
     for (const PanelInfo& p : panel_infos()) l.panels.emplace_back(p.title, s.layout.is_open(p.id));
     l.hide_panels = s.layout.hidden;
+    l.left = s.layout.left;
+    l.right = s.layout.right;
+    l.bottom = s.layout.bottom;
     l.notes = s.lesson.notes;
     return l;
 }

@@ -115,6 +115,7 @@ struct ExplorerOptions {
     std::optional<Camera> camera;  // `view --camera`: the first scene's camera (else benchmark)
     // A lesson's (app/explorer/lesson.h): the panels it opens and closes, and its notes.
     std::vector<std::pair<std::string, bool>> panels;
+    std::optional<float> left, right, bottom;  // the docked regions' sizes
     std::vector<LessonNote> notes;
     std::string lesson;  // `view --lesson FILE`: the file it came from (File > Save lesson)
     std::string lesson_title;

@@ -278,6 +278,16 @@ std::optional<Lesson> read_lesson(const fs::path& file, std::string& error) {
             r.fail("panels", "is not an object");
         } else {
             r.flag(p, "hidden", "panels.hidden", l.hide_panels);
+            for (const auto& [key, size] :
+                 {std::pair{"left", &l.left}, std::pair{"right", &l.right},
+                  std::pair{"bottom", &l.bottom}}) {
+                if (!p.contains(key)) continue;
+                float v = 0.0f;
+                const std::string at = std::string("panels.") + key;
+                if (r.real(p[key], at, v) && !(v >= 0.0f && v <= 16384.0f))
+                    r.fail(at, std::to_string(v) + " is outside the valid range [0, 16384]");
+                *size = v;
+            }
             if (p.contains("open")) {
                 if (!p["open"].is_object()) r.fail("panels.open", "is not an object");
                 for (const auto& [title, open] : p["open"].items()) {
@@ -354,6 +364,9 @@ std::string write_lesson(const fs::path& file, Lesson l) {
     json open = json::object();
     for (const auto& [title, is_open] : l.panels) open[title] = is_open;
     j["panels"] = {{"hidden", l.hide_panels}, {"open", open}};
+    if (l.left) j["panels"]["left"] = *l.left;
+    if (l.right) j["panels"]["right"] = *l.right;
+    if (l.bottom) j["panels"]["bottom"] = *l.bottom;
     json notes = json::array();
     for (const LessonNote& n : l.notes)
         notes.push_back({{"on", n.on == LessonNote::On::Replay ? "replay" : "stepper"},
@@ -411,6 +424,9 @@ std::string lesson_to_options(const Lesson& l, const fs::path& file, ExplorerOpt
     o.tracer = l.tracer;
     o.panels = l.panels;
     o.hide_panels = l.hide_panels;
+    o.left = l.left;
+    o.right = l.right;
+    o.bottom = l.bottom;
     o.notes = l.notes;
     o.lesson = file.string();
     o.lesson_title = l.title;

@@ -49,6 +49,7 @@ struct Lesson {
     std::string tracer;
     std::vector<std::pair<std::string, bool>> panels;  // panel title, open
     bool hide_panels = false;
+    std::optional<float> left, right, bottom;  // the docked regions' sizes in pixels
     std::vector<LessonNote> notes;
 };
 

@@ -90,7 +90,8 @@ RayDiagram make_ray_diagram(const StepperState& s, const std::vector<BoxInstance
                                 {at(seg_hi)},
                                 kSegment,
                                 1.0f,
-                                "t_max " + t_text(st.t_max)});
+                                "t_max " + t_text(st.t_max),
+                                true});
     }
     // The current node's box tests: where the ray enters and leaves each box.
     for (const BoxSeen& b : st.node_boxes) {
@@ -105,7 +106,8 @@ RayDiagram make_ray_diagram(const StepperState& s, const std::vector<BoxInstance
                                 {at(b.t_exit)},
                                 kVisited,
                                 1.0f,
-                                "out " + t_text(b.t_exit)});
+                                "out " + t_text(b.t_exit),
+                                true});
     }
     if (st.hit_prim != kInvalidId)
         d.shapes.push_back({DiagramShape::Kind::Mark,
