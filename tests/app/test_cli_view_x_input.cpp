@@ -109,18 +109,22 @@ TEST(CliViewXInput, KeysTypingAndMouseReachTheExplorer) {
 
 }  // namespace
 
-// A teacher's lesson by hand (issue 19): File > Open lesson..., the path typed into the dialog and
-// Enter; the explorer starts over on the lesson's scene, structure, ray and position with its
+// A teacher's lesson by hand (issue 19): File > Open lesson..., a path that does not exist (named
+// in the log, nothing changes), then the lesson's path typed into the dialog and Enter; the
+// explorer starts over on the lesson's scene, structure, ray and position with its
 // note shown (F12); then File > Save lesson... writes it again to another file, which holds the
 // same scene, structure, ray, traversals, position and notes.
 const std::string kLessonScript = std::string(kSessionStart) + R"(sleep 1
-at 25 10; xdotool click 1; sleep 0.5  # File
-at 40 72; xdotool click 1; sleep 0.5  # File > Open lesson...
-xdotool key ctrl+a; xdotool type --delay 20 "$PWD/given.json"; xdotool key Return; sleep 3
+at 25 10; xdotool click 1; sleep 1  # File
+at 40 72; xdotool click 1; sleep 1  # File > Open lesson... a file that is not there first
+xdotool key ctrl+a; xdotool type --delay 20 "$PWD/missing.json"; xdotool key Return; sleep 2
+at 25 10; xdotool click 1; sleep 1
+at 40 72; xdotool click 1; sleep 1
+xdotool key ctrl+a; xdotool type --delay 20 "$PWD/given.json"; xdotool key Return; sleep 5
 at 640 500
 shot 1
-at 25 10; xdotool click 1; sleep 0.5  # File
-at 40 89; xdotool click 1; sleep 0.5  # File > Save lesson...
+at 25 10; xdotool click 1; sleep 1  # File
+at 40 89; xdotool click 1; sleep 1  # File > Save lesson...
 xdotool key ctrl+a; xdotool type --delay 20 "$PWD/saved.json"; xdotool key Return
 for i in $(seq 1 100); do [ -s saved.json ] && break; sleep 0.1; done
 [ -s saved.json ] || fail "Save lesson wrote nothing"
@@ -138,7 +142,12 @@ TEST(CliViewXInput, ATeacherOpensAndSavesALessonThroughTheFileMenu) {
     ASSERT_NE(r.output.find("input session done"), std::string::npos) << r.output << "\napp:\n"
                                                                       << log;
     EXPECT_NE(r.output.find("explorer exit 0"), std::string::npos) << r.output << "\n" << log;
-    // The lesson's scene (the default) and its stepper replaced the sphere.
+    // The missing lesson was named and changed nothing; then the lesson's scene (the default)
+    // and its stepper replaced the sphere.
+    EXPECT_NE(log.find("error      Open lesson: " + (dir / "missing.json").string() +
+                       ": cannot be read"),
+              std::string::npos)
+        << log;
     EXPECT_NE(log.find("view       default (58284 triangles)"), std::string::npos) << log;
     EXPECT_NE(log.find("compare    stack vs stackless"), std::string::npos) << log;
     EXPECT_NE(log.find("stepper    stack, event 10 of 36"), std::string::npos) << log;
