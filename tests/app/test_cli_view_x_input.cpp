@@ -144,9 +144,9 @@ TEST(CliViewXInput, ATeacherOpensAndSavesALessonThroughTheFileMenu) {
     EXPECT_NE(r.output.find("explorer exit 0"), std::string::npos) << r.output << "\n" << log;
     // The missing lesson was named and changed nothing; then the lesson's scene (the default)
     // and its stepper replaced the sphere.
-    EXPECT_NE(log.find("error      Open lesson: " + (dir / "missing.json").string() +
-                       ": cannot be read"),
-              std::string::npos)
+    EXPECT_NE(
+        log.find("error      Open lesson: " + (dir / "missing.json").string() + ": cannot be read"),
+        std::string::npos)
         << log;
     EXPECT_NE(log.find("view       default (58284 triangles)"), std::string::npos) << log;
     EXPECT_NE(log.find("compare    stack vs stackless"), std::string::npos) << log;
