@@ -23,7 +23,7 @@ find_package(OpenMesh REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(PkgConfig REQUIRED)
-find_package(GIF REQUIRED)  # giflib: the stepper's GIF export
+find_package(GIF QUIET)  # giflib (optional): the stepper's GIF export
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 if(ACCELSCOPE_WITH_EMBREE)
   find_package(embree 3 QUIET)

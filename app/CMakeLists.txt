@@ -3,7 +3,11 @@ file(GLOB_RECURSE APP_LIB_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/
 list(REMOVE_ITEM APP_LIB_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
 add_library(accelscope_app STATIC ${APP_LIB_SOURCES})
 target_link_libraries(accelscope_app PUBLIC accelscope_core accelscope_assets accelscope_ui
-  CLI11::CLI11 nlohmann_json::nlohmann_json PkgConfig::STB GIF::GIF)
+  CLI11::CLI11 nlohmann_json::nlohmann_json PkgConfig::STB)
+if(GIF_FOUND)
+  target_link_libraries(accelscope_app PUBLIC GIF::GIF)
+  target_compile_definitions(accelscope_app PUBLIC ACCELSCOPE_HAVE_GIF=1)
+endif()
 target_compile_options(accelscope_app PRIVATE ${ACCELSCOPE_WARNINGS})
 if(TARGET embree)
   target_link_libraries(accelscope_app PUBLIC embree)

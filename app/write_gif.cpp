@@ -1,5 +1,7 @@
 #include "app/write_gif.h"
 
+#ifdef ACCELSCOPE_HAVE_GIF
+
 #include <gif_lib.h>
 #include <unistd.h>
 
@@ -95,3 +97,17 @@ std::string write_gif(const std::string& path, const std::vector<Image>& frames,
 }
 
 }  // namespace accelscope
+
+#else  // built without giflib
+
+namespace accelscope {
+
+std::string write_gif(const std::string& path, const std::vector<Image>&, int) {
+    return path +
+           ": this build has no GIF writer (giflib, libgif-dev, was not found when it was "
+           "built); export to a folder for numbered PNGs";
+}
+
+}  // namespace accelscope
+
+#endif

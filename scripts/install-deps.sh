@@ -4,14 +4,14 @@ set -euo pipefail
 SUDO=""
 if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
 PACKAGES=(cmake g++ pkg-config make
-  libimgui-dev libglfw3-dev libglm-dev libtinygltf-dev libopenmesh-dev libstb-dev libgif-dev
+  libimgui-dev libglfw3-dev libglm-dev libtinygltf-dev libopenmesh-dev libstb-dev
   libepoxy-dev libegl-dev libgl-dev libgl1-mesa-dri libegl-mesa0
   xvfb xauth mesa-utils
   libgtest-dev libbenchmark-dev libcli11-dev nlohmann-json3-dev libtbb-dev)
-# Optional: Embree (only for `bench --reference embree`) and xdotool (the real X input test,
-# tests/app/test_cli_view_x_input.cpp); installed where the archive has them, and a missing one
-# never fails the script.
-OPTIONAL=(libembree-dev xdotool)
+# Optional: Embree (only for `bench --reference embree`), xdotool (the real X input test,
+# tests/app/test_cli_view_x_input.cpp) and giflib (`view --export OUT.gif`; without it the export
+# writes PNGs only); installed where the archive has them, and a missing one never fails the script.
+OPTIONAL=(libembree-dev xdotool libgif-dev)
 installed() { dpkg-query -W -f='${Status}' "$1" 2>/dev/null | grep -q "install ok installed"; }
 missing=()
 for p in "${PACKAGES[@]}"; do installed "$p" || missing+=("$p"); done
