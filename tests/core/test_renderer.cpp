@@ -330,9 +330,9 @@ TEST_F(RendererTest, StopRequestEndsRenderEarly) {
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     EXPECT_FALSE(r.complete);
     EXPECT_LT(r.rays, uint64_t(s.width) * s.height / 10);
-    // Loose: shared CI machines; the ray count above is the real check. ThreadSanitizer slows
-    // the render 5-15x.
-#ifdef __SANITIZE_THREAD__
+    // Loose: shared CI machines; the ray count above is the real check. The sanitizers slow the
+    // render 5-15x (ASan, niced beside builds, took 10 s once).
+#if defined(__SANITIZE_THREAD__) || defined(__SANITIZE_ADDRESS__)
     EXPECT_LT(seconds, 60.0);
 #else
     EXPECT_LT(seconds, 5.0);
