@@ -35,8 +35,10 @@ void draw_lesson_dialog(LessonState& lesson, Commands& out) {
     if (!lesson.file.empty()) ImGui::TextDisabled("current lesson: %s", lesson.file.c_str());
     ImGui::SetNextItemWidth(420.0f);
     if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();  // type the path at once
+    // Focused and all selected when the dialog appears: what is typed replaces the last path.
     const bool enter =
-        input_text("##lesson path", lesson.path_input, 1024, ImGuiInputTextFlags_EnterReturnsTrue);
+        input_text("##lesson path", lesson.path_input, 1024,
+                   ImGuiInputTextFlags_EnterReturnsTrue | ImGuiInputTextFlags_AutoSelectAll);
     if (!open) {
         ImGui::SetNextItemWidth(420.0f);
         input_text("title", lesson.title, 256);
