@@ -109,25 +109,25 @@ TEST(CliViewXInput, KeysTypingAndMouseReachTheExplorer) {
 
 }  // namespace
 
-// A teacher's lesson by hand (issue 19): File > Open lesson..., a path that does not exist (named
-// in the log, nothing changes), then the lesson's path typed into the dialog and Enter; the
-// explorer starts over on the lesson's scene, structure, ray and position with its
-// note shown (F12); then File > Save lesson... writes it again to another file, which holds the
-// same scene, structure, ray, traversals, position and notes.
+// A teacher's lesson by hand (issue 19): File > Open lesson... and Enter on the path it offers
+// (lesson.json); the explorer starts over on the lesson's scene, structure, ray and position with
+// its note shown (F12); File > Save lesson... with a name typed writes it again, holding the same
+// scene, structure, ray, traversals, position and notes; a lesson that is not there is named in
+// the log and changes nothing.
 const std::string kLessonScript = std::string(kSessionStart) + R"(sleep 1
 at 25 10; xdotool click 1; sleep 1  # File
-at 40 72; xdotool click 1; sleep 1  # File > Open lesson... a file that is not there first
-xdotool key ctrl+a; xdotool type --delay 20 "$PWD/missing.json"; xdotool key Return; sleep 2
-at 25 10; xdotool click 1; sleep 1
-at 40 72; xdotool click 1; sleep 1
-xdotool key ctrl+a; xdotool type --delay 20 "$PWD/given.json"; xdotool key Return; sleep 5
+at 40 72; xdotool click 1; sleep 1  # File > Open lesson... (the dialog offers lesson.json)
+xdotool key Return; sleep 5
 at 640 500
 shot 1
 at 25 10; xdotool click 1; sleep 1  # File
-at 40 89; xdotool click 1; sleep 1  # File > Save lesson...
-xdotool key ctrl+a; xdotool type --delay 20 "$PWD/saved.json"; xdotool key Return
+at 40 89; xdotool click 1; sleep 1  # File > Save lesson...: the field is all selected
+xdotool type --delay 30 "saved.json"; sleep 0.5; xdotool key Return
 for i in $(seq 1 100); do [ -s saved.json ] && break; sleep 0.1; done
 [ -s saved.json ] || fail "Save lesson wrote nothing"
+at 25 10; xdotool click 1; sleep 1  # File
+at 40 72; xdotool click 1; sleep 1  # File > Open lesson... one that is not there
+xdotool type --delay 30 "missing.json"; sleep 0.5; xdotool key Return; sleep 2
 )" + kSessionQuit;
 
 TEST(CliViewXInput, ATeacherOpensAndSavesALessonThroughTheFileMenu) {
@@ -136,24 +136,22 @@ TEST(CliViewXInput, ATeacherOpensAndSavesALessonThroughTheFileMenu) {
         GTEST_SKIP() << "xdotool is not installed: real X input is not tested";
     TempDir dir;
     std::filesystem::copy_file(ACCELSCOPE_SOURCE_DIR "/docs/lessons/stack-vs-stackless.json",
-                               dir / "given.json");
+                               dir / "lesson.json");
     std::string log;
     const RunResult r = run_session(dir, kLessonScript, log);
     ASSERT_NE(r.output.find("input session done"), std::string::npos) << r.output << "\napp:\n"
                                                                       << log;
     EXPECT_NE(r.output.find("explorer exit 0"), std::string::npos) << r.output << "\n" << log;
-    // The missing lesson was named and changed nothing; then the lesson's scene (the default)
-    // and its stepper replaced the sphere.
-    EXPECT_NE(
-        log.find("error      Open lesson: " + (dir / "missing.json").string() + ": cannot be read"),
-        std::string::npos)
+    // The lesson's scene (the default) and its stepper replaced the sphere, and the missing
+    // lesson opened last was named and changed nothing: the explorer quit on the lesson.
+    EXPECT_NE(log.find("error      Open lesson: missing.json: cannot be read"), std::string::npos)
         << log;
     EXPECT_NE(log.find("view       default (58284 triangles)"), std::string::npos) << log;
     EXPECT_NE(log.find("compare    stack vs stackless"), std::string::npos) << log;
     EXPECT_NE(log.find("stepper    stack, event 10 of 36"), std::string::npos) << log;
     const Png shot = load_png(dir / "accelscope-screenshot-1.png");
     EXPECT_EQ(shot.w, 1280);
-    const nlohmann::json given = read_json(dir / "given.json"),
+    const nlohmann::json given = read_json(dir / "lesson.json"),
                          saved = read_json(dir / "saved.json");
     for (const char* key : {"scene", "structure", "stepper", "notes", "camera", "title"})
         EXPECT_EQ(saved[key], given[key]) << key;
