@@ -5,4 +5,5 @@
 #pragma GCC diagnostic ignored "-Wall"
 #pragma GCC diagnostic ignored "-Wextra"
 #include <imgui.h>
+#include <imgui_stdlib.h>  // ImGui::InputText over a std::string (in libimgui.a too)
 #pragma GCC diagnostic pop

@@ -2,26 +2,11 @@
 // dialog, and the teacher's notes: shown under the built-in explanation when their step is
 // reached, attached to the current step or removed here.
 #include <algorithm>
-#include <cstring>
 
 #include "ui/imgui_include.h"
 #include "ui/panels.h"
 
 namespace accelscope {
-
-namespace {
-
-// An ImGui text field over a std::string (ImGui 1.86 has no std::string binding of its own).
-bool input_text(const char* label, std::string& text, size_t capacity,
-                ImGuiInputTextFlags flags = 0) {
-    std::vector<char> buf(capacity, '\0');
-    std::memcpy(buf.data(), text.data(), std::min(text.size(), capacity - 1));
-    const bool changed = ImGui::InputText(label, buf.data(), buf.size(), flags);
-    text = buf.data();
-    return changed;
-}
-
-}  // namespace
 
 void draw_lesson_dialog(LessonState& lesson, Commands& out) {
     if (lesson.dialog == LessonState::Dialog::None) return;
@@ -37,11 +22,11 @@ void draw_lesson_dialog(LessonState& lesson, Commands& out) {
     if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();  // type the path at once
     // Focused and all selected when the dialog appears: what is typed replaces the last path.
     const bool enter =
-        input_text("##lesson path", lesson.path_input, 1024,
-                   ImGuiInputTextFlags_EnterReturnsTrue | ImGuiInputTextFlags_AutoSelectAll);
+        ImGui::InputText("##lesson path", &lesson.path_input,
+                         ImGuiInputTextFlags_EnterReturnsTrue | ImGuiInputTextFlags_AutoSelectAll);
     if (!open) {
         ImGui::SetNextItemWidth(420.0f);
-        input_text("title", lesson.title, 256);
+        ImGui::InputText("title", &lesson.title);
     }
     const bool go = ImGui::Button(open ? "Open" : "Save") || enter;
     ImGui::SameLine();
@@ -73,7 +58,7 @@ void draw_lesson_note(LessonState& lesson, LessonNote::On on, size_t position) {
     for (const LessonNote& n : lesson.notes) count += n.on == on;
     ImGui::SetNextItemWidth(-80.0f);
     const bool enter =
-        input_text("##note", lesson.note_input, 2048, ImGuiInputTextFlags_EnterReturnsTrue);
+        ImGui::InputText("##note", &lesson.note_input, ImGuiInputTextFlags_EnterReturnsTrue);
     ImGui::SameLine();
     if ((ImGui::Button("add note") || enter) && !lesson.note_input.empty()) {
         lesson.notes.push_back({on, position, lesson.note_input});

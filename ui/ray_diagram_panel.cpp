@@ -2,7 +2,6 @@
 // draw it, in the plane through the ray, with the 3D overlay's colours; it follows the stepper's
 // position and the compared traversal, turns the plane about the ray, zooms (wheel) and pans
 // (drag), and exports the figure as SVG.
-#include <cstring>
 #include <fstream>
 
 #include "ui/imgui_include.h"
@@ -68,10 +67,8 @@ void export_row(StepperState& s, Commands& out) {
     ImGui::SetNextItemWidth(90.0f);
     ImGui::Combo("##of", &s.export_of, "view\0diagram\0both\0");
     ImGui::SameLine();
-    char path[512] = {};
-    std::strncpy(path, s.export_path.c_str(), sizeof path - 1);
     ImGui::SetNextItemWidth(140.0f);
-    if (ImGui::InputText("##export", path, sizeof path)) s.export_path = path;
+    ImGui::InputText("##export", &s.export_path);
     ImGui::SameLine();
     if (ImGui::Button("export steps")) out.push(CommandKind::ExportSteps, 0, s.export_path);
     if (ImGui::IsItemHovered())
@@ -101,10 +98,8 @@ void draw_ray_diagram_panel(StepperState& s, Commands& out) {
         s.diagram_pan = glm::vec2(0.0f);
     }
     ImGui::SameLine();
-    char path[512] = {};
-    std::strncpy(path, s.diagram_svg.c_str(), sizeof path - 1);
     ImGui::SetNextItemWidth(160.0f);
-    if (ImGui::InputText("##svg", path, sizeof path)) s.diagram_svg = path;
+    ImGui::InputText("##svg", &s.diagram_svg);
     ImGui::SameLine();
     if (ImGui::Button("export SVG")) {
         std::ofstream out(s.diagram_svg);
